@@ -1,0 +1,131 @@
+#include "cli/commands.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "io/obj.h"
+#include "io/report.h"
+#include "io/scene_json.h"
+
+namespace paperfold::cli {
+
+std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& options) {
+  for (const auto& [name, value] : overrides) {
+    const OptionField* f = find_option_field(name);
+    if (!f) return "unknown option --" + name;
+    try {
+      size_t used = 0;
+      if (f->type == OptionField::Type::Bool) {
+        if (value == "true" || value == "1" || value == "on") *f->as_bool(options) = true;
+        else if (value == "false" || value == "0" || value == "off") *f->as_bool(options) = false;
+        else return "--" + name + " takes true or false, not '" + value + "'";
+        continue;
+      }
+      double d = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+      if (!(d >= f->min_value && d <= f->max_value))
+        return "--" + name + " = " + value + " is outside [" + std::to_string(f->min_value) + ", " +
+               std::to_string(f->max_value) + "]";
+      if (f->as_double) *f->as_double(options) = d;
+      else *f->as_int(options) = int(d);
+    } catch (const std::exception&) {
+      return "--" + name + " takes a number, not '" + value + "'";
+    }
+  }
+  return {};
+}
+
+namespace {
+bool write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  return bool(out);
+}
+void print_messages(const std::vector<Message>& ms, const char* prefix) {
+  for (const auto& m : ms) std::cerr << "paperfold: " << prefix << m.text << "\n";
+}
+}  // namespace
+
+int run_fold(const FoldArgs& a) {
+  Scene scene;
+  if (a.scene.empty()) {
+    scene = io::default_scene();
+  } else {
+    io::SceneLoad L = io::load_scene_file(a.scene);
+    print_messages(L.warnings, "warning: ");
+    if (!L.ok()) {
+      print_messages(L.errors, "error: ");
+      return 2;
+    }
+    scene = *L.scene;
+  }
+  FoldOptions options = scene.settings;
+  if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) {
+    std::cerr << "paperfold: error: " << bad << "\n";
+    return 2;
+  }
+  FoldResult R = fold(scene, options);
+  if (!R.ok) {
+    bool internal = false;
+    for (const auto& e : R.errors) internal |= e.code == "internal";
+    print_messages(R.errors, "error: ");
+    return internal ? 1 : 2;
+  }
+  print_messages(R.warnings, "warning: ");
+  if (a.level > R.depth) {
+    std::cerr << "paperfold: warning: level " << a.level << " is beyond the depth " << R.depth
+              << "; writing the full mesh\n";
+  }
+  const bool cut = a.level >= 0 && a.level < R.depth;
+  FoldMesh level_mesh;
+  if (cut) level_mesh = mesh_at_level(R.tree, a.level, options);
+  const FoldMesh& mesh = cut ? level_mesh : R.mesh;
+  for (const auto& out : a.outputs) {
+    auto dot = out.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : out.substr(dot + 1);
+    if (ext != "obj") {
+      std::cerr << "paperfold: error: cannot write '" << out << "': only .obj output is supported so far\n";
+      return 2;
+    }
+    if (std::string e = io::write_obj(out, mesh, scene.name); !e.empty()) {
+      std::cerr << "paperfold: error: " << e << "\n";
+      return 1;
+    }
+  }
+  const std::string report = io::report_json(R, mesh, cut ? a.level : R.depth);
+  if (a.report.empty() || a.report == "-") {
+    if (a.report == "-" || a.outputs.empty()) std::cout << report;
+  } else if (!write_text(a.report, report)) {
+    std::cerr << "paperfold: error: cannot write report '" << a.report << "'\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_example(const std::string& name, int points, const std::string& out) {
+  ExampleScene ex;
+  try {
+    ex = make_example(name, points);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "paperfold: error: " << e.what() << "; known:";
+    for (const auto& n : example_names()) std::cerr << " " << n;
+    std::cerr << "\n";
+    return 2;
+  }
+  const std::string text = io::scene_to_json(ex.scene);
+  if (out.empty() || out == "-") {
+    std::cout << text;
+    return 0;
+  }
+  if (std::string e = io::save_scene_file(out, ex.scene); !e.empty()) {
+    std::cerr << "paperfold: error: " << e << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace paperfold::cli

@@ -1,0 +1,27 @@
+// Subcommands of the paperfold binary, over the same core functions and FoldOptions as the studio.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+
+namespace paperfold::cli {
+
+// Option values given on the command line, by field name; applied over the scene's settings.
+using OptionOverrides = std::map<std::string, std::string>;
+// Applies overrides; returns an empty string or a message naming the bad flag.
+std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& options);
+
+struct FoldArgs {
+  std::string scene;  // path, or empty for the embedded default
+  std::vector<std::string> outputs;
+  std::string report;
+  int level = -1;
+  OptionOverrides overrides;
+};
+int run_fold(const FoldArgs& args);
+
+int run_example(const std::string& name, int points, const std::string& out);
+
+}  // namespace paperfold::cli

@@ -1,0 +1,84 @@
+// paperfold: the studio with no arguments, or a subcommand (fold, view, example).
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/options.h"
+#include "io/scene_json.h"
+#ifdef PAPERFOLD_HAS_STUDIO
+#include "app/app.h"
+#endif
+
+namespace {
+
+std::string flag_name(const char* field) {
+  std::string s = field;
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
+
+// Registers one --flag per FoldOptions field; values land in `overrides` by field name.
+void add_option_flags(CLI::App* cmd, paperfold::cli::OptionOverrides& overrides, std::vector<std::string>& storage) {
+  const auto fields = paperfold::fold_option_fields();
+  storage.resize(fields.size());
+  for (size_t i = 0; i < fields.size(); ++i) {
+    const auto& f = fields[i];
+    std::string field = f.name;
+    cmd->add_option_function<std::string>(
+           "--" + flag_name(f.name), [&overrides, field](const std::string& v) { overrides[field] = v; }, f.help)
+        ->group("Fold options");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"paperfold: folded paper geometry from a 2D pattern and a 3D contour (Eurographics 2011 method)"};
+  app.require_subcommand(0, 1);
+  std::string studio_scene;
+  app.add_option("scene", studio_scene, "scene to open in the studio (default: the embedded scene)");
+
+  paperfold::cli::FoldArgs fold_args;
+  std::vector<std::string> storage;
+  auto* fold = app.add_subcommand("fold", "fold a scene headless: mesh files and a JSON report");
+  fold->add_option("scene", fold_args.scene, "scene JSON (default: the embedded default scene)");
+  fold->add_option("-o,--output", fold_args.outputs, "mesh file to write (.obj); may be repeated");
+  fold->add_option("--report", fold_args.report, "report JSON path ('-' for stdout; stdout when no -o)");
+  fold->add_option("--level", fold_args.level, "cut the recursion at this subdivision level")->check(CLI::NonNegativeNumber);
+  add_option_flags(fold, fold_args.overrides, storage);
+
+  std::string ex_name, ex_out;
+  int ex_points = 48;
+  auto* example = app.add_subcommand("example", "write one of the built-in example scenes as JSON");
+  example->add_option("name", ex_name, "example name")->required();
+  example->add_option("-n,--points", ex_points, "approximate number of contour points")->check(CLI::Range(3, 200000));
+  example->add_option("-o,--output", ex_out, "scene JSON to write (default: stdout)");
+
+#ifdef PAPERFOLD_HAS_STUDIO
+  paperfold::app::ViewArgs view_args;
+  auto* view = app.add_subcommand("view", "open the studio window on a scene, render, save a screenshot, exit");
+  view->add_option("scene", view_args.scene, "scene JSON (default: the embedded default scene)");
+  view->add_option("--screenshot", view_args.screenshot, "PNG to write")->required();
+  view->add_option("--level", view_args.level, "subdivision level to show");
+  view->add_option("--size", view_args.size, "window size WxH, e.g. 1280x720");
+  view->add_option("--camera", view_args.camera, "3D view direction: front, back, left, right, top, iso or yaw,pitch");
+  view->add_option("--scale", view_args.scale, "screenshot resolution factor (1, 2 or 4)");
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (fold->parsed()) return paperfold::cli::run_fold(fold_args);
+  if (example->parsed()) return paperfold::cli::run_example(ex_name, ex_points, ex_out);
+#ifdef PAPERFOLD_HAS_STUDIO
+  if (view->parsed()) return paperfold::app::run_view(view_args);
+  return paperfold::app::run_studio(studio_scene);
+#else
+  std::cerr << "paperfold: this build has no studio; use `paperfold fold SCENE`\n";
+  return 2;
+#endif
+}

@@ -1,0 +1,179 @@
+#include "core/examples.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/geometry.h"
+
+namespace paperfold {
+
+std::vector<std::string> example_names() {
+  return {"flat-rigid", "oblique-fold", "accordion", "cylinder", "cone", "curved-fold", "compressed", "pinched-base"};
+}
+
+std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n) {
+  const int c = int(corners.size());
+  double perimeter = 0;
+  for (int i = 0; i < c; ++i) perimeter += (corners[(i + 1) % c] - corners[i]).norm();
+  const double step = perimeter / std::max(n, c);
+  std::vector<Vec2> out;
+  for (int i = 0; i < c; ++i) {
+    const Vec2 a = corners[i], b = corners[(i + 1) % c];
+    const double len = (b - a).norm();
+    std::vector<double> ts{0.0};
+    int k = std::max(1, int(std::lround(len / step)));
+    for (int j = 1; j < k; ++j) ts.push_back(double(j) / k);
+    for (const Vec2& e : extra) {
+      double t = (e - a).dot(b - a) / (len * len);
+      if (t > 1e-9 && t < 1 - 1e-9 && std::abs(cross2(b - a, e - a)) < 1e-9 * len) ts.push_back(t);
+    }
+    std::sort(ts.begin(), ts.end());
+    // Drop samples too close to a required point; keep the required ones exactly.
+    std::vector<double> kept;
+    for (double t : ts) {
+      bool required = t == 0.0;
+      for (const Vec2& e : extra)
+        if (std::abs(cross2(b - a, e - a)) < 1e-9 * len && std::abs((e - a).dot(b - a) / (len * len) - t) < 1e-12)
+          required = true;
+      if (!kept.empty() && (t - kept.back()) * len < 0.3 * step) {
+        if (required) kept.back() = t;
+        continue;
+      }
+      kept.push_back(t);
+    }
+    if (!kept.empty() && (1 - kept.back()) * len < 0.3 * step && kept.size() > 1) kept.pop_back();
+    for (double t : kept) out.push_back(a + t * (b - a));
+  }
+  return out;
+}
+
+namespace {
+
+Scene from_truth(const std::string& name, const std::vector<Vec2>& pattern, const std::function<Vec3(const Vec2&)>& g) {
+  Scene s;
+  s.name = name;
+  s.pattern = pattern;
+  for (const Vec2& p : pattern) s.contour.push_back(g(p));
+  return s;
+}
+
+// Generalised cylinder over a unit-speed profile (x -> (γ1, γ2)) given as a polyline of turn angles.
+struct Profile {
+  std::vector<double> knots;   // x where the direction changes
+  std::vector<double> angles;  // direction after each knot (radians), angles[0] before knots[0]
+  Vec2 at(double x) const {
+    Vec2 p(0, 0);
+    double prev = 0;
+    size_t k = 0;
+    for (; k < knots.size() && knots[k] < x; ++k) {
+      p += (knots[k] - prev) * Vec2(std::cos(angles[k]), std::sin(angles[k]));
+      prev = knots[k];
+    }
+    p += (x - prev) * Vec2(std::cos(angles[k]), std::sin(angles[k]));
+    return p;
+  }
+};
+
+Eigen::Matrix3d rotation(double ax, double ay, double az) {
+  return (Eigen::AngleAxisd(az, Vec3::UnitZ()) * Eigen::AngleAxisd(ay, Vec3::UnitY()) *
+          Eigen::AngleAxisd(ax, Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+}  // namespace
+
+ExampleScene make_example(const std::string& name, int n) {
+  ExampleScene ex;
+  const double pi = std::numbers::pi;
+  if (name == "flat-rigid") {
+    Eigen::Matrix3d R = rotation(0.7, -0.4, 1.1);
+    Vec3 t(0.3, -0.2, 0.5);
+    ex.truth = [R, t](const Vec2& p) { return Vec3(R * Vec3(p.x(), p.y(), 0) + t); };
+    ex.scene = from_truth(name, sample_boundary({{-1, -0.7}, {1, -0.7}, {1, 0.7}, {-1, 0.7}}, {}, n), ex.truth);
+  } else if (name == "oblique-fold") {
+    // Square [-1,1]^2 folded 100 degrees along the line through (-1,-0.4) and (1,0.5).
+    const Vec2 a(-1, -0.4), b(1, 0.5);
+    const Vec2 d = (b - a).normalized();
+    const double angle = 100.0 * pi / 180.0;
+    ex.truth = [a, d, angle](const Vec2& p) {
+      Vec3 q(p.x(), p.y(), 0);
+      if (cross2(d, p - a) <= 0) return q;
+      Vec3 axis(d.x(), d.y(), 0), o(a.x(), a.y(), 0);
+      return Vec3(o + Eigen::AngleAxisd(-angle, axis) * (q - o));
+    };
+    ex.scene = from_truth(name, sample_boundary({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {a, b}, n), ex.truth);
+  } else if (name == "accordion") {
+    // Rectangle 4 x 1.5 with four parallel folds alternating mountain and valley.
+    Profile prof{{0.8, 1.6, 2.4, 3.2}, {0.0, 1.0, -0.2, 1.0, 0.0}};
+    ex.truth = [prof](const Vec2& p) {
+      Vec2 g = prof.at(p.x());
+      return Vec3(g.x(), p.y(), g.y());
+    };
+    std::vector<Vec2> ends;
+    for (double x : prof.knots) { ends.emplace_back(x, 0); ends.emplace_back(x, 1.5); }
+    ex.scene = from_truth(name, sample_boundary({{0, 0}, {4, 0}, {4, 1.5}, {0, 1.5}}, ends, n), ex.truth);
+  } else if (name == "cylinder") {
+    // Rectangle 3 x 1.2 wrapped on a cylinder of radius 1 (0.95 of a half turn).
+    const double R = 1.0;
+    ex.truth = [R](const Vec2& p) { return Vec3(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R))); };
+    ex.scene = from_truth(name, sample_boundary({{0, 0}, {3, 0}, {3, 1.2}, {0, 1.2}}, {}, n), ex.truth);
+  } else if (name == "cone") {
+    // Trapezoid between rulings of a cone (half-angle 35 degrees), apex at the pattern origin.
+    const double s = std::sin(35.0 * pi / 180.0), c = std::cos(35.0 * pi / 180.0);
+    ex.truth = [s, c](const Vec2& p) {
+      double r = p.norm(), th = std::atan2(p.y(), p.x()) / s;
+      return Vec3(r * s * std::cos(th), r * s * std::sin(th), r * c);
+    };
+    const double a = 0.55;
+    std::vector<Vec2> corners{{std::cos(-a), std::sin(-a)},
+                              {2.6 * std::cos(-a), 2.6 * std::sin(-a)},
+                              {2.6 * std::cos(a), 2.6 * std::sin(a)},
+                              {std::cos(a), std::sin(a)}};
+    ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
+  } else if (name == "curved-fold") {
+    // A cylinder mirrored across an oblique plane: the crease is a curve in space and in the pattern.
+    const double R = 1.2;
+    const Vec3 pn = Vec3(0.25, -0.35, 1.0).normalized();
+    const double pd = 0.55;
+    ex.truth = [R, pn, pd](const Vec2& p) {
+      Vec3 q(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R)));
+      double h = pn.dot(q) - pd;
+      return h > 0 ? Vec3(q - 2 * h * pn) : q;
+    };
+    ex.curved = true;
+    ex.scene = from_truth(name, sample_boundary({{-1.6, -1}, {1.6, -1}, {1.6, 1}, {-1.6, 1}}, {}, n), ex.truth);
+  } else if (name == "compressed") {
+    // A square whose bottom edge is pushed to 60 % of its length and lifted: the sheet must buckle.
+    auto pattern = sample_boundary({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {}, n);
+    Scene s;
+    s.name = name;
+    s.pattern = pattern;
+    const double lift = 0.5, h = std::sqrt(4.0 - 0.16 - lift * lift);  // sides keep length 2
+    for (const Vec2& p : pattern) {
+      double u = p.x() / 2, v = p.y() / 2;
+      double x = (1 - v) * (0.4 + 1.2 * u) + v * (2 * u);
+      s.contour.emplace_back(x, h * v, (1 - v) * lift);
+    }
+    ex.scene = s;
+  } else if (name == "pinched-base") {
+    // An origami-like base: a square's corners pulled up and in; the border across is far shorter.
+    std::vector<Vec2> pattern{{-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
+    const double z = std::sqrt(0.375);
+    Scene s;
+    s.name = name;
+    s.pattern = pattern;
+    for (const Vec2& p : pattern) {
+      bool corner = std::abs(p.x()) == 1 && std::abs(p.y()) == 1;
+      s.contour.push_back(corner ? Vec3(0.25 * p.x(), 0.25 * p.y(), z) : Vec3(p.x(), p.y(), 0));
+    }
+    ex.scene = s;
+  } else {
+    throw std::invalid_argument("unknown example scene '" + name + "'");
+  }
+  return ex;
+}
+
+}  // namespace paperfold

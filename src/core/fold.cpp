@@ -1,0 +1,230 @@
+#include "core/fold.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <unordered_map>
+
+#include "core/geometry.h"
+#include "core/triangulation.h"
+
+namespace paperfold {
+
+const char* to_string(EdgeClass c) {
+  switch (c) {
+    case EdgeClass::Boundary: return "boundary";
+    case EdgeClass::Mountain: return "mountain";
+    case EdgeClass::Valley: return "valley";
+    case EdgeClass::Flat: return "flat";
+  }
+  return "?";
+}
+
+namespace {
+
+inline long long edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
+}
+
+// Edges, lengths, fold membership, dihedral angles and classes from vertices and triangles.
+void build_edges(FoldMesh& M, const std::unordered_map<long long, int>& fold_of_edge, double flat_degrees) {
+  std::unordered_map<long long, int> index;
+  index.reserve(M.triangles.size() * 2);
+  std::vector<std::array<int, 2>> tris;  // triangle with u->v, triangle with v->u
+  for (int t = 0; t < int(M.triangles.size()); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      int u = M.triangles[t][k], v = M.triangles[t][(k + 1) % 3];
+      auto [it, fresh] = index.emplace(edge_key(u, v), int(M.edges.size()));
+      if (fresh) {
+        M.edges.push_back({std::min(u, v), std::max(u, v)});
+        tris.push_back({-1, -1});
+      }
+      tris[it->second][u < v ? 0 : 1] = t;
+    }
+  }
+  const size_t E = M.edges.size();
+  M.edge_length.resize(E);
+  M.edge_pattern_length.resize(E);
+  M.edge_rel_error.resize(E);
+  M.edge_dihedral.assign(E, 0.0);
+  M.edge_split.assign(E, -1);
+  M.edge_class.assign(E, EdgeClass::Flat);
+  const double flat = flat_degrees * M_PI / 180.0;
+  auto normal = [&](int t) {
+    const Tri& T = M.triangles[t];
+    return (M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]).normalized();
+  };
+  auto opposite = [&](int t, int u, int v) {
+    for (int k : M.triangles[t])
+      if (k != u && k != v) return k;
+    return -1;
+  };
+  for (size_t e = 0; e < E; ++e) {
+    int u = M.edges[e][0], v = M.edges[e][1];
+    M.edge_length[e] = (M.position[u] - M.position[v]).norm();
+    M.edge_pattern_length[e] = (M.pattern[u] - M.pattern[v]).norm();
+    M.edge_rel_error[e] = M.edge_pattern_length[e] > 0
+                              ? std::abs(M.edge_length[e] - M.edge_pattern_length[e]) / M.edge_pattern_length[e]
+                              : 0.0;
+    if (auto it = fold_of_edge.find(edge_key(u, v)); it != fold_of_edge.end()) M.edge_split[e] = it->second;
+    int t1 = tris[e][0], t2 = tris[e][1];
+    if (t1 < 0 || t2 < 0) {
+      M.edge_class[e] = EdgeClass::Boundary;
+      continue;
+    }
+    // t1 holds u->v counter-clockwise. Valley: the far vertex of t2 lies on the front (normal) side of t1.
+    Vec3 n1 = normal(t1), n2 = normal(t2);
+    double angle = std::atan2(n1.cross(n2).norm(), n1.dot(n2));
+    int w = opposite(t2, u, v);
+    double side = n1.dot(M.position[w] - M.position[u]);
+    M.edge_dihedral[e] = side >= 0 ? angle : -angle;
+    if (!std::isfinite(angle) || angle < flat) M.edge_class[e] = EdgeClass::Flat;
+    else M.edge_class[e] = side >= 0 ? EdgeClass::Valley : EdgeClass::Mountain;
+  }
+}
+
+}  // namespace
+
+FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& options) {
+  FoldMesh M;
+  std::vector<int> regions = regions_at_level(T, level);
+  std::vector<std::vector<int>> polygons;
+  polygons.reserve(regions.size());
+  for (int r : regions) polygons.push_back(T.regions[r].boundary);
+  Eigen::AlignedBox2d box;
+  for (int i = 0; i < T.contour_points; ++i) box.extend(T.pattern[i]);
+  const double diag = box.diagonal().norm();
+  PlanarMesh P = triangulate_regions(T.pattern, polygons, options.mesh_shape_bound, options.mesh_max_edge * diag);
+
+  // Vertex order: scene points first (input order), then other tree points, then Steiner points.
+  const int nv = int(P.pattern.size());
+  std::vector<int> order(nv), slot(nv);
+  for (int i = 0; i < nv; ++i) order[i] = i;
+  auto rank = [&](int i) -> long long {
+    int s = P.source_point[i];
+    return s >= 0 ? s : (1LL << 40) + i;
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return rank(a) < rank(b); });
+  for (int k = 0; k < nv; ++k) slot[order[k]] = k;
+  M.position.resize(nv);
+  M.pattern.resize(nv);
+  // Mean value coordinates per region, for interior Steiner points.
+  std::vector<double> w;
+  for (int k = 0; k < nv; ++k) {
+    int i = order[k];
+    M.pattern[k] = P.pattern[i];
+    if (P.source_point[i] >= 0) {
+      M.position[k] = T.position[P.source_point[i]];
+    } else if (P.on_segment[i][0] >= 0) {
+      double t = P.segment_t[i];
+      M.position[k] = (1 - t) * T.position[P.on_segment[i][0]] + t * T.position[P.on_segment[i][1]];
+    } else {
+      // MVC reproduce affine maps, so on a planar (rigid) region this is the rigid fit exactly,
+      // and elsewhere a smooth interpolation of the region's 3D boundary.
+      const auto& poly = polygons[std::max(0, P.region_of_vertex[i])];
+      std::vector<Vec2> p2;
+      p2.reserve(poly.size());
+      for (int id : poly) p2.push_back(T.pattern[id]);
+      mean_value_weights(p2, P.pattern[i], w);
+      Vec3 x = Vec3::Zero();
+      for (size_t j = 0; j < poly.size(); ++j) x += w[j] * T.position[poly[j]];
+      M.position[k] = x;
+    }
+  }
+  M.triangles.reserve(P.triangles.size());
+  for (size_t t = 0; t < P.triangles.size(); ++t) {
+    const Tri& tr = P.triangles[t];
+    M.triangles.push_back({slot[tr[0]], slot[tr[1]], slot[tr[2]]});
+    M.triangle_region.push_back(regions[P.triangle_region[t]]);
+  }
+  // Fold membership: tree segments of the fold polylines present at this level.
+  std::unordered_map<long long, int> fold_segment;
+  for (int s = 0; s < int(T.splits.size()); ++s) {
+    if (level >= 0 && T.splits[s].level > level) continue;
+    const auto& pl = T.splits[s].polyline;
+    for (size_t k = 0; k + 1 < pl.size(); ++k) fold_segment[edge_key(pl[k], pl[k + 1])] = s;
+  }
+  auto segment_of = [&](int i) -> std::pair<int, int> {  // tree segment a mesh vertex lies on
+    if (P.on_segment[i][0] >= 0) return {P.on_segment[i][0], P.on_segment[i][1]};
+    return {P.source_point[i], P.source_point[i]};
+  };
+  std::unordered_map<long long, int> fold_of_edge;
+  for (const Tri& tr : P.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      int a = tr[k], b = tr[(k + 1) % 3];
+      auto sa = segment_of(a), sb = segment_of(b);
+      int u = -1, v = -1;
+      if (P.source_point[a] >= 0 && P.source_point[b] >= 0) { u = sa.first; v = sb.first; }
+      else if (P.source_point[a] < 0 && P.on_segment[a][0] >= 0) { u = sa.first; v = sa.second; }
+      else if (P.source_point[b] < 0 && P.on_segment[b][0] >= 0) { u = sb.first; v = sb.second; }
+      if (u < 0 || v < 0) continue;
+      // Both ends must lie on that segment.
+      auto on = [&](int i, std::pair<int, int> s) {
+        if (P.source_point[i] >= 0) return P.source_point[i] == u || P.source_point[i] == v;
+        return std::minmax(s.first, s.second) == std::minmax(u, v);
+      };
+      if (!on(a, sa) || !on(b, sb)) continue;
+      if (auto it = fold_segment.find(edge_key(u, v)); it != fold_segment.end())
+        fold_of_edge[edge_key(slot[a], slot[b])] = it->second;
+    }
+  }
+  build_edges(M, fold_of_edge, options.flat_angle_degrees);
+  return M;
+}
+
+MeshStats compute_stats(const FoldMesh& M) {
+  MeshStats S;
+  S.vertices = int(M.position.size());
+  S.triangles = int(M.triangles.size());
+  S.edges = int(M.edges.size());
+  double sum_rel = 0, sum_sq = 0, sum_rest = 0;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    sum_rel += M.edge_rel_error[e];
+    S.max_rel_edge_error = std::max(S.max_rel_edge_error, M.edge_rel_error[e]);
+    double d = M.edge_length[e] - M.edge_pattern_length[e];
+    sum_sq += d * d;
+    sum_rest += M.edge_pattern_length[e] * M.edge_pattern_length[e];
+  }
+  if (!M.edges.empty()) S.mean_rel_edge_error = sum_rel / double(M.edges.size());
+  S.rms_edge_error = sum_rest > 0 ? std::sqrt(sum_sq / sum_rest) : 0.0;
+  for (const Tri& t : M.triangles) {
+    S.area_3d += 0.5 * (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]).norm();
+    S.area_pattern += 0.5 * cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]);
+  }
+  S.area_ratio = S.area_pattern > 0 ? S.area_3d / S.area_pattern : 1.0;
+  return S;
+}
+
+FoldResult fold(const Scene& scene, const FoldOptions& options) {
+  FoldResult R;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (std::string bad = validate_options(options); !bad.empty()) {
+    R.errors.push_back({Message::Severity::Error, "bad_option", bad, -1});
+    return R;
+  }
+  Validation v = validate_scene(scene, options);
+  R.warnings = v.warnings;
+  if (!v.ok()) {
+    R.errors = v.errors;
+    return R;
+  }
+  try {
+    R.tree = build_subdivision(scene, options);
+    R.mesh = mesh_at_level(R.tree, -1, options);
+  } catch (const std::exception& e) {
+    R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
+    return R;
+  }
+  for (const auto& m : R.tree.messages) R.warnings.push_back(m);
+  for (const auto& s : R.tree.splits) (s.kind == SplitKind::Straight ? R.straight_folds : R.curved_folds)++;
+  R.depth = R.tree.depth;
+  R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  R.stats = compute_stats(R.mesh);
+  R.ok = true;
+  return R;
+}
+
+}  // namespace paperfold

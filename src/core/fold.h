@@ -1,0 +1,59 @@
+// The public entry of the engine: fold(scene, options) -> FoldResult (paper §3), pure and deterministic.
+#pragma once
+#include <vector>
+
+#include "core/options.h"
+#include "core/scene.h"
+#include "core/subdivision.h"
+#include "core/types.h"
+
+namespace paperfold {
+
+enum class EdgeClass { Boundary = 0, Mountain = 1, Valley = 2, Flat = 3 };
+const char* to_string(EdgeClass c);
+
+// A fold-aligned triangle mesh with per-element data in parallel arrays indexed by id.
+struct FoldMesh {
+  // Per vertex. Vertices 0..n-1 are the scene's contour points in input order.
+  std::vector<Vec3> position;
+  std::vector<Vec2> pattern;
+  // Per triangle, counter-clockwise in pattern space; the region (tree index) it belongs to.
+  std::vector<Tri> triangles;
+  std::vector<int> triangle_region;
+  // Per edge.
+  std::vector<EdgeIds> edges;
+  std::vector<double> edge_length;          // 3D
+  std::vector<double> edge_pattern_length;  // 2D
+  std::vector<double> edge_rel_error;       // |L - L̄| / L̄
+  std::vector<double> edge_dihedral;        // signed fold angle in radians: + valley, - mountain, 0 flat/boundary
+  std::vector<int> edge_split;              // split whose fold the edge lies on, -1 if none
+  std::vector<EdgeClass> edge_class;
+};
+
+struct MeshStats {
+  int vertices = 0, triangles = 0, edges = 0;
+  double mean_rel_edge_error = 0, max_rel_edge_error = 0;
+  double rms_edge_error = 0;  // sqrt(Σ (L - L̄)² / Σ L̄²)
+  double area_3d = 0, area_pattern = 0, area_ratio = 1;
+};
+
+struct FoldResult {
+  bool ok = false;                 // false when the scene was rejected (see errors)
+  std::vector<Message> errors;
+  std::vector<Message> warnings;
+  SubdivisionTree tree;
+  FoldMesh mesh;                   // the full-depth mesh
+  MeshStats stats;
+  int straight_folds = 0, curved_folds = 0, depth = 0;
+  double time_ms = 0;              // folding only
+};
+
+// Validates, subdivides and triangulates. Never throws on bad input: errors name the problem.
+FoldResult fold(const Scene& scene, const FoldOptions& options);
+
+// The mesh of the recursion cut at `level` (0: no folds; < 0 or >= depth: the full mesh).
+FoldMesh mesh_at_level(const SubdivisionTree& tree, int level, const FoldOptions& options);
+
+MeshStats compute_stats(const FoldMesh& mesh);
+
+}  // namespace paperfold

@@ -1,0 +1,72 @@
+#include "core/options.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace paperfold {
+namespace {
+#define PF_D(field) [](FoldOptions& o) -> double* { return &o.field; }, nullptr, nullptr
+#define PF_I(field) nullptr, [](FoldOptions& o) -> int* { return &o.field; }, nullptr
+#define PF_B(field) nullptr, nullptr, [](FoldOptions& o) -> bool* { return &o.field; }
+const OptionField kFields[] = {
+    {"length_tolerance", "Relative |3D - 2D| chord length accepted as a straight fold (eq. 1).",
+     OptionField::Type::Double, 1e-9, 0.5, PF_D(length_tolerance)},
+    {"planarity_tolerance", "Rigid-fit RMS residual / region diameter below which a region is planar.",
+     OptionField::Type::Double, 1e-12, 0.5, PF_D(planarity_tolerance)},
+    {"edge_search", "Search chord ends along contour edges, not only at vertices.",
+     OptionField::Type::Bool, 0, 1, PF_B(edge_search)},
+    {"edge_search_samples", "Coarse samples per contour edge in the chord-end search.",
+     OptionField::Type::Int, 2, 64, PF_I(edge_search_samples)},
+    {"curved_folds", "Insert cubic curved folds where every chord is compressed.",
+     OptionField::Type::Bool, 0, 1, PF_B(curved_folds)},
+    {"curved_min_gain", "Keep a cubic only if it lowers E by this share against the straight chord.",
+     OptionField::Type::Double, 0, 1, PF_D(curved_min_gain)},
+    {"split_min_gain", "Keep a compressed straight split only if it lowers the region's E by this share.",
+     OptionField::Type::Double, 0, 1, PF_D(split_min_gain)},
+    {"curve_solver", "Cubic fit solver: 0 = Levenberg-Marquardt (Eigen), 1 = L-BFGS (LBFGSpp).",
+     OptionField::Type::Int, 0, 1, PF_I(curve_solver)},
+    {"solver_max_iterations", "Iteration cap of the cubic fit, per start.",
+     OptionField::Type::Int, 1, 10000, PF_I(solver_max_iterations)},
+    {"min_region_size", "Regions smaller than this many contour spacings are not split.",
+     OptionField::Type::Double, 0, 1e6, PF_D(min_region_size)},
+    {"max_depth", "Deepest level of the subdivision tree.", OptionField::Type::Int, 0, 200, PF_I(max_depth)},
+    {"max_splits", "Total number of splits allowed.", OptionField::Type::Int, 0, 1000000, PF_I(max_splits)},
+    {"mesh_shape_bound", "CGAL shape bound 1/(4B^2) for Delaunay refinement; 0 turns refinement off.",
+     OptionField::Type::Double, 0, 0.125, PF_D(mesh_shape_bound)},
+    {"mesh_max_edge", "Longest mesh edge / pattern diagonal; 0 for no size bound.",
+     OptionField::Type::Double, 0, 1, PF_D(mesh_max_edge)},
+    {"stretch_tolerance", "Contour edges stretched beyond this share of the pattern length are warned about.",
+     OptionField::Type::Double, 0, 10, PF_D(stretch_tolerance)},
+    {"flat_angle_degrees", "Edges bent less than this (degrees) are classed flat.",
+     OptionField::Type::Double, 0, 90, PF_D(flat_angle_degrees)},
+};
+#undef PF_D
+#undef PF_I
+#undef PF_B
+}  // namespace
+
+std::span<const OptionField> fold_option_fields() { return kFields; }
+
+const OptionField* find_option_field(const std::string& name) {
+  for (const auto& f : kFields)
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
+std::string validate_options(const FoldOptions& options) {
+  FoldOptions copy = options;
+  for (const auto& f : kFields) {
+    double v = 0;
+    if (f.as_double) v = *f.as_double(copy);
+    else if (f.as_int) v = *f.as_int(copy);
+    else continue;
+    if (!std::isfinite(v) || v < f.min_value || v > f.max_value) {
+      std::ostringstream s;
+      s << "option " << f.name << " = " << v << " is outside [" << f.min_value << ", " << f.max_value << "]";
+      return s.str();
+    }
+  }
+  return {};
+}
+
+}  // namespace paperfold

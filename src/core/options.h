@@ -1,0 +1,67 @@
+// FoldOptions: every knob of the fold engine, with its default documented next to it.
+// The same struct is filled from a scene's "settings", from CLI flags and from the studio panel,
+// all through fold_option_fields(), the one table of names, help texts and ranges.
+#pragma once
+#include <span>
+#include <string>
+
+namespace paperfold {
+
+// Values of FoldOptions::curve_solver.
+inline constexpr int kSolverLevenbergMarquardt = 0;  // Eigen unsupported LevenbergMarquardt
+inline constexpr int kSolverLBFGS = 1;               // LBFGSpp (BFGS family, as in the paper)
+
+struct FoldOptions {
+  // Straight fold acceptance, paper eq. (1): | |Γ(t1)-Γ(t2)| - |Γ̄(t1)-Γ̄(t2)| | <= length_tolerance * |Γ̄(t1)-Γ̄(t2)|.
+  double length_tolerance = 1e-4;
+  // A region is planar (a leaf) when the rigid fit of its pattern polygon onto its contour leaves an
+  // RMS residual below planarity_tolerance * region diameter.
+  double planarity_tolerance = 1e-4;
+  // Search chord ends along contour edges (the paper's t1, t2), not only at vertices, when no vertex
+  // pair is within tolerance. samples per edge for the coarse scan before golden-section refinement.
+  bool edge_search = true;
+  int edge_search_samples = 6;
+  // Insert cubic curved folds where every chord is compressed (paper §3.2).
+  bool curved_folds = true;
+  // Keep a cubic only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
+  double curved_min_gain = 0.1;
+  // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.
+  double split_min_gain = 0.05;
+  // Solver for the cubic's six free coefficients, and its iteration cap per start.
+  int curve_solver = kSolverLevenbergMarquardt;
+  int solver_max_iterations = 50;
+  // Regions whose pattern diameter is below min_region_size * mean contour spacing are leaves.
+  double min_region_size = 1.5;
+  // Bounds on the recursion: depth of the subdivision tree and total number of splits.
+  int max_depth = 40;
+  int max_splits = 4000;
+  // Mesh: CGAL Delaunay refinement. shape bound b = 1/(4 B^2) with B = circumradius / shortest edge
+  // (0.125 gives a 20.7 degree minimum angle away from small input angles); 0 disables refinement.
+  double mesh_shape_bound = 0.125;
+  // Longest mesh edge as a share of the pattern's bounding-box diagonal; 0 means no size bound.
+  double mesh_max_edge = 0.0;
+  // Contour edges longer in 3D than in the pattern by more than this share give a warning.
+  double stretch_tolerance = 1e-3;
+  // Edges whose |dihedral angle| is below this (degrees) are classed flat; above it mountain/valley.
+  double flat_angle_degrees = 1.0;
+};
+
+// Reflection table over FoldOptions: one row per field, used by settings JSON, CLI flags and the GUI.
+struct OptionField {
+  enum class Type { Double, Int, Bool };
+  const char* name;  // snake_case, as in JSON "settings" and as CLI flag --name (underscores -> dashes)
+  const char* help;
+  Type type;
+  double min_value;
+  double max_value;
+  double* (*as_double)(FoldOptions&);
+  int* (*as_int)(FoldOptions&);
+  bool* (*as_bool)(FoldOptions&);
+};
+
+std::span<const OptionField> fold_option_fields();
+const OptionField* find_option_field(const std::string& name);
+// Checks ranges; returns an empty string when valid, otherwise a message naming the field.
+std::string validate_options(const FoldOptions& options);
+
+}  // namespace paperfold

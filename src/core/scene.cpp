@@ -1,0 +1,155 @@
+#include "core/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace paperfold {
+namespace {
+
+constexpr double kMaxCoordinate = 1e9;  // beyond this, squared lengths lose all precision
+
+Message error(std::string code, std::string text, int index = -1) {
+  return {Message::Severity::Error, std::move(code), std::move(text), index};
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Proper or touching intersection of segments [a,b] and [c,d].
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
+  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) { return cross(q - p, r - p); };
+  double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
+  auto sgn = [eps](double v) { return v > eps ? 1 : (v < -eps ? -1 : 0); };
+  int s1 = sgn(d1), s2 = sgn(d2), s3 = sgn(d3), s4 = sgn(d4);
+  if (s1 * s2 < 0 && s3 * s4 < 0) return true;
+  auto on_seg = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on [p,q] given collinear
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  if (s1 == 0 && on_seg(c, d, a)) return true;
+  if (s2 == 0 && on_seg(c, d, b)) return true;
+  if (s3 == 0 && on_seg(a, b, c)) return true;
+  if (s4 == 0 && on_seg(a, b, d)) return true;
+  return false;
+}
+
+}  // namespace
+
+double signed_area(const std::vector<Vec2>& p) {
+  double a = 0;
+  for (size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+Validation validate_scene(const Scene& scene, const FoldOptions& options) {
+  Validation v;
+  const auto& P = scene.pattern;
+  const auto& C = scene.contour;
+  const int n = static_cast<int>(P.size());
+  if (n < 3) {
+    v.errors.push_back(error("too_few_points", "the pattern has " + std::to_string(n) +
+                                                   " points; at least 3 are needed"));
+    return v;
+  }
+  if (C.size() != P.size()) {
+    v.errors.push_back(error("count_mismatch", "the pattern has " + std::to_string(P.size()) +
+                                                   " points but the contour has " +
+                                                   std::to_string(C.size())));
+    return v;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!P[i].allFinite()) {
+      v.errors.push_back(error("non_finite", "pattern point " + std::to_string(i) + " is not a finite number", i));
+      return v;
+    }
+    if (!C[i].allFinite()) {
+      v.errors.push_back(error("non_finite", "contour point " + std::to_string(i) + " is not a finite number", i));
+      return v;
+    }
+    if (P[i].cwiseAbs().maxCoeff() > kMaxCoordinate || C[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      v.errors.push_back(error("too_large", "point " + std::to_string(i) + " has a coordinate beyond 1e9", i));
+      return v;
+    }
+  }
+  double diag = 0;
+  {
+    Vec2 lo = P[0], hi = P[0];
+    for (const auto& p : P) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    diag = (hi - lo).norm();
+  }
+  const double eps_len = 1e-12 * std::max(diag, 1e-300);
+  for (int i = 0; i < n; ++i) {
+    int j = (i + 1) % n;
+    if ((P[i] - P[j]).norm() <= eps_len) {
+      v.errors.push_back(error("repeated_point", "pattern points " + std::to_string(i) + " and " +
+                                                     std::to_string(j) + " are the same point", i));
+      return v;
+    }
+  }
+  const double area = signed_area(P);
+  if (std::abs(area) <= 1e-12 * diag * diag || diag == 0) {
+    v.errors.push_back(error("zero_area", "the pattern has zero area (all points on one line)"));
+    return v;
+  }
+  // Convexity: all turns one way (collinear neighbours allowed) and one full turn in total.
+  const double orient = area > 0 ? 1.0 : -1.0;
+  int first_reflex = -1;
+  double turning = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2& a = P[(i + n - 1) % n];
+    const Vec2& b = P[i];
+    const Vec2& c = P[(i + 1) % n];
+    Vec2 e1 = b - a, e2 = c - b;
+    double cr = cross(e1, e2) * orient;
+    turning += std::atan2(cross(e1, e2), e1.dot(e2));
+    if (cr < -1e-12 * e1.norm() * e2.norm() && first_reflex < 0) first_reflex = i;
+    if (cr <= 1e-12 * e1.norm() * e2.norm() && e1.dot(e2) < 0 && first_reflex < 0) first_reflex = i;  // folds back
+  }
+  const bool one_turn = std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;
+  if (first_reflex >= 0 || !one_turn) {
+    // Tell a self-intersection from a plain non-convex outline (quadratic; bounded size).
+    if (n <= 20000) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = i + 2; j < n; ++j) {
+          if (i == 0 && j == n - 1) continue;  // neighbours through the wrap
+          if (segments_intersect(P[i], P[(i + 1) % n], P[j], P[(j + 1) % n], 0.0)) {
+            std::ostringstream s;
+            s << "the pattern intersects itself: edge " << i << "-" << (i + 1) % n << " crosses edge " << j
+              << "-" << (j + 1) % n;
+            v.errors.push_back(error("self_intersecting", s.str(), i));
+            return v;
+          }
+        }
+      }
+    }
+    int at = first_reflex >= 0 ? first_reflex : 0;
+    v.errors.push_back(error("non_convex", "the pattern is not convex at point " + std::to_string(at) +
+                                               ": non-convex patterns are not yet supported",
+                             at));
+    return v;
+  }
+  // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge.
+  int worst = -1;
+  double worst_ratio = 0;
+  for (int i = 0; i < n; ++i) {
+    int j = (i + 1) % n;
+    double l2 = (P[i] - P[j]).norm();
+    double l3 = (C[i] - C[j]).norm();
+    double r = (l3 - l2) / l2;
+    if (r > options.stretch_tolerance && r > worst_ratio) {
+      worst_ratio = r;
+      worst = i;
+    }
+  }
+  if (worst >= 0) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "contour edge " << worst << "-" << (worst + 1) % n << " is " << 100 * worst_ratio
+      << "% longer than its pattern edge; no isometric sheet has it";
+    v.warnings.push_back({Message::Severity::Warning, "stretched_edge", s.str(), worst});
+  }
+  return v;
+}
+
+}  // namespace paperfold

@@ -1,0 +1,469 @@
+#include "core/subdivision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "core/curved_fold.h"
+#include "core/geometry.h"
+#include "core/triangulation.h"
+
+namespace paperfold {
+
+const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::Split: return "split";
+    case StopReason::Triangle: return "triangle";
+    case StopReason::Planar: return "planar";
+    case StopReason::Small: return "small";
+    case StopReason::NoGain: return "no_gain";
+    case StopReason::DepthLimit: return "depth_limit";
+    case StopReason::SplitBudget: return "split_budget";
+    case StopReason::NoChord: return "no_chord";
+  }
+  return "?";
+}
+const char* to_string(SplitKind k) { return k == SplitKind::Straight ? "straight" : "curved"; }
+
+namespace {
+
+// One end of a chord: boundary vertex `edge` (t == 0) or a point at share t along edge `edge`.
+struct ChordEnd {
+  int edge = 0;
+  double t = 0;
+};
+
+struct Chord {
+  ChordEnd a, b;
+  double rel_error = 0;  // (L3 - L2) / L2
+  int balance = 0;       // points on the smaller side
+};
+
+class Builder {
+ public:
+  Builder(const Scene& scene, const FoldOptions& o) : opt_(o) {
+    const int n = int(scene.pattern.size());
+    T_.pattern = scene.pattern;
+    T_.position = scene.contour;
+    T_.point_split.assign(n, -1);
+    T_.contour_points = n;
+    Region root;
+    root.boundary.resize(n);
+    for (int i = 0; i < n; ++i) root.boundary[i] = i;
+    if (signed_area(scene.pattern) < 0) std::reverse(root.boundary.begin(), root.boundary.end());
+    root.on_contour.assign(n, 1);
+    T_.regions.push_back(std::move(root));
+    double perimeter = 0;
+    for (int i = 0; i < n; ++i) perimeter += (scene.pattern[i] - scene.pattern[(i + 1) % n]).norm();
+    spacing_ = perimeter / n;
+  }
+
+  SubdivisionTree run() {
+    std::deque<int> queue{0};  // breadth first: the split budget is spent level by level
+    while (!queue.empty()) {
+      int r = queue.front();
+      queue.pop_front();
+      process(r);
+      if (T_.regions[r].split >= 0) {
+        queue.push_back(T_.regions[r].children[0]);
+        queue.push_back(T_.regions[r].children[1]);
+      }
+    }
+    for (const auto& R : T_.regions) T_.depth = std::max(T_.depth, R.level);
+    if (budget_hit_) {
+      T_.messages.push_back({Message::Severity::Warning, "split_budget",
+                             "the split budget (max_splits = " + std::to_string(opt_.max_splits) +
+                                 ") was spent; some regions were left unsplit"});
+    }
+    if (depth_hit_) {
+      T_.messages.push_back({Message::Severity::Warning, "depth_limit",
+                             "the depth limit (max_depth = " + std::to_string(opt_.max_depth) +
+                                 ") was reached; some regions were left unsplit"});
+    }
+    return std::move(T_);
+  }
+
+ private:
+  const FoldOptions& opt_;
+  SubdivisionTree T_;
+  double spacing_ = 1;
+  bool budget_hit_ = false, depth_hit_ = false;
+  // Scratch for the current region.
+  std::vector<Vec2> P2_;
+  std::vector<Vec3> P3_;
+  std::vector<double> prefix_;  // prefix_[k] = Σ_{q<k} cross(P2[q], P2[q+1]) (cyclic, prefix_[m] closes)
+
+  void load(const Region& R) {
+    const int m = int(R.boundary.size());
+    P2_.resize(m);
+    P3_.resize(m);
+    for (int i = 0; i < m; ++i) {
+      P2_[i] = T_.pattern[R.boundary[i]];
+      P3_[i] = T_.position[R.boundary[i]];
+    }
+    prefix_.assign(m + 1, 0.0);
+    for (int q = 0; q < m; ++q) prefix_[q + 1] = prefix_[q] + cross2(P2_[q], P2_[(q + 1) % m]);
+  }
+
+  // Σ cross over boundary edges from vertex i to vertex k walking forward.
+  double chain(int i, int k) const {
+    const int m = int(P2_.size());
+    if (k >= i) return prefix_[k] - prefix_[i];
+    return prefix_[m] - prefix_[i] + prefix_[k];
+  }
+  Vec2 end2(const ChordEnd& e) const {
+    const int m = int(P2_.size());
+    return e.t == 0 ? P2_[e.edge] : Vec2((1 - e.t) * P2_[e.edge] + e.t * P2_[(e.edge + 1) % m]);
+  }
+  Vec3 end3(const ChordEnd& e) const {
+    const int m = int(P3_.size());
+    return e.t == 0 ? P3_[e.edge] : Vec3((1 - e.t) * P3_[e.edge] + e.t * P3_[(e.edge + 1) % m]);
+  }
+  // Twice the area on the side from end a forward to end b.
+  double side_area2(const ChordEnd& a, const ChordEnd& b) const {
+    const int m = int(P2_.size());
+    Vec2 A = end2(a), B = end2(b);
+    int first = a.t == 0 ? a.edge : (a.edge + 1) % m;  // first boundary vertex after a (or a)
+    double s = 0;
+    if (a.t != 0) s += cross2(A, P2_[first]);
+    s += chain(first, b.edge);
+    if (b.t != 0) s += cross2(P2_[b.edge], B);
+    s += cross2(B, A);
+    return s;
+  }
+  bool inside_chord(const ChordEnd& a, const ChordEnd& b, double area2) const {
+    double s1 = side_area2(a, b), s2 = side_area2(b, a);
+    double eps = 1e-9 * area2;
+    return s1 > eps && s2 > eps;
+  }
+  int side_count(const ChordEnd& a, const ChordEnd& b) const {  // points strictly between a and b
+    const int m = int(P2_.size());
+    int first = a.t == 0 ? (a.edge + 1) % m : (a.edge + 1) % m;
+    int last = b.edge;
+    int c = (last - first + m) % m + 1;
+    if (b.t == 0) c -= 1;  // b itself is not between
+    return std::max(c, 0);
+  }
+  int balance(const ChordEnd& a, const ChordEnd& b) const { return std::min(side_count(a, b), side_count(b, a)); }
+
+  // Best straight chord within tolerance between two vertices (most balanced, then most exact).
+  std::optional<Chord> vertex_chord(double area2) const {
+    const int m = int(P2_.size());
+    std::optional<Chord> best;
+    const double eps = 1e-12 * spacing_;
+    for (int i = 0; i < m; ++i) {
+      for (int j = i + 2; j < m; ++j) {
+        if (i == 0 && j == m - 1) continue;
+        int bal = std::min(j - i - 1, m - (j - i) - 1);
+        if (best && bal < best->balance) continue;
+        double d2 = (P2_[i] - P2_[j]).norm();
+        if (d2 <= eps) continue;
+        double e = ((P3_[i] - P3_[j]).norm() - d2) / d2;
+        if (std::abs(e) > opt_.length_tolerance) continue;
+        if (best && bal == best->balance && std::abs(e) >= std::abs(best->rel_error)) continue;
+        ChordEnd a{i, 0}, b{j, 0};
+        if (!inside_chord(a, b, area2)) continue;
+        best = Chord{a, b, e, bal};
+      }
+    }
+    return best;
+  }
+
+  // Chords from a vertex to a point inside a contour edge (the paper's t along Γ).
+  std::optional<Chord> edge_chord(const Region& R, double area2) const {
+    const int m = int(P2_.size());
+    std::optional<Chord> best;
+    const int K = opt_.edge_search_samples;
+    for (int k = 0; k < m; ++k) {
+      if (!R.on_contour[k]) continue;
+      const int k1 = (k + 1) % m;
+      const double len2 = (P2_[k1] - P2_[k]).norm(), len3 = (P3_[k1] - P3_[k]).norm();
+      const double lip = len2 + len3;  // |f'(t)| bound
+      for (int i = 0; i < m; ++i) {
+        if (i == k || i == k1) continue;
+        ChordEnd a{i, 0};
+        auto f = [&](double t) {
+          ChordEnd b{k, t};
+          double d2 = (end2(b) - P2_[i]).norm();
+          double d3 = (end3(b) - P3_[i]).norm();
+          return std::pair<double, double>{d3 - d2, d2};
+        };
+        auto [f0, d0] = f(0.0);
+        auto [f1, d1] = f(1.0);
+        double tol_abs = opt_.length_tolerance * std::min(d0, d1);
+        // f is Lipschitz: outside this band no t on the edge can reach |f| <= tolerance.
+        if ((f0 + f1 + lip) / 2 < -tol_abs || (f0 + f1 - lip) / 2 > tol_abs) continue;
+        int bal_guess = std::min((k - i + m) % m, (i - k1 + m) % m);
+        if (best && bal_guess < best->balance) continue;
+        double bt = 0, bv = std::numeric_limits<double>::infinity();
+        for (int s = 1; s < K; ++s) {
+          double t = double(s) / K;
+          double v = std::abs(f(t).first);
+          if (v < bv) { bv = v; bt = t; }
+        }
+        // Golden-section search on |f| around the best sample.
+        double lo = std::max(0.0, bt - 1.0 / K), hi = std::min(1.0, bt + 1.0 / K);
+        const double g = 0.5 * (std::sqrt(5.0) - 1);
+        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        double v1 = std::abs(f(x1).first), v2 = std::abs(f(x2).first);
+        for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+          if (v1 < v2) { hi = x2; x2 = x1; v2 = v1; x1 = hi - g * (hi - lo); v1 = std::abs(f(x1).first); }
+          else { lo = x1; x1 = x2; v1 = v2; x2 = lo + g * (hi - lo); v2 = std::abs(f(x2).first); }
+        }
+        double t = 0.5 * (lo + hi);
+        if (t < 1e-6 || t > 1 - 1e-6) continue;  // that is a vertex, already tried
+        auto [ft, dt] = f(t);
+        if (dt <= 1e-12 * spacing_) continue;
+        double e = ft / dt;
+        if (std::abs(e) > opt_.length_tolerance) continue;
+        ChordEnd b{k, t};
+        if (!inside_chord(a, b, area2)) continue;
+        int bal = balance(a, b);
+        if (best && (bal < best->balance || (bal == best->balance && std::abs(e) >= std::abs(best->rel_error))))
+          continue;
+        best = Chord{a, b, e, bal};
+      }
+    }
+    return best;
+  }
+
+  // The least compressed vertex chord that still splits the region into comparable parts.
+  std::optional<Chord> least_compressed(double area2) const {
+    const int m = int(P2_.size());
+    const int min_bal = std::max(1, m / 4);
+    std::optional<Chord> best;
+    for (int i = 0; i < m; ++i) {
+      for (int j = i + 2; j < m; ++j) {
+        if (i == 0 && j == m - 1) continue;
+        int bal = std::min(j - i - 1, m - (j - i) - 1);
+        if (bal < min_bal) continue;
+        double d2 = (P2_[i] - P2_[j]).norm();
+        if (d2 <= 1e-12 * spacing_) continue;
+        double e = ((P3_[i] - P3_[j]).norm() - d2) / d2;
+        if (best && e <= best->rel_error) continue;
+        ChordEnd a{i, 0}, b{j, 0};
+        if (!inside_chord(a, b, area2)) continue;
+        best = Chord{a, b, e, bal};
+      }
+    }
+    return best;
+  }
+
+  // Ids of the two sides: from a to b (inclusive) and from b to a, given the chord end ids.
+  void sides(const Region& R, const Chord& c, int ida, int idb, std::vector<int>& A, std::vector<char>& Af,
+             std::vector<int>& B, std::vector<char>& Bf) const {
+    const int m = int(R.boundary.size());
+    auto walk = [&](const ChordEnd& from, int idfrom, const ChordEnd& to, int idto, std::vector<int>& ids,
+                    std::vector<char>& flags) {
+      ids.clear();
+      flags.clear();
+      ids.push_back(idfrom);
+      flags.push_back(R.on_contour[from.edge]);
+      int idx = (from.edge + 1) % m;
+      // Walk boundary vertices after `from` up to and including to.edge.
+      while (true) {
+        if (to.t == 0 && idx == to.edge) break;
+        ids.push_back(R.boundary[idx]);
+        flags.push_back(R.on_contour[idx]);
+        if (idx == to.edge) break;
+        idx = (idx + 1) % m;
+      }
+      ids.push_back(idto);
+      flags.push_back(0);  // the fold back to `from`
+    };
+    walk(c.a, ida, c.b, idb, A, Af);
+    walk(c.b, idb, c.a, ida, B, Bf);
+  }
+
+  int end_id(const Region& R, const ChordEnd& e, int split_index) {
+    if (e.t == 0) return R.boundary[e.edge];
+    T_.pattern.push_back(end2(e));
+    T_.position.push_back(end3(e));
+    T_.point_split.push_back(split_index);
+    return int(T_.pattern.size()) - 1;
+  }
+
+  // E over the Delaunay edges of a convex polygon given by pattern and 3D points.
+  static double polygon_error(const std::vector<Vec2>& p2, const std::vector<Vec3>& p3) {
+    double e = 0;
+    for (const auto& ed : delaunay_edges(p2)) {
+      double l = (p3[ed[0]] - p3[ed[1]]).norm() - (p2[ed[0]] - p2[ed[1]]).norm();
+      e += l * l;
+    }
+    return e;
+  }
+
+  // Splits region r along a chord with the given interior samples (3D) of the fold, in a->b order.
+  void apply_split(int r, const Chord& c, SplitKind kind, const std::vector<Vec3>& samples3, double before,
+                   double after, const Vec3& ca, const Vec3& cb) {
+    const int split_index = int(T_.splits.size());
+    Region R = T_.regions[r];  // copy: the vector may grow
+    const int ida = end_id(R, c.a, split_index);
+    const int idb = end_id(R, c.b, split_index);
+    Split S;
+    S.region = r;
+    S.level = R.level + 1;
+    S.kind = kind;
+    S.chord_error = c.rel_error;
+    S.error_before = before;
+    S.error_after = after;
+    S.cubic_a = ca;
+    S.cubic_b = cb;
+    S.polyline.push_back(ida);
+    const Vec2 A2 = T_.pattern[ida], B2 = T_.pattern[idb];
+    const int N = int(samples3.size()) + 1;
+    for (int k = 1; k < N; ++k) {
+      double s = double(k) / N;
+      T_.pattern.push_back((1 - s) * A2 + s * B2);
+      T_.position.push_back(samples3[k - 1]);
+      T_.point_split.push_back(split_index);
+      S.polyline.push_back(int(T_.pattern.size()) - 1);
+    }
+    S.polyline.push_back(idb);
+    std::vector<int> A, B;
+    std::vector<char> Af, Bf;
+    sides(R, c, ida, idb, A, Af, B, Bf);
+    // Side A ends with b then folds back to a: insert the samples b->a; side B gets a->b.
+    for (int k = int(S.polyline.size()) - 2; k >= 1; --k) {
+      A.push_back(S.polyline[k]);
+      Af.push_back(0);
+    }
+    for (int k = 1; k + 1 < int(S.polyline.size()); ++k) {
+      B.push_back(S.polyline[k]);
+      Bf.push_back(0);
+    }
+    T_.splits.push_back(std::move(S));
+    for (int side = 0; side < 2; ++side) {
+      Region child;
+      child.boundary = side == 0 ? std::move(A) : std::move(B);
+      child.on_contour = side == 0 ? std::move(Af) : std::move(Bf);
+      child.level = R.level + 1;
+      child.parent = r;
+      T_.regions[r].children[side] = int(T_.regions.size());
+      T_.regions.push_back(std::move(child));
+    }
+    T_.regions[r].split = split_index;
+    T_.regions[r].stop = StopReason::Split;
+  }
+
+  // Builds the curved-fold least-squares problem for chord c (vertex ends) with N-1 samples.
+  CubicProblem cubic_problem(const Chord& c, int N) const {
+    const int m = int(P2_.size());
+    CubicProblem P;
+    P.p0 = P3_[c.a.edge];
+    P.p1 = P3_[c.b.edge];
+    for (int k = 1; k < N; ++k) P.s.push_back(double(k) / N);
+    P.fixed = P3_;
+    // Side polygons in local ids: boundary i in [0, m), sample k as -(k+1).
+    std::vector<int> sideA, sideB;
+    for (int i = c.a.edge;; i = (i + 1) % m) { sideA.push_back(i); if (i == c.b.edge) break; }
+    for (int k = N - 1; k >= 1; --k) sideA.push_back(-k);
+    for (int i = c.b.edge;; i = (i + 1) % m) { sideB.push_back(i); if (i == c.a.edge) break; }
+    for (int k = 1; k < N; ++k) sideB.push_back(-k);
+    const Vec2 A2 = P2_[c.a.edge], B2 = P2_[c.b.edge];
+    auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2_[id] : Vec2(A2 + P.s[-id - 1] * (B2 - A2)); };
+    std::set<std::pair<int, int>> seen;
+    for (const auto* side : {&sideA, &sideB}) {
+      std::vector<Vec2> pts;
+      for (int id : *side) pts.push_back(pos2(id));
+      for (const auto& e : delaunay_edges(pts)) {
+        int u = (*side)[e[0]], v = (*side)[e[1]];
+        if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
+        double rest = (pos2(u) - pos2(v)).norm();
+        if (u >= 0 && v >= 0) {
+          double l = (P3_[u] - P3_[v]).norm() - rest;
+          P.fixed_error += l * l;
+        } else {
+          P.edges.push_back({u, v});
+          P.rest.push_back(rest);
+        }
+      }
+    }
+    double scale = spacing_ * spacing_;
+    P.regularization = 1e-8 * scale / (scale + 1.0);
+    return P;
+  }
+
+  void process(int r) {
+    Region& R0 = T_.regions[r];
+    const int m = int(R0.boundary.size());
+    if (m <= 3) { R0.stop = StopReason::Triangle; return; }
+    load(R0);
+    RigidFit fit = fit_rigid(P2_, P3_);
+    Vec2 lo = P2_[0], hi = P2_[0];
+    for (const auto& p : P2_) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    const double size = (hi - lo).norm();
+    R0.planarity = fit.rms_residual / size;
+    if (R0.planarity <= opt_.planarity_tolerance) { R0.stop = StopReason::Planar; return; }
+    if (R0.level >= opt_.max_depth) { R0.stop = StopReason::DepthLimit; depth_hit_ = true; return; }
+    if (int(T_.splits.size()) >= opt_.max_splits) { R0.stop = StopReason::SplitBudget; budget_hit_ = true; return; }
+    const double area2 = prefix_[m];
+    std::optional<Chord> chord = vertex_chord(area2);
+    if (!chord && opt_.edge_search) chord = edge_chord(R0, area2);
+    if (chord) {  // a straight fold that keeps its pattern length
+      apply_split(r, *chord, SplitKind::Straight, {}, 0, 0, Vec3::Zero(), Vec3::Zero());
+      return;
+    }
+    if (size < opt_.min_region_size * spacing_) { T_.regions[r].stop = StopReason::Small; return; }
+    std::optional<Chord> lc = least_compressed(area2);
+    if (!lc) { T_.regions[r].stop = StopReason::NoChord; return; }
+    // Compressed everywhere: compare no split, a straight split and a fitted cubic (paper §3.2).
+    const double E0 = polygon_error(P2_, P3_);
+    const Chord& c = *lc;
+    std::vector<Vec2> a2, b2;
+    std::vector<Vec3> a3, b3;
+    for (int i = c.a.edge;; i = (i + 1) % m) { a2.push_back(P2_[i]); a3.push_back(P3_[i]); if (i == c.b.edge) break; }
+    for (int i = c.b.edge;; i = (i + 1) % m) { b2.push_back(P2_[i]); b3.push_back(P3_[i]); if (i == c.a.edge) break; }
+    const double Es = polygon_error(a2, a3) + polygon_error(b2, b3);
+    if (opt_.curved_folds) {
+      const double d2 = (P2_[c.a.edge] - P2_[c.b.edge]).norm();
+      const double d3 = (P3_[c.a.edge] - P3_[c.b.edge]).norm();
+      const int N = std::clamp(int(std::lround(d2 / spacing_)), 2, 32);
+      CubicProblem P = cubic_problem(c, N);
+      const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
+      Vec3 normal = fit.rotation.col(2);
+      CubicFit cf = fit_cubic(P, normal, bulge, opt_.curve_solver, opt_.solver_max_iterations);
+      if (cf.error <= (1 - opt_.curved_min_gain) * Es && cf.error <= (1 - opt_.split_min_gain) * E0) {
+        std::vector<Vec3> samples;
+        for (double s : P.s) samples.push_back(cubic_point(P.p0, P.p1, cf.a, cf.b, s));
+        apply_split(r, c, SplitKind::Curved, samples, E0, cf.error, cf.a, cf.b);
+        return;
+      }
+    }
+    if (Es <= (1 - opt_.split_min_gain) * E0) {
+      apply_split(r, c, SplitKind::Straight, {}, E0, Es, Vec3::Zero(), Vec3::Zero());
+      return;
+    }
+    T_.regions[r].stop = StopReason::NoGain;
+  }
+};
+
+}  // namespace
+
+SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options) {
+  return Builder(scene, options).run();
+}
+
+std::vector<int> regions_at_level(const SubdivisionTree& tree, int level) {
+  std::vector<int> out;
+  if (tree.regions.empty()) return out;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    int r = stack.back();
+    stack.pop_back();
+    const Region& R = tree.regions[r];
+    if (R.split < 0 || (level >= 0 && R.level >= level)) {
+      out.push_back(r);
+      continue;
+    }
+    stack.push_back(R.children[1]);
+    stack.push_back(R.children[0]);
+  }
+  return out;
+}
+
+}  // namespace paperfold

@@ -1,0 +1,29 @@
+// CGAL-backed triangulations in pattern space (the only part of the core that sees CGAL).
+#pragma once
+#include <vector>
+
+#include "core/types.h"
+
+namespace paperfold {
+
+// Edges of the Delaunay triangulation of points in convex position (a region, no interior points).
+std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points);
+
+struct PlanarMesh {
+  std::vector<Vec2> pattern;     // per vertex
+  std::vector<int> source_point; // tree point id, or -1 for a Steiner point
+  // For Steiner points on a region boundary: the two tree points of the segment it lies on, and the
+  // share t along it; {-1,-1} for interior Steiner points.
+  std::vector<EdgeIds> on_segment;
+  std::vector<double> segment_t;
+  std::vector<int> region_of_vertex;  // a region containing the vertex (for interior points)
+  std::vector<Tri> triangles;         // counter-clockwise in pattern space
+  std::vector<int> triangle_region;   // index into the `regions` list given
+};
+
+// Constrained Delaunay triangulation of the union of the given convex polygons (tree point ids,
+// boundaries shared along folds), refined with CGAL's Delaunay mesher when shape_bound > 0.
+PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,
+                               double shape_bound, double max_edge);
+
+}  // namespace paperfold

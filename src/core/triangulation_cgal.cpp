@@ -1,0 +1,211 @@
+// The one CGAL translation unit of the core: Delaunay triangulations in pattern space (paper §3.3).
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <unordered_map>
+
+#include "core/geometry.h"
+#include "core/triangulation.h"
+
+namespace paperfold {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct VInfo {
+  int id = -1;
+};
+struct FInfo {
+  int region = -1;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VInfo, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<
+    K, CGAL::Triangulation_face_base_with_info_2<FInfo, K, CGAL::Constrained_triangulation_face_base_2<K>>>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+using Mesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
+
+using DVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using DTds = CGAL::Triangulation_data_structure_2<DVb>;
+using DT = CGAL::Delaunay_triangulation_2<K, DTds>;
+
+// How far p is outside a convex polygon (<= 0 inside): the worst signed distance past an edge.
+double outside_convex(const std::vector<Vec2>& poly, const Vec2& p) {
+  const size_t n = poly.size();
+  double worst = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    Vec2 e = poly[(i + 1) % n] - poly[i];
+    double len = e.norm();
+    if (len <= 0) continue;
+    worst = std::max(worst, -cross2(e, p - poly[i]) / len);
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points) {
+  std::vector<std::pair<K::Point_2, int>> pts;
+  pts.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) pts.emplace_back(K::Point_2(points[i].x(), points[i].y()), int(i));
+  DT dt;
+  dt.insert(pts.begin(), pts.end());
+  std::vector<EdgeIds> out;
+  out.reserve(3 * points.size());
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    auto f = e->first;
+    int i = e->second;
+    out.push_back({f->vertex(f->cw(i))->info(), f->vertex(f->ccw(i))->info()});
+  }
+  return out;
+}
+
+PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,
+                               double shape_bound, double max_edge) {
+  PlanarMesh M;
+  CDT cdt;
+  std::unordered_map<int, CDT::Vertex_handle> handle;
+  for (const auto& poly : polygons) {
+    for (int id : poly) {
+      if (handle.count(id)) continue;
+      auto v = cdt.insert(K::Point_2(points[id].x(), points[id].y()));
+      v->info().id = id;
+      handle[id] = v;
+    }
+  }
+  std::map<std::pair<int, int>, bool> inserted;
+  for (const auto& poly : polygons) {
+    for (size_t i = 0; i < poly.size(); ++i) {
+      int u = poly[i], v = poly[(i + 1) % poly.size()];
+      auto key = std::minmax(u, v);
+      if (inserted.emplace(key, true).second) cdt.insert_constraint(handle[u], handle[v]);
+    }
+  }
+  if (shape_bound > 0) {
+    Mesher mesher(cdt, Criteria(shape_bound, max_edge));
+    mesher.init();
+    // Bounded refinement: CGAL terminates, but a cap keeps any input from costing more than this.
+    const size_t cap = 20 * cdt.number_of_vertices() + 2000;
+    size_t steps = 0;
+    while (!mesher.is_refinement_done() && steps++ < cap) mesher.step_by_step_refine_mesh();
+  }
+  // Label faces by region: flood fill across unconstrained edges, then name each component.
+  std::vector<std::vector<Vec2>> poly2(polygons.size());
+  std::vector<Eigen::AlignedBox2d> boxes(polygons.size());
+  for (size_t r = 0; r < polygons.size(); ++r) {
+    for (int id : polygons[r]) {
+      poly2[r].push_back(points[id]);
+      boxes[r].extend(points[id]);
+    }
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) f->info().region = -1;
+  std::vector<CDT::Face_handle> stack;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().region != -1) continue;
+    Vec2 c = Vec2::Zero();
+    for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
+    c /= 3.0;
+    // The region containing the centroid; if rounding puts it outside all, the nearest one.
+    int region = -1;
+    for (size_t r = 0; r < polygons.size() && region < 0; ++r)
+      if (boxes[r].contains(c) && outside_convex(poly2[r], c) <= 0) region = int(r);
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t r = 0; r < polygons.size() && region < 0; ++r) {
+      double d = outside_convex(poly2[r], c);
+      if (d < best) { best = d; region = int(r); }
+    }
+    f->info().region = region;
+    stack.push_back(f);
+    while (!stack.empty()) {
+      auto g = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        auto h = g->neighbor(k);
+        if (cdt.is_infinite(h) || g->is_constrained(k) || h->info().region != -1) continue;
+        h->info().region = region;
+        stack.push_back(h);
+      }
+    }
+  }
+  // Vertices: tree points keep their id; Steiner points record the segment they lie on.
+  std::unordered_map<CDT::Vertex_handle, int> index;
+  for (auto vit = cdt.finite_vertices_begin(); vit != cdt.finite_vertices_end(); ++vit) {
+    CDT::Vertex_handle v = vit;
+    int i = int(M.pattern.size());
+    index[v] = i;
+    M.pattern.emplace_back(v->point().x(), v->point().y());
+    M.source_point.push_back(v->info().id);
+    M.on_segment.push_back({-1, -1});
+    M.segment_t.push_back(0);
+    M.region_of_vertex.push_back(-1);
+  }
+  for (auto vit = cdt.finite_vertices_begin(); vit != cdt.finite_vertices_end(); ++vit) {
+    CDT::Vertex_handle v = vit;
+    if (v->info().id >= 0) continue;
+    // Constrained neighbours: a Steiner point on a constraint has exactly two, along one segment.
+    std::vector<CDT::Vertex_handle> along;
+    auto e = cdt.incident_edges(v), done = e;
+    if (e != nullptr) {
+      do {
+        if (!cdt.is_infinite(e) && cdt.is_constrained(*e)) {
+          auto f = e->first;
+          int k = e->second;
+          auto a = f->vertex(f->cw(k)), b = f->vertex(f->ccw(k));
+          along.push_back(a == v ? b : a);
+        }
+      } while (++e != done);
+    }
+    if (along.size() == 2) {
+      // Walk each way to a tree point.
+      int ends[2];
+      for (int s = 0; s < 2; ++s) {
+        CDT::Vertex_handle prev = v, cur = along[s];
+        while (cur->info().id < 0) {
+          CDT::Vertex_handle next = prev;
+          auto e2 = cdt.incident_edges(cur), done2 = e2;
+          do {
+            if (!cdt.is_infinite(e2) && cdt.is_constrained(*e2)) {
+              auto f = e2->first;
+              int k = e2->second;
+              auto a = f->vertex(f->cw(k)), b = f->vertex(f->ccw(k));
+              auto w = a == cur ? b : a;
+              if (w != prev) next = w;
+            }
+          } while (++e2 != done2);
+          if (next == prev) break;
+          prev = cur;
+          cur = next;
+        }
+        ends[s] = cur->info().id;
+      }
+      int i = index[v];
+      M.on_segment[i] = {ends[0], ends[1]};
+      const Vec2 &A = points[ends[0]], &B = points[ends[1]];
+      double len2 = (B - A).squaredNorm();
+      M.segment_t[i] = len2 > 0 ? std::clamp((M.pattern[i] - A).dot(B - A) / len2, 0.0, 1.0) : 0.0;
+    }
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().region < 0) continue;
+    Tri t{index[f->vertex(0)], index[f->vertex(1)], index[f->vertex(2)]};
+    M.triangles.push_back(t);
+    M.triangle_region.push_back(f->info().region);
+    for (int k : t)
+      if (M.region_of_vertex[k] < 0) M.region_of_vertex[k] = f->info().region;
+  }
+  return M;
+}
+
+}  // namespace paperfold

@@ -1,0 +1,40 @@
+#include "io/report.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace paperfold::io {
+
+std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
+  const MeshStats S = compute_stats(mesh);
+  nlohmann::ordered_json j;
+  j["vertices"] = S.vertices;
+  j["triangles"] = S.triangles;
+  j["depth"] = R.depth;
+  j["straight_folds"] = R.straight_folds;
+  j["curved_folds"] = R.curved_folds;
+  j["mean_rel_edge_error"] = S.mean_rel_edge_error;
+  j["max_rel_edge_error"] = S.max_rel_edge_error;
+  j["rms_edge_error"] = S.rms_edge_error;
+  j["area_ratio"] = S.area_ratio;
+  j["time_ms"] = R.time_ms;
+  j["warnings"] = nlohmann::json::array();
+  for (const auto& w : R.warnings) j["warnings"].push_back(w.text);
+  j["level"] = level;
+  j["edges"] = S.edges;
+  std::map<std::string, int> classes;
+  for (auto c : mesh.edge_class) classes[to_string(c)]++;
+  j["edge_classes"] = classes;
+  auto& splits = j["splits"] = nlohmann::json::array();
+  for (const auto& s : R.tree.splits) {
+    splits.push_back({{"level", s.level},
+                      {"kind", to_string(s.kind)},
+                      {"points", s.polyline.size()},
+                      {"chord_error", s.chord_error},
+                      {"error_before", s.error_before},
+                      {"error_after", s.error_after}});
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace paperfold::io

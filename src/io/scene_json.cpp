@@ -1,0 +1,243 @@
+#include "io/scene_json.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace paperfold::assets {
+std::string_view default_json();
+}
+
+namespace paperfold::io {
+namespace {
+
+using json = nlohmann::json;
+constexpr int kMaxNesting = 64;
+
+Message err(const std::string& source, const std::string& code, const std::string& text, int index = -1) {
+  return {Message::Severity::Error, code, source + ": " + text, index};
+}
+
+// Deepest bracket nesting outside strings (so deeply nested input is refused before parsing).
+int nesting_depth(const std::string& text) {
+  int depth = 0, worst = 0;
+  bool in_string = false, escape = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escape) escape = false;
+      else if (c == '\\') escape = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') worst = std::max(worst, ++depth);
+    else if (c == ']' || c == '}') --depth;
+  }
+  return worst;
+}
+
+void line_column(const std::string& text, size_t byte, int& line, int& column) {
+  line = 1;
+  column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; column = 1; }
+    else ++column;
+  }
+}
+
+bool read_point(const json& j, int dim, double* out) {
+  if (!j.is_array() || int(j.size()) != dim) return false;
+  for (int k = 0; k < dim; ++k) {
+    if (!j[k].is_number()) return false;
+    out[k] = j[k].get<double>();
+  }
+  return true;
+}
+
+}  // namespace
+
+SceneLoad parse_scene_json(const std::string& text, const std::string& source, const FoldOptions& defaults) {
+  SceneLoad L;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    L.errors.push_back(err(source, "empty_file", "the file is empty"));
+    return L;
+  }
+  if (nesting_depth(text) > kMaxNesting) {
+    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxNesting) + " levels"));
+    return L;
+  }
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    int line, col;
+    line_column(text, e.byte > 0 ? e.byte - 1 : 0, line, col);
+    std::string what = e.what();
+    auto pos = what.find("syntax error");
+    L.errors.push_back(err(source, "malformed_json",
+                           "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                               ": " + (pos != std::string::npos ? what.substr(pos) : what)));
+    return L;
+  }
+  if (!j.is_object()) {
+    L.errors.push_back(err(source, "wrong_type", "the top level must be an object with \"pattern\" and \"contour\""));
+    return L;
+  }
+  Scene s;
+  s.settings = defaults;
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) {
+      L.errors.push_back(err(source, "wrong_type", "\"name\" must be a string"));
+      return L;
+    }
+    s.name = j["name"].get<std::string>();
+  }
+  for (const char* key : {"pattern", "contour"}) {
+    if (!j.contains(key)) {
+      L.errors.push_back(err(source, "missing_field", std::string("missing \"") + key + "\""));
+      return L;
+    }
+    if (!j[key].is_array()) {
+      L.errors.push_back(err(source, "wrong_type", std::string("\"") + key + "\" must be an array of points"));
+      return L;
+    }
+  }
+  const json& P = j["pattern"];
+  const json& C = j["contour"];
+  for (size_t i = 0; i < P.size(); ++i) {
+    double v[2];
+    if (!read_point(P[i], 2, v)) {
+      L.errors.push_back(err(source, "wrong_type", "pattern[" + std::to_string(i) + "] must be [x, y] numbers", int(i)));
+      return L;
+    }
+    s.pattern.emplace_back(v[0], v[1]);
+  }
+  for (size_t i = 0; i < C.size(); ++i) {
+    double v[3];
+    if (!read_point(C[i], 3, v)) {
+      L.errors.push_back(err(source, "wrong_type", "contour[" + std::to_string(i) + "] must be [x, y, z] numbers", int(i)));
+      return L;
+    }
+    s.contour.emplace_back(v[0], v[1], v[2]);
+  }
+  if (j.contains("settings")) {
+    const json& S = j["settings"];
+    if (!S.is_object()) {
+      L.errors.push_back(err(source, "wrong_type", "\"settings\" must be an object"));
+      return L;
+    }
+    for (auto it = S.begin(); it != S.end(); ++it) {
+      const OptionField* f = find_option_field(it.key());
+      if (!f) {
+        L.warnings.push_back({Message::Severity::Warning, "unknown_setting",
+                              source + ": unknown setting \"" + it.key() + "\" ignored", -1});
+        continue;
+      }
+      const json& v = it.value();
+      bool good = f->type == OptionField::Type::Bool ? v.is_boolean()
+                  : f->type == OptionField::Type::Int ? v.is_number_integer()
+                                                      : v.is_number();
+      if (!good) {
+        const char* want = f->type == OptionField::Type::Bool ? "true or false"
+                           : f->type == OptionField::Type::Int ? "an integer" : "a number";
+        L.errors.push_back(err(source, "wrong_type", "settings." + it.key() + " must be " + want));
+        return L;
+      }
+      if (f->type != OptionField::Type::Bool) {
+        const double d = v.get<double>();
+        if (!(d >= f->min_value && d <= f->max_value)) {
+          std::ostringstream m;
+          m << "settings." << it.key() << " = " << v.dump() << " is outside [" << f->min_value << ", " << f->max_value << "]";
+          L.errors.push_back(err(source, "bad_option", m.str()));
+          return L;
+        }
+      }
+      if (f->as_double) *f->as_double(s.settings) = v.get<double>();
+      else if (f->as_int) *f->as_int(s.settings) = v.get<int>();
+      else *f->as_bool(s.settings) = v.get<bool>();
+    }
+    if (std::string bad = validate_options(s.settings); !bad.empty()) {
+      L.errors.push_back(err(source, "bad_option", "settings: " + bad));
+      return L;
+    }
+  }
+  L.scene = std::move(s);
+  return L;
+}
+
+SceneLoad load_scene_file(const std::string& path, const FoldOptions& defaults) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SceneLoad L;
+    L.errors.push_back(err(path, "cannot_open", "cannot open the file"));
+    return L;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  SceneLoad L = parse_scene_json(ss.str(), path, defaults);
+  if (L.scene && L.scene->name.empty()) L.scene->name = std::filesystem::path(path).stem().string();
+  return L;
+}
+
+std::string options_to_json(const FoldOptions& options) {
+  json o = json::object();
+  FoldOptions copy = options;
+  for (const auto& f : fold_option_fields()) {
+    if (f.as_double) o[f.name] = *f.as_double(copy);
+    else if (f.as_int) o[f.name] = *f.as_int(copy);
+    else o[f.name] = *f.as_bool(copy);
+  }
+  return o.dump();
+}
+
+std::string scene_to_json(const Scene& s) {
+  // Hand-laid for readability: one point per line.
+  std::ostringstream out;
+  out.precision(17);
+  out << "{\n  \"name\": " << json(s.name).dump() << ",\n  \"pattern\": [\n";
+  for (size_t i = 0; i < s.pattern.size(); ++i)
+    out << "    [" << s.pattern[i].x() << ", " << s.pattern[i].y() << "]" << (i + 1 < s.pattern.size() ? ",\n" : "\n");
+  out << "  ],\n  \"contour\": [\n";
+  for (size_t i = 0; i < s.contour.size(); ++i)
+    out << "    [" << s.contour[i].x() << ", " << s.contour[i].y() << ", " << s.contour[i].z() << "]"
+        << (i + 1 < s.contour.size() ? ",\n" : "\n");
+  // Only settings that differ from the defaults are stored.
+  json settings = json::object();
+  FoldOptions def, cur = s.settings;
+  for (const auto& f : fold_option_fields()) {
+    if (f.as_double && *f.as_double(cur) != *f.as_double(def)) settings[f.name] = *f.as_double(cur);
+    if (f.as_int && *f.as_int(cur) != *f.as_int(def)) settings[f.name] = *f.as_int(cur);
+    if (f.as_bool && *f.as_bool(cur) != *f.as_bool(def)) settings[f.name] = *f.as_bool(cur);
+  }
+  out << "  ],\n  \"settings\": " << settings.dump() << "\n}\n";
+  return out.str();
+}
+
+std::string save_scene_file(const std::string& path, const Scene& scene) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot write " + tmp;
+    out << scene_to_json(scene);
+    out.flush();
+    if (!out) return "writing " + tmp + " failed";
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    return "cannot replace " + path + ": " + ec.message();
+  }
+  return {};
+}
+
+std::string default_scene_json() { return std::string(assets::default_json()); }
+
+Scene default_scene() {
+  SceneLoad L = parse_scene_json(default_scene_json(), "embedded default scene");
+  return L.scene ? *L.scene : Scene{};
+}
+
+}  // namespace paperfold::io

@@ -1,1 +1,31 @@
+include(GoogleTest)
+add_library(paperfold_testing STATIC support/truth.cpp)
+target_include_directories(paperfold_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
+add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invariants_test.cpp core/curved_fold_test.cpp)
+target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(io_tests io/scene_json_test.cpp io/obj_test.cpp)
+target_link_libraries(io_tests PRIVATE paperfold_io paperfold_testing GTest::gtest_main)
+gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# CLI tests run the real binary on the assets and read its report.
+add_executable(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE pf_json GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  PAPERFOLD_BIN="$<TARGET_FILE:paperfold>" PAPERFOLD_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(cli_tests paperfold)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+if(PAPERFOLD_BUILD_BENCH)
+  add_executable(fold_bench bench/fold_bench.cpp)
+  target_link_libraries(fold_bench PRIVATE paperfold_testing benchmark::benchmark)
+  add_executable(quality_table bench/quality_table.cpp)
+  target_link_libraries(quality_table PRIVATE paperfold_testing)
+endif()
+
+if(PAPERFOLD_BUILD_STUDIO)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/studio_tests.cmake OPTIONAL)
+endif()

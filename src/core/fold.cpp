@@ -97,7 +97,10 @@ FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& o
   Eigen::AlignedBox2d box;
   for (int i = 0; i < T.contour_points; ++i) box.extend(T.pattern[i]);
   const double diag = box.diagonal().norm();
-  PlanarMesh P = triangulate_regions(T.pattern, polygons, options.mesh_shape_bound, options.mesh_max_edge * diag);
+  // Refinement only where the sheet is planar: there the Steiner points map exactly to 3D.
+  std::vector<char> refine;
+  for (int r : regions) refine.push_back(T.regions[r].stop == StopReason::Planar || T.regions[r].stop == StopReason::Triangle);
+  PlanarMesh P = triangulate_regions(T.pattern, polygons, refine, options.mesh_shape_bound, options.mesh_max_edge * diag);
 
   // Vertex order: scene points first (input order), then other tree points, then Steiner points.
   const int nv = int(P.pattern.size());

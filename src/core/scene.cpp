@@ -88,7 +88,15 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
     }
   }
   const double area = signed_area(P);
-  if (std::abs(area) <= 1e-12 * diag * diag || diag == 0) {
+  double spread = 0;  // largest distance of a point from the line through P[0] and the farthest point
+  {
+    int far = 0;
+    for (int i = 1; i < n; ++i)
+      if ((P[i] - P[0]).squaredNorm() > (P[far] - P[0]).squaredNorm()) far = i;
+    Vec2 d = (P[far] - P[0]).normalized();
+    for (int i = 0; i < n; ++i) spread = std::max(spread, std::abs(cross(d, P[i] - P[0])));
+  }
+  if (spread <= 1e-12 * diag || diag == 0) {
     v.errors.push_back(error("zero_area", "the pattern has zero area (all points on one line)"));
     return v;
   }

@@ -31,6 +31,8 @@ const char* to_string(SplitKind k) { return k == SplitKind::Straight ? "straight
 
 namespace {
 
+constexpr double kSliver = 0.05;  // smallest side area / chord length² for an inexact split
+
 // One end of a chord: boundary vertex `edge` (t == 0) or a point at share t along edge `edge`.
 struct ChordEnd {
   int edge = 0;
@@ -231,7 +233,7 @@ class Builder {
     return best;
   }
 
-  // The least compressed vertex chord that still splits the region into comparable parts.
+  // The least compressed vertex chord (never a stretched one) that splits the region into comparable parts.
   std::optional<Chord> least_compressed(double area2) const {
     const int m = int(P2_.size());
     const int min_bal = std::max(1, m / 4);
@@ -244,9 +246,13 @@ class Builder {
         double d2 = (P2_[i] - P2_[j]).norm();
         if (d2 <= 1e-12 * spacing_) continue;
         double e = ((P3_[i] - P3_[j]).norm() - d2) / d2;
+        // A stretched chord cannot lie on an isometric sheet (3D distance <= pattern distance).
+        if (e > opt_.length_tolerance) continue;
         if (best && e <= best->rel_error) continue;
         ChordEnd a{i, 0}, b{j, 0};
         if (!inside_chord(a, b, area2)) continue;
+        // An inexact split must not cut off a sliver: its 3D shape would be far from its pattern.
+        if (std::min(side_area2(a, b), side_area2(b, a)) < 2 * kSliver * d2 * d2) continue;
         best = Chord{a, b, e, bal};
       }
     }

@@ -22,8 +22,9 @@ struct PlanarMesh {
 };
 
 // Constrained Delaunay triangulation of the union of the given convex polygons (tree point ids,
-// boundaries shared along folds), refined with CGAL's Delaunay mesher when shape_bound > 0.
+// boundaries shared along folds), refined with CGAL's Delaunay mesher when shape_bound > 0 inside
+// the polygons whose `refine` flag is set.
 PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,
-                               double shape_bound, double max_edge);
+                               const std::vector<char>& refine, double shape_bound, double max_edge);
 
 }  // namespace paperfold

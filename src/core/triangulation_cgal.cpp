@@ -73,7 +73,7 @@ std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points) {
 }
 
 PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,
-                               double shape_bound, double max_edge) {
+                               const std::vector<char>& refine, double shape_bound, double max_edge) {
   PlanarMesh M;
   CDT cdt;
   std::unordered_map<int, CDT::Vertex_handle> handle;
@@ -93,14 +93,6 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       if (inserted.emplace(key, true).second) cdt.insert_constraint(handle[u], handle[v]);
     }
   }
-  if (shape_bound > 0) {
-    Mesher mesher(cdt, Criteria(shape_bound, max_edge));
-    mesher.init();
-    // Bounded refinement: CGAL terminates, but a cap keeps any input from costing more than this.
-    const size_t cap = 20 * cdt.number_of_vertices() + 2000;
-    size_t steps = 0;
-    while (!mesher.is_refinement_done() && steps++ < cap) mesher.step_by_step_refine_mesh();
-  }
   // Label faces by region: flood fill across unconstrained edges, then name each component.
   std::vector<std::vector<Vec2>> poly2(polygons.size());
   std::vector<Eigen::AlignedBox2d> boxes(polygons.size());
@@ -110,8 +102,23 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       boxes[r].extend(points[id]);
     }
   }
+  auto label = [&] {
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) f->info().region = -1;
   std::vector<CDT::Face_handle> stack;
+  // Faces reachable from outside without crossing a constraint are outside the pattern (the hull
+  // pockets that rounding leaves along straight pattern edges).
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+    if (cdt.is_infinite(f)) stack.push_back(f);
+  while (!stack.empty()) {
+    auto g = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      auto h = g->neighbor(k);
+      if (cdt.is_infinite(h) || g->is_constrained(k) || h->info().region != -1) continue;
+      h->info().region = -3;
+      stack.push_back(h);
+    }
+  }
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().region != -1) continue;
     Vec2 c = Vec2::Zero();
@@ -137,6 +144,27 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
         h->info().region = region;
         stack.push_back(h);
       }
+    }
+  }
+  };
+  label();
+  if (shape_bound > 0) {
+    // Refine only the regions flagged (planar ones: their Steiner points are exact); the others keep
+    // the triangulation of their own points. Then label again.
+    bool any = false;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      bool in = f->info().region >= 0 && refine[f->info().region];
+      f->set_in_domain(in);
+      any |= in;
+    }
+    if (any) {
+      Mesher mesher(cdt, Criteria(shape_bound, max_edge));
+      mesher.init(true);
+      // Bounded refinement: a cap keeps near-coincident input points from costing more than this.
+      const size_t cap = 2 * cdt.number_of_vertices() + 200;
+      size_t steps = 0;
+      while (!mesher.is_refinement_done() && steps++ < cap) mesher.step_by_step_refine_mesh();
+      label();
     }
   }
   // Vertices: tree points keep their id; Steiner points record the segment they lie on.

@@ -1,0 +1,104 @@
+// Runs the real binary on the assets and reads its report.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  auto dir = std::filesystem::temp_directory_path();
+  static int counter = 0;
+  const std::string tag = std::to_string(getpid()) + "_" + std::to_string(counter++);
+  std::string out = (dir / ("pf_cli_out_" + tag)).string(), err = (dir / ("pf_cli_err_" + tag)).string();
+  std::string cmd = std::string(PAPERFOLD_BIN) + " " + args + " >" + out + " 2>" + err;
+  int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string asset(const std::string& name) { return std::string(PAPERFOLD_ASSETS) + "/" + name; }
+std::string tmp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
+}
+
+}  // namespace
+
+TEST(Cli, ReportHasTheContractKeys) {
+  CliRun r = run("fold " + asset("accordion.json") + " -o " + tmp("pf_acc.obj") + " --report " + tmp("pf_acc.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(tmp("pf_acc.json"));
+  auto j = nlohmann::json::parse(in);
+  for (const char* k : {"vertices", "triangles", "depth", "straight_folds", "curved_folds", "mean_rel_edge_error",
+                        "max_rel_edge_error", "rms_edge_error", "area_ratio", "time_ms", "warnings"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_GT(j["straight_folds"].get<int>(), 0);
+  EXPECT_LT(j["mean_rel_edge_error"].get<double>(), 1e-3);
+  EXPECT_NEAR(j["area_ratio"].get<double>(), 1.0, 4e-3);
+  EXPECT_TRUE(std::filesystem::file_size(tmp("pf_acc.obj")) > 100);
+}
+
+TEST(Cli, EveryAssetFolds) {
+  for (const auto& e : std::filesystem::directory_iterator(PAPERFOLD_ASSETS)) {
+    if (e.path().extension() != ".json") continue;
+    CliRun r = run("fold " + e.path().string());
+    ASSERT_EQ(r.code, 0) << e.path() << ": " << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["triangles"].get<int>(), 0) << e.path();
+  }
+}
+
+TEST(Cli, LevelCutsTheRecursion) {
+  CliRun full = run("fold " + asset("oblique-fold.json"));
+  CliRun l0 = run("fold " + asset("oblique-fold.json") + " --level 0");
+  ASSERT_EQ(full.code, 0);
+  ASSERT_EQ(l0.code, 0);
+  auto jf = nlohmann::json::parse(full.out), j0 = nlohmann::json::parse(l0.out);
+  EXPECT_EQ(j0["level"].get<int>(), 0);
+  EXPECT_GT(j0["max_rel_edge_error"].get<double>(), jf["max_rel_edge_error"].get<double>());
+}
+
+TEST(Cli, OptionFlagsOverrideSceneSettings) {
+  CliRun r = run("fold " + asset("curved-fold.json") + " --curved-folds false");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["curved_folds"].get<int>(), 0);
+  CliRun bad = run("fold " + asset("curved-fold.json") + " --length-tolerance -3");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--length_tolerance"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BadInputExitsTwoWithAMessage) {
+  std::ofstream(tmp("pf_bad.json")) << "{\"pattern\": [[0,0],[1,0]], \"contour\": [[0,0,0],[1,0,0]]}";
+  CliRun r = run("fold " + tmp("pf_bad.json") + " -o " + tmp("pf_bad.obj"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("at least 3 are needed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp("pf_bad.obj"))) << "nothing written for bad input";
+  CliRun missing = run("fold /nonexistent.json");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
+}
+
+TEST(Cli, EmbeddedDefaultAndExamples) {
+  CliRun r = run("fold");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["triangles"].get<int>(), 0);
+  CliRun e = run("example cone -n 30");
+  ASSERT_EQ(e.code, 0);
+  EXPECT_NE(e.out.find("\"contour\""), std::string::npos);
+  EXPECT_EQ(run("example nosuch").code, 2);
+}

@@ -1,0 +1,61 @@
+// Mesh invariants after every level of every example scene: a manifold disk, consistently oriented,
+// Euler characteristic 1, no degenerate triangles, every fold polyline present as mesh edges.
+#include <gtest/gtest.h>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "support/truth.h"
+
+using namespace paperfold;
+
+class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScene, EveryLevelIsAWellFormedFoldAlignedDisk) {
+  ExampleScene ex = make_example(GetParam(), 48);
+  FoldOptions o;
+  FoldResult R = fold(ex.scene, o);
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  for (int level = 0; level <= R.depth; ++level) {
+    FoldMesh M = level == R.depth ? R.mesh : mesh_at_level(R.tree, level, o);
+    EXPECT_EQ(test_support::mesh_invariant_problem(M), "") << GetParam() << " level " << level;
+    EXPECT_EQ(test_support::fold_edges_problem(R.tree, M, level), "") << GetParam() << " level " << level;
+    for (size_t i = 0; i < ex.scene.contour.size(); ++i) ASSERT_EQ(M.position[i], ex.scene.contour[i]);
+  }
+  // Level 0 has no fold edges; the full mesh has every split's fold.
+  FoldMesh L0 = mesh_at_level(R.tree, 0, o);
+  for (int s : L0.edge_split) EXPECT_EQ(s, -1);
+  std::vector<char> seen(R.tree.splits.size(), 0);
+  for (int s : R.mesh.edge_split)
+    if (s >= 0) seen[s] = 1;
+  for (size_t s = 0; s < seen.size(); ++s) EXPECT_TRUE(seen[s]) << "split " << s << " has no edge in the mesh";
+}
+
+TEST_P(EveryScene, UnrefinedMeshesAreWellFormedToo) {
+  ExampleScene ex = make_example(GetParam(), 48);
+  FoldOptions o;
+  o.mesh_shape_bound = 0;
+  FoldResult R = fold(ex.scene, o);
+  ASSERT_TRUE(R.ok);
+  EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh), "");
+  EXPECT_EQ(test_support::fold_edges_problem(R.tree, R.mesh, -1), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, EveryScene, ::testing::ValuesIn(example_names()), [](const auto& info) {
+  std::string s = info.param;
+  for (char& c : s)
+    if (c == '-') c = '_';
+  return s;
+});
+
+TEST(Levels, TreeRecordsEverySplit) {
+  ExampleScene ex = make_example("accordion", 60);
+  FoldResult R = fold(ex.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  for (const auto& s : R.tree.splits) {
+    EXPECT_GE(s.level, 1);
+    EXPECT_LE(s.level, R.depth);
+    EXPECT_GE(s.polyline.size(), 2u);
+    EXPECT_EQ(R.tree.regions[s.region].level + 1, s.level);
+  }
+  EXPECT_EQ(regions_at_level(R.tree, 0), std::vector<int>{0});
+}

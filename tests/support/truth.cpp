@@ -1,0 +1,118 @@
+#include "support/truth.h"
+
+#include <Eigen/Geometry>
+#include <map>
+#include <set>
+
+#include "core/geometry.h"
+
+namespace paperfold::test_support {
+
+TruthDistance truth_distance(const FoldMesh& M, const std::function<Vec3(const Vec2&)>& g) {
+  TruthDistance D;
+  Eigen::AlignedBox3d box;
+  for (const auto& p : M.pattern) box.extend(g(p));
+  const double diag = box.diagonal().norm();
+  const int K = 4;  // barycentric grid per triangle
+  double sum = 0;
+  long count = 0;
+  for (const Tri& t : M.triangles) {
+    for (int i = 0; i <= K; ++i) {
+      for (int j = 0; i + j <= K; ++j) {
+        double a = double(i) / K, b = double(j) / K, c = 1 - a - b;
+        Vec2 u = a * M.pattern[t[0]] + b * M.pattern[t[1]] + c * M.pattern[t[2]];
+        Vec3 x = a * M.position[t[0]] + b * M.position[t[1]] + c * M.position[t[2]];
+        double d = (x - g(u)).norm() / diag;
+        D.max = std::max(D.max, d);
+        sum += d;
+        ++count;
+      }
+    }
+  }
+  D.mean = count ? sum / double(count) : 0;
+  for (size_t v = 0; v < M.position.size(); ++v)
+    D.vertex_max = std::max(D.vertex_max, (M.position[v] - g(M.pattern[v])).norm() / diag);
+  return D;
+}
+
+std::string mesh_invariant_problem(const FoldMesh& M) {
+  const int V = int(M.position.size());
+  std::map<std::pair<int, int>, int> directed;
+  double total = 0;
+  for (const Tri& t : M.triangles) total += std::abs(cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]));
+  const double tiny = 1e-14 * total;
+  for (size_t f = 0; f < M.triangles.size(); ++f) {
+    const Tri& t = M.triangles[f];
+    for (int k : t)
+      if (k < 0 || k >= V) return "triangle " + std::to_string(f) + " has a vertex out of range";
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return "triangle " + std::to_string(f) + " repeats a vertex";
+    double a2 = cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]);
+    if (a2 <= tiny) return "triangle " + std::to_string(f) + " is degenerate or inverted in the pattern";
+    double a3 = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]).norm();
+    if (!(a3 > 1e-14 * total)) return "triangle " + std::to_string(f) + " is degenerate in 3D";
+    for (int k = 0; k < 3; ++k) {
+      auto e = std::make_pair(t[k], t[(k + 1) % 3]);
+      if (++directed[e] > 1) return "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " is used twice in one direction";
+    }
+  }
+  // Boundary: directed edges without a twin must form one closed loop.
+  std::map<int, int> next;
+  int boundary_edges = 0;
+  for (const auto& [e, n] : directed) {
+    if (directed.count({e.second, e.first})) continue;
+    if (next.count(e.first)) return "vertex " + std::to_string(e.first) + " is a non-manifold boundary vertex";
+    next[e.first] = e.second;
+    ++boundary_edges;
+  }
+  if (boundary_edges == 0) return "the mesh has no boundary";
+  int start = next.begin()->first, cur = start, steps = 0;
+  do {
+    auto it = next.find(cur);
+    if (it == next.end()) return "the boundary is not closed at vertex " + std::to_string(cur);
+    cur = it->second;
+    ++steps;
+  } while (cur != start && steps <= boundary_edges);
+  if (steps != boundary_edges) return "the boundary has more than one loop";
+  std::set<int> used;
+  for (const Tri& t : M.triangles) used.insert(t.begin(), t.end());
+  if (int(used.size()) != V) return "some vertices are in no triangle";
+  const int E = int(M.edges.size());
+  const int chi = V - E + int(M.triangles.size());
+  if (chi != 1) return "Euler characteristic is " + std::to_string(chi) + ", not 1";
+  return {};
+}
+
+std::string fold_edges_problem(const SubdivisionTree& T, const FoldMesh& M, int level) {
+  // Fold segments may be split by Steiner points: check that each fold segment's 2D extent is
+  // covered by mesh edges lying on it.
+  std::set<std::pair<int, int>> edges;
+  for (const auto& e : M.edges) edges.insert({e[0], e[1]});
+  for (size_t s = 0; s < T.splits.size(); ++s) {
+    if (level >= 0 && T.splits[s].level > level) continue;
+    const auto& pl = T.splits[s].polyline;
+    for (size_t k = 0; k + 1 < pl.size(); ++k) {
+      const Vec2 A = T.pattern[pl[k]], B = T.pattern[pl[k + 1]];
+      const double len = (B - A).norm();
+      // Mesh vertices on segment AB, ordered by parameter.
+      std::vector<std::pair<double, int>> on;
+      for (size_t v = 0; v < M.pattern.size(); ++v) {
+        Vec2 p = M.pattern[v];
+        double t = (p - A).dot(B - A) / (len * len);
+        if (t < -1e-9 || t > 1 + 1e-9) continue;
+        if (std::abs(cross2(B - A, p - A)) / len > 1e-9 * len) continue;
+        on.push_back({t, int(v)});
+      }
+      std::sort(on.begin(), on.end());
+      if (on.size() < 2 || on.front().first > 1e-9 || on.back().first < 1 - 1e-9)
+        return "split " + std::to_string(s) + ": fold segment " + std::to_string(k) + " has no mesh vertices at its ends";
+      for (size_t i = 0; i + 1 < on.size(); ++i) {
+        auto key = std::minmax(on[i].second, on[i + 1].second);
+        if (!edges.count({key.first, key.second}))
+          return "split " + std::to_string(s) + ": fold segment " + std::to_string(k) + " is not a chain of mesh edges";
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace paperfold::test_support

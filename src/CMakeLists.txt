@@ -6,15 +6,29 @@ target_include_directories(paperfold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_core PUBLIC pf_eigen PRIVATE pf_cgal)
 target_compile_features(paperfold_core PUBLIC cxx_std_20)
 
-pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES
-  ${PROJECT_SOURCE_DIR}/assets/default.json)
+# Example scenes are compiled in: the default scene and the studio's Examples menu work from anywhere.
+file(GLOB PF_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.json)
+pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES ${PF_ASSET_FILES})
 
 add_library(paperfold_io STATIC io/scene_json.cpp io/obj.cpp io/report.cpp)
 target_include_directories(paperfold_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json paperfold_assets)
 
+add_library(paperfold_editor STATIC editor/editor.cpp)
+target_include_directories(paperfold_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(paperfold_editor PUBLIC paperfold_core)
+
 if(PAPERFOLD_BUILD_STUDIO)
-  add_subdirectory(studio_targets)
+  file(GLOB PF_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+       ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.geom)
+  pf_embed_files(TARGET paperfold_shaders NAMESPACE paperfold::shaders FILES ${PF_SHADER_FILES})
+  add_library(paperfold_render STATIC render/render.cpp)
+  target_include_directories(paperfold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(paperfold_render PUBLIC pf_gl PRIVATE paperfold_shaders)
+  add_library(paperfold_app STATIC app/app.cpp app/worker.cpp)
+  target_include_directories(paperfold_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(paperfold_app PUBLIC paperfold_core paperfold_io paperfold_editor paperfold_render
+    PRIVATE pf_imgui pf_glfw pf_glm pf_stb paperfold_assets Threads::Threads)
 endif()
 
 add_executable(paperfold cli/main.cpp cli/commands.cpp)

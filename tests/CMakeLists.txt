@@ -11,6 +11,10 @@ add_executable(io_tests io/scene_json_test.cpp io/obj_test.cpp)
 target_link_libraries(io_tests PRIVATE paperfold_io paperfold_testing GTest::gtest_main)
 gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+add_executable(editor_tests editor/editor_test.cpp)
+target_link_libraries(editor_tests PRIVATE paperfold_editor GTest::gtest_main)
+gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # CLI tests run the real binary on the assets and read its report.
 add_executable(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE pf_json GTest::gtest_main)

@@ -44,6 +44,8 @@ struct FoldOptions {
   double stretch_tolerance = 1e-3;
   // Edges whose |dihedral angle| is below this (degrees) are classed flat; above it mountain/valley.
   double flat_angle_degrees = 1.0;
+
+  bool operator==(const FoldOptions&) const = default;
 };
 
 // Reflection table over FoldOptions: one row per field, used by settings JSON, CLI flags and the GUI.

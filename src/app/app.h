@@ -1,0 +1,21 @@
+// The studio: GLFW window, Dear ImGui panels, the 2D pattern and 3D sheet views, the main loop.
+#pragma once
+#include <string>
+
+namespace paperfold::app {
+
+struct ViewArgs {
+  std::string scene;       // empty: the embedded default
+  std::string screenshot;  // PNG path
+  int level = -1;
+  std::string size = "1280x720";
+  std::string camera = "iso";
+  int scale = 1;
+};
+
+// Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.
+int run_studio(const std::string& scene_path);
+// Opens the real window, renders the scene, writes a PNG and exits.
+int run_view(const ViewArgs& args);
+
+}  // namespace paperfold::app

@@ -1,0 +1,77 @@
+#include "app/worker.h"
+
+#include <cstring>
+
+namespace paperfold::app {
+
+FoldWorker::FoldWorker() : thread_([this] { loop(); }) {}
+
+FoldWorker::~FoldWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void FoldWorker::submit(FoldJob job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = std::move(job);
+  }
+  cv_.notify_all();
+}
+
+std::optional<FoldOutput> FoldWorker::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<FoldOutput> out = std::move(done_);
+  done_.reset();
+  return out;
+}
+
+bool FoldWorker::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return working_ || pending_.has_value();
+}
+
+void FoldWorker::wait_idle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait(lock, [this] { return !working_ && !pending_; });
+}
+
+void FoldWorker::loop() {
+  // The tree of the last scene is kept, so stepping through levels does not refold.
+  std::optional<FoldJob> last;
+  FoldResult last_result;
+  for (;;) {
+    FoldJob job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [this] { return stop_ || pending_; });
+      if (stop_) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      working_ = true;
+    }
+    FoldOutput out;
+    const bool same = last && last->scene.pattern == job.scene.pattern && last->scene.contour == job.scene.contour &&
+                      last->options == job.options;
+    out.result = same ? last_result : fold(job.scene, job.options);
+    if (out.result.ok && job.level >= 0 && job.level < out.result.depth) {
+      out.level_mesh = mesh_at_level(out.result.tree, job.level, job.options);
+      out.level = job.level;
+    }
+    out.generation = job.generation;
+    last_result = out.result;
+    last = std::move(job);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = std::move(out);
+      working_ = false;
+    }
+    cv_.notify_all();
+  }
+}
+
+}  // namespace paperfold::app

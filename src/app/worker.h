@@ -1,0 +1,47 @@
+// Folding off the UI thread: the newest request wins, the window never waits on the engine.
+#pragma once
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/fold.h"
+
+namespace paperfold::app {
+
+struct FoldJob {
+  Scene scene;
+  FoldOptions options;
+  int level = -1;  // < 0: full
+  uint64_t generation = 0;
+};
+
+struct FoldOutput {
+  FoldResult result;
+  FoldMesh level_mesh;  // the mesh of `level` when 0 <= level < depth
+  int level = -1;
+  uint64_t generation = 0;
+};
+
+class FoldWorker {
+ public:
+  FoldWorker();
+  ~FoldWorker();
+  void submit(FoldJob job);         // replaces any job not yet started
+  std::optional<FoldOutput> take();  // the finished output, if any
+  bool busy() const;
+  // Blocks until the last submitted job is done (for headless screenshots).
+  void wait_idle();
+
+ private:
+  void loop();
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<FoldJob> pending_;
+  std::optional<FoldOutput> done_;
+  bool working_ = false, stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace paperfold::app

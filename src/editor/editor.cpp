@@ -1,0 +1,170 @@
+#include "editor/editor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace paperfold::editor {
+
+int pick_point(const std::vector<Vec2>& screen, const Vec2& mouse, double radius) {
+  int best = -1;
+  double bd = radius * radius;
+  for (size_t i = 0; i < screen.size(); ++i) {
+    double d = (screen[i] - mouse).squaredNorm();
+    if (d <= bd) {
+      bd = d;
+      best = int(i);
+    }
+  }
+  return best;
+}
+
+std::vector<int> box_select(const std::vector<Vec2>& screen, const Vec2& a, const Vec2& b) {
+  Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  std::vector<int> out;
+  for (size_t i = 0; i < screen.size(); ++i)
+    if ((screen[i].array() >= lo.array()).all() && (screen[i].array() <= hi.array()).all()) out.push_back(int(i));
+  return out;
+}
+
+void Selection::click(int point, bool shift) {
+  if (point < 0) {
+    if (!shift) points.clear();
+    return;
+  }
+  if (shift) {
+    if (!points.erase(point)) points.insert(point);
+  } else if (!contains(point)) {
+    points = {point};
+  }
+}
+
+std::vector<double> pattern_edge_lengths(const Scene& s) {
+  const size_t n = s.pattern.size();
+  std::vector<double> rest(n);
+  for (size_t i = 0; i < n; ++i) rest[i] = (s.pattern[(i + 1) % n] - s.pattern[i]).norm();
+  return rest;
+}
+
+double solve_inextensible(std::vector<Vec3>& C, const std::vector<double>& rest, const std::vector<char>& fixed,
+                          int iterations) {
+  const size_t n = C.size();
+  double worst = 0;
+  for (int it = 0; it < iterations; ++it) {
+    worst = 0;
+    // Alternate sweep direction so corrections travel both ways around the chain.
+    for (size_t k = 0; k < n; ++k) {
+      size_t i = (it % 2 == 0) ? k : n - 1 - k;
+      size_t j = (i + 1) % n;
+      Vec3 d = C[j] - C[i];
+      double len = d.norm();
+      if (len < 1e-300 || rest[i] <= 0) continue;
+      double err = (len - rest[i]) / rest[i];
+      worst = std::max(worst, std::abs(err));
+      double wi = fixed[i] ? 0.0 : 1.0, wj = fixed[j] ? 0.0 : 1.0;
+      if (wi + wj == 0) continue;
+      Vec3 corr = (len - rest[i]) / (len * (wi + wj)) * d;
+      C[i] += wi * corr;
+      C[j] -= wj * corr;
+    }
+    if (worst < 1e-9) break;
+  }
+  return worst;
+}
+
+std::vector<int> mismatched_edges(const Scene& s, double tolerance) {
+  std::vector<int> out;
+  const size_t n = s.pattern.size();
+  if (s.contour.size() != n) return out;
+  for (size_t i = 0; i < n; ++i) {
+    size_t j = (i + 1) % n;
+    double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
+    if (l2 > 0 && std::abs(l3 - l2) > tolerance * l2) out.push_back(int(i));
+  }
+  return out;
+}
+
+EditCommand diff_command(const std::string& label, const Scene& before, const Scene& after) {
+  EditCommand c;
+  c.label = label;
+  const size_t n = std::min(before.pattern.size(), after.pattern.size());
+  for (size_t i = 0; i < n; ++i) {
+    if (before.pattern[i] != after.pattern[i] || before.contour[i] != after.contour[i]) {
+      c.ids.push_back(int(i));
+      c.pattern_before.push_back(before.pattern[i]);
+      c.pattern_after.push_back(after.pattern[i]);
+      c.contour_before.push_back(before.contour[i]);
+      c.contour_after.push_back(after.contour[i]);
+    }
+  }
+  return c;
+}
+
+void History::push(EditCommand c) {
+  if (c.ids.empty()) return;
+  commands_.resize(cursor_);
+  commands_.push_back(std::move(c));
+  cursor_ = commands_.size();
+}
+
+bool History::undo(Scene& s) {
+  if (!can_undo()) return false;
+  const EditCommand& c = commands_[--cursor_];
+  for (size_t k = 0; k < c.ids.size(); ++k) {
+    s.pattern[c.ids[k]] = c.pattern_before[k];
+    s.contour[c.ids[k]] = c.contour_before[k];
+  }
+  return true;
+}
+
+bool History::redo(Scene& s) {
+  if (!can_redo()) return false;
+  const EditCommand& c = commands_[cursor_++];
+  for (size_t k = 0; k < c.ids.size(); ++k) {
+    s.pattern[c.ids[k]] = c.pattern_after[k];
+    s.contour[c.ids[k]] = c.contour_after[k];
+  }
+  return true;
+}
+
+ContourDrag::ContourDrag(const Scene& start, std::vector<int> grabbed, DragMode mode, std::set<int> pinned)
+    : start_(start), grabbed_(std::move(grabbed)), mode_(mode), pinned_(std::move(pinned)),
+      rest_(pattern_edge_lengths(start)) {}
+
+Scene ContourDrag::moved(const Vec3& offset) const {
+  Scene s = start_;
+  std::vector<char> fixed(s.contour.size(), 0);
+  for (int g : grabbed_) {
+    s.contour[g] += offset;
+    fixed[g] = 1;
+  }
+  if (mode_ == DragMode::LengthPreserving) {
+    for (int p : pinned_)
+      if (p >= 0 && p < int(fixed.size())) fixed[p] = 1;
+    solve_inextensible(s.contour, rest_, fixed);
+  }
+  return s;
+}
+
+Scene move_pattern(const Scene& start, const std::vector<int>& grabbed, const Vec2& offset) {
+  Scene s = start;
+  for (int g : grabbed) s.pattern[g] += offset;
+  return s;
+}
+
+void LevelStepper::set_depth(int d) {
+  const bool at_full = level >= depth;
+  depth = std::max(0, d);
+  if (at_full || level > depth) level = depth;
+}
+
+void LevelStepper::tick(double dt, double period) {
+  if (!playing) return;
+  accumulator += dt;
+  while (accumulator >= period) {
+    accumulator -= period;
+    level = level >= depth ? 0 : level + 1;
+  }
+}
+
+}  // namespace paperfold::editor

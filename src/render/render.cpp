@@ -1,0 +1,156 @@
+#include "render/render.h"
+
+#include <algorithm>
+#include <string_view>
+
+namespace paperfold::shaders {
+std::string_view find(std::string_view name);
+}
+
+namespace paperfold::render {
+
+void delete_buffer(GLuint id) { glDeleteBuffers(1, &id); }
+void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
+void delete_program(GLuint id) { glDeleteProgram(id); }
+void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
+void delete_renderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
+
+namespace {
+GLuint compile(GLenum type, const std::string& src, const char* stage, std::string& error) {
+  GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = std::string(stage) + " shader failed to compile: " + log;
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+}  // namespace
+
+Program build_program(const std::string& vert, const std::string& geom, const std::string& frag, std::string& error) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vert, "vertex", error);
+  GLuint gs = geom.empty() ? 0 : compile(GL_GEOMETRY_SHADER, geom, "geometry", error);
+  GLuint fs = compile(GL_FRAGMENT_SHADER, frag, "fragment", error);
+  if (!vs || !fs || (!geom.empty() && !gs)) return Program();
+  GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  if (gs) glAttachShader(p, gs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  if (gs) glDeleteShader(gs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    error = std::string("shader program failed to link: ") + log;
+    glDeleteProgram(p);
+    return Program();
+  }
+  return Program(p);
+}
+
+std::string load_shaders(Shaders& s) {
+  auto src = [](const char* name) { return std::string(shaders::find(name)); };
+  std::string err;
+  s.sheet = build_program(src("sheet.vert"), "", src("sheet.frag"), err);
+  if (!err.empty()) return "sheet: " + err;
+  s.line = build_program(src("line.vert"), src("line.geom"), src("line.frag"), err);
+  if (!err.empty()) return "line: " + err;
+  s.point = build_program(src("point.vert"), "", src("point.frag"), err);
+  if (!err.empty()) return "point: " + err;
+  return {};
+}
+
+void VertexStream::init(std::vector<int> layout) {
+  layout_ = std::move(layout);
+  stride_ = 0;
+  for (int c : layout_) stride_ += c;
+  GLuint vao = 0, vbo = 0;
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  vao_ = VertexArray(vao);
+  vbo_ = Buffer(vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  int offset = 0;
+  for (size_t a = 0; a < layout_.size(); ++a) {
+    glEnableVertexAttribArray(GLuint(a));
+    glVertexAttribPointer(GLuint(a), layout_[a], GL_FLOAT, GL_FALSE, stride_ * sizeof(float),
+                          reinterpret_cast<void*>(offset * sizeof(float)));
+    offset += layout_[a];
+  }
+  glBindVertexArray(0);
+}
+
+void VertexStream::upload(const std::vector<float>& data) {
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
+  const size_t bytes = data.size() * sizeof(float);
+  if (bytes > capacity_) {
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data.data(), GL_DYNAMIC_DRAW);
+    capacity_ = bytes;
+  } else if (bytes) {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), data.data());
+  }
+  count_ = stride_ ? int(data.size() / stride_) : 0;
+}
+
+void VertexStream::draw(GLenum mode) const {
+  if (!count_) return;
+  glBindVertexArray(vao_.get());
+  glDrawArrays(mode, 0, count_);
+  glBindVertexArray(0);
+}
+
+bool OffscreenTarget::create(int w, int h) {
+  w_ = w;
+  h_ = h;
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glGenRenderbuffers(1, &color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ok;
+}
+
+void OffscreenTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
+
+std::vector<unsigned char> read_pixels(int x, int y, int w, int h) {
+  std::vector<unsigned char> px(size_t(w) * h * 4), flipped(px.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  for (int r = 0; r < h; ++r)
+    std::copy_n(px.begin() + size_t(h - 1 - r) * w * 4, size_t(w) * 4, flipped.begin() + size_t(r) * w * 4);
+  return flipped;
+}
+
+std::vector<unsigned char> OffscreenTarget::read_rgba() const {
+  bind();
+  auto px = read_pixels(0, 0, w_, h_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return px;
+}
+
+OffscreenTarget::~OffscreenTarget() {
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+  if (color_) glDeleteRenderbuffers(1, &color_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+}
+
+}  // namespace paperfold::render

@@ -1,0 +1,92 @@
+// The render layer: RAII OpenGL objects and renderers that take core output as plain arrays.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/gl.h"
+
+namespace paperfold::render {
+
+// Owns one GL object; move-only.
+template <void (*Delete)(GLuint)>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(GLuint id) : id_(id) {}
+  Handle(Handle&& o) noexcept : id_(o.id_) { o.id_ = 0; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) { reset(); id_ = o.id_; o.id_ = 0; }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { reset(); }
+  GLuint get() const { return id_; }
+  void reset() { if (id_) Delete(id_); id_ = 0; }
+
+ private:
+  GLuint id_ = 0;
+};
+void delete_buffer(GLuint id);
+void delete_vertex_array(GLuint id);
+void delete_program(GLuint id);
+void delete_framebuffer(GLuint id);
+void delete_renderbuffer(GLuint id);
+using Buffer = Handle<delete_buffer>;
+using VertexArray = Handle<delete_vertex_array>;
+using Program = Handle<delete_program>;
+
+// Compiles and links; on failure `error` holds the compiler/linker log naming the stage.
+Program build_program(const std::string& vert, const std::string& geom, const std::string& frag, std::string& error);
+
+using Mat4 = std::array<float, 16>;  // column-major
+
+// Interleaved float vertex stream with `layout` = component counts per attribute.
+class VertexStream {
+ public:
+  void init(std::vector<int> layout);
+  void upload(const std::vector<float>& data);  // reuses the buffer when the size fits
+  void draw(GLenum mode) const;
+  int count() const { return count_; }
+
+ private:
+  VertexArray vao_;
+  Buffer vbo_;
+  std::vector<int> layout_;
+  int stride_ = 0, count_ = 0;
+  size_t capacity_ = 0;
+};
+
+struct Shaders {
+  Program sheet, line, point;
+};
+// Builds the three programs from the embedded shader files; empty string on success.
+std::string load_shaders(Shaders& s);
+
+struct ViewParams {
+  Mat4 view_proj;
+  std::array<float, 3> eye;
+  int width, height;     // viewport in pixels
+  bool flat = false;     // 2D pattern view
+};
+
+// Offscreen colour+depth framebuffer for screenshots at any resolution.
+class OffscreenTarget {
+ public:
+  bool create(int width, int height);  // false if the framebuffer is incomplete
+  void bind() const;
+  std::vector<unsigned char> read_rgba() const;  // top row first
+  ~OffscreenTarget();
+  int width() const { return w_; }
+  int height() const { return h_; }
+
+ private:
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  int w_ = 0, h_ = 0;
+};
+
+// Reads the bound framebuffer's pixels (top row first) at the given rectangle.
+std::vector<unsigned char> read_pixels(int x, int y, int w, int h);
+
+}  // namespace paperfold::render

@@ -48,28 +48,37 @@ std::vector<double> pattern_edge_lengths(const Scene& s) {
 
 double solve_inextensible(std::vector<Vec3>& C, const std::vector<double>& rest, const std::vector<char>& fixed,
                           int iterations) {
-  const size_t n = C.size();
-  double worst = 0;
-  for (int it = 0; it < iterations; ++it) {
-    worst = 0;
-    // Alternate sweep direction so corrections travel both ways around the chain.
-    for (size_t k = 0; k < n; ++k) {
-      size_t i = (it % 2 == 0) ? k : n - 1 - k;
-      size_t j = (i + 1) % n;
-      Vec3 d = C[j] - C[i];
-      double len = d.norm();
-      if (len < 1e-300 || rest[i] <= 0) continue;
-      double err = (len - rest[i]) / rest[i];
-      worst = std::max(worst, std::abs(err));
-      double wi = fixed[i] ? 0.0 : 1.0, wj = fixed[j] ? 0.0 : 1.0;
-      if (wi + wj == 0) continue;
-      Vec3 corr = (len - rest[i]) / (len * (wi + wj)) * d;
-      C[i] += wi * corr;
-      C[j] -= wj * corr;
+  const int n = int(C.size());
+  std::vector<int> anchors;
+  for (int i = 0; i < n; ++i)
+    if (fixed[i]) anchors.push_back(i);
+  auto place = [&](int from, int to, double len) {  // put C[to] at distance len from C[from]
+    Vec3 d = C[to] - C[from];
+    double l = d.norm();
+    C[to] = C[from] + (l > 1e-300 ? d / l : Vec3(1, 0, 0)) * len;
+  };
+  auto worst_error = [&] {
+    double w = 0;
+    for (int i = 0; i < n; ++i)
+      if (rest[i] > 0) w = std::max(w, std::abs((C[(i + 1) % n] - C[i]).norm() - rest[i]) / rest[i]);
+    return w;
+  };
+  if (anchors.empty() || n < 3) return worst_error();
+  // FABRIK on each arc of the closed chain between consecutive anchors (follow-the-leader passes
+  // from both ends), which propagates a drag along the whole arc in one pass.
+  for (size_t a = 0; a < anchors.size(); ++a) {
+    const int fa = anchors[a];
+    int fb = anchors[(a + 1) % anchors.size()];
+    if (fb <= fa) fb += n;  // walk forward around the cycle (one anchor: the whole loop)
+    if (fb - fa < 2) continue;
+    for (int it = 0; it < iterations; ++it) {
+      for (int k = fa + 1; k < fb; ++k) place((k - 1) % n, k % n, rest[(k - 1) % n]);
+      for (int k = fb - 1; k > fa; --k) place((k + 1) % n, k % n, rest[k % n]);
+      const double gap = std::abs((C[(fa + 1) % n] - C[fa]).norm() - rest[fa]) / std::max(rest[fa], 1e-300);
+      if (gap < 1e-9) break;
     }
-    if (worst < 1e-9) break;
   }
-  return worst;
+  return worst_error();
 }
 
 std::vector<int> mismatched_edges(const Scene& s, double tolerance) {

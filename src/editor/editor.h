@@ -25,7 +25,8 @@ enum class DragMode { LengthPreserving = 0, Free = 1 };
 
 // Projection solver for the inextensible closed chain (the contour keeps every edge at its pattern
 // length): grabbed points go to their targets, pinned points stay, the others move as little as the
-// constraints need. Gauss-Seidel projection, `iterations` sweeps. Returns the largest remaining
+// constraints need. FABRIK passes on each arc between fixed points, at most `iterations` per arc.
+// Returns the largest remaining
 // relative edge-length error.
 double solve_inextensible(std::vector<Vec3>& contour, const std::vector<double>& rest,
                           const std::vector<char>& fixed, int iterations = 60);

@@ -1,0 +1,114 @@
+// Runs `paperfold view` in a real window under Xvfb and asserts on the pixels of the screenshot.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[(size_t(y) * w + x) * 3]; }
+};
+
+std::string tmp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("pf_view_" + std::to_string(getpid()) + "_" + name)).string();
+}
+
+int shell(const std::string& cmd) {
+  int s = std::system(cmd.c_str());
+  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+}
+
+// Renders `scene` (asset name) with extra args; fails the test if the window could not be used.
+Image view(const std::string& scene, const std::string& extra, const std::string& png) {
+  std::string out = tmp(png);
+  std::filesystem::remove(out);
+  std::string cmd = std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1400x900x24' " + PAPERFOLD_BIN +
+                    " view " + std::string(PAPERFOLD_ASSETS) + "/" + scene + " --screenshot " + out +
+                    " --size 1200x700 " + extra + " > " + out + ".log 2>&1";
+  int rc = shell(cmd);
+  EXPECT_EQ(rc, 0) << cmd;
+  Image img;
+  int n = 0;
+  unsigned char* data = stbi_load(out.c_str(), &img.w, &img.h, &n, 3);
+  EXPECT_NE(data, nullptr) << "no screenshot at " << out;
+  if (data) {
+    img.rgb.assign(data, data + size_t(img.w) * img.h * 3);
+    stbi_image_free(data);
+  }
+  return img;
+}
+
+// Counts pixels in the sheet (3D) view, right of the panel and the pattern view.
+template <class Pred>
+long count_in_sheet_view(const Image& img, Pred pred) {
+  long c = 0;
+  const int x0 = 340 + (img.w - 340) / 2 + 4;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = x0; x < img.w; ++x)
+      if (pred(img.at(x, y))) ++c;
+  return c;
+}
+
+bool paper(const unsigned char* p) { return p[0] > 120 && p[0] >= p[2] + 8 && p[1] >= p[2] + 4 && p[0] - p[1] < 40; }
+bool red(const unsigned char* p) { return p[0] > 150 && p[1] < 110 && p[2] < 110; }
+bool blue(const unsigned char* p) { return p[2] > 150 && p[0] < 110 && p[1] < 150; }
+
+}  // namespace
+
+TEST(View, SheetIsDrawnWithCreasesOnAFoldedScene) {
+  Image img = view("accordion.json", "--camera iso", "accordion.png");
+  ASSERT_EQ(img.w, 1200);
+  ASSERT_EQ(img.h, 700);
+  const long sheet_area = (img.w - 340) / 2 * img.h;
+  EXPECT_GT(count_in_sheet_view(img, paper), sheet_area / 20) << "the paper sheet is visible in the 3D view";
+  EXPECT_GT(count_in_sheet_view(img, red) + count_in_sheet_view(img, blue), 50) << "mountain/valley creases drawn";
+}
+
+TEST(View, FlatSheetHasNoCreaseColours) {
+  Image img = view("flat-rigid.json", "--camera iso", "flat.png");
+  ASSERT_GT(img.w, 0);
+  EXPECT_GT(count_in_sheet_view(img, paper), 1000);
+  EXPECT_EQ(count_in_sheet_view(img, red) + count_in_sheet_view(img, blue), 0);
+}
+
+TEST(View, LevelStepThroughChangesTheImage) {
+  Image full = view("oblique-fold.json", "--camera iso", "full.png");
+  Image l0 = view("oblique-fold.json", "--camera iso --level 0", "level0.png");
+  ASSERT_EQ(full.rgb.size(), l0.rgb.size());
+  long diff = 0;
+  for (size_t i = 0; i < full.rgb.size(); ++i) diff += full.rgb[i] != l0.rgb[i];
+  EXPECT_GT(diff, 1000) << "level 0 (no folds) must look different from the folded sheet";
+}
+
+TEST(View, BadSceneFailsWithAMessageNotACrash) {
+  std::string bad = tmp("bad.json");
+  std::ofstream(bad) << "{\"pattern\": [[0,0],[1,0]]";
+  std::string cmd = std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " view " + bad +
+                    " --screenshot " + tmp("never.png") + " 2>" + tmp("bad.err");
+  EXPECT_EQ(shell(cmd), 2);
+  std::ifstream in(tmp("bad.err"));
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("malformed JSON"), std::string::npos) << s.str();
+  EXPECT_FALSE(std::filesystem::exists(tmp("never.png")));
+}
+
+TEST(View, WithoutADisplayTheStudioPointsToXvfbAndTheCli) {
+  std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PAPERFOLD_BIN + " 2>" + tmp("nodisplay.err");
+  EXPECT_EQ(shell(cmd), 2);
+  std::ifstream in(tmp("nodisplay.err"));
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("xvfb-run"), std::string::npos) << s.str();
+  EXPECT_NE(s.str().find("paperfold fold"), std::string::npos) << s.str();
+}

@@ -25,7 +25,7 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 if(PAPERFOLD_BUILD_BENCH)
   add_executable(fold_bench bench/fold_bench.cpp)
-  target_link_libraries(fold_bench PRIVATE paperfold_testing benchmark::benchmark)
+  target_link_libraries(fold_bench PRIVATE paperfold_testing paperfold_editor benchmark::benchmark)
   add_executable(quality_table bench/quality_table.cpp)
   target_link_libraries(quality_table PRIVATE paperfold_testing)
 endif()

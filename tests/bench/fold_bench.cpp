@@ -1,1 +1,80 @@
-int main(){}
+// Fold time against contour size, straight-only and with curved folds; the drag solver; the two
+// cubic solvers. Run: build/tests/fold_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "editor/editor.h"
+
+using namespace paperfold;
+
+static void BM_FoldStraight(benchmark::State& st) {
+  ExampleScene ex = make_example("cylinder", int(st.range(0)));
+  FoldOptions o;
+  FoldResult R;
+  for (auto _ : st) {
+    R = fold(ex.scene, o);
+    benchmark::DoNotOptimize(R.mesh.triangles.data());
+  }
+  st.counters["points"] = double(ex.scene.pattern.size());
+  st.counters["triangles"] = R.stats.triangles;
+  st.counters["splits"] = double(R.tree.splits.size());
+}
+BENCHMARK(BM_FoldStraight)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
+
+static void BM_FoldCurved(benchmark::State& st) {
+  ExampleScene ex = make_example("curved-fold", int(st.range(0)));
+  FoldOptions o;
+  FoldResult R;
+  for (auto _ : st) {
+    R = fold(ex.scene, o);
+    benchmark::DoNotOptimize(R.mesh.triangles.data());
+  }
+  st.counters["points"] = double(ex.scene.pattern.size());
+  st.counters["curved"] = R.curved_folds;
+  st.counters["splits"] = double(R.tree.splits.size());
+  st.counters["rms_err"] = R.stats.rms_edge_error;
+}
+BENCHMARK(BM_FoldCurved)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
+
+// Curve solvers on the curved-fold scene: time and the summed E after the curved splits.
+static void BM_CurveSolver(benchmark::State& st) {
+  ExampleScene ex = make_example("curved-fold", 128);
+  FoldOptions o;
+  o.curve_solver = int(st.range(0));
+  FoldResult R;
+  for (auto _ : st) R = fold(ex.scene, o);
+  double e = 0;
+  int n = 0;
+  for (const auto& s : R.tree.splits)
+    if (s.kind == SplitKind::Curved) { e += s.error_after / std::max(1e-300, s.error_before); ++n; }
+  st.counters["curved"] = n;
+  st.counters["mean_E_after_over_before"] = n ? e / n : 0;
+  st.counters["rms_err"] = R.stats.rms_edge_error;
+  st.SetLabel(o.curve_solver == kSolverLBFGS ? "LBFGSpp" : "Eigen LM");
+}
+BENCHMARK(BM_CurveSolver)->Arg(kSolverLevenbergMarquardt)->Arg(kSolverLBFGS)->Unit(benchmark::kMillisecond);
+
+static void BM_StronglyCompressed(benchmark::State& st) {
+  ExampleScene ex = make_example("pinched-base", 8);
+  ExampleScene ex2 = make_example("compressed", 256);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(fold(ex.scene, FoldOptions{}).mesh.triangles.size());
+    benchmark::DoNotOptimize(fold(ex2.scene, FoldOptions{}).mesh.triangles.size());
+  }
+}
+BENCHMARK(BM_StronglyCompressed)->Unit(benchmark::kMillisecond);
+
+// The length-preserving drag solver on a 256-point contour (issue 3: well under a millisecond).
+static void BM_DragSolver(benchmark::State& st) {
+  ExampleScene ex = make_example("cylinder", int(st.range(0)));
+  editor::ContourDrag drag(ex.scene, {10}, editor::DragMode::LengthPreserving, {});
+  double z = 0;
+  for (auto _ : st) {
+    z += 1e-3;
+    benchmark::DoNotOptimize(drag.moved(Vec3(0, 0, 0.1 + std::fmod(z, 0.2))).contour.data());
+  }
+}
+BENCHMARK(BM_DragSolver)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

@@ -11,6 +11,7 @@ struct ViewArgs {
   std::string size = "1280x720";
   std::string camera = "iso";
   int scale = 1;
+  int bench_drag = 0;  // > 0: time this many simulated drag frames (fold + upload + draw) and print the median
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

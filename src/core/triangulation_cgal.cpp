@@ -102,50 +102,45 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       boxes[r].extend(points[id]);
     }
   }
-  auto label = [&] {
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) f->info().region = -1;
-  std::vector<CDT::Face_handle> stack;
-  // Faces reachable from outside without crossing a constraint are outside the pattern (the hull
-  // pockets that rounding leaves along straight pattern edges).
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-    if (cdt.is_infinite(f)) stack.push_back(f);
-  while (!stack.empty()) {
-    auto g = stack.back();
-    stack.pop_back();
-    for (int k = 0; k < 3; ++k) {
-      auto h = g->neighbor(k);
-      if (cdt.is_infinite(h) || g->is_constrained(k) || h->info().region != -1) continue;
-      h->info().region = -3;
-      stack.push_back(h);
-    }
-  }
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (f->info().region != -1) continue;
-    Vec2 c = Vec2::Zero();
-    for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
-    c /= 3.0;
-    // The region containing the centroid; if rounding puts it outside all, the nearest one.
-    int region = -1;
-    for (size_t r = 0; r < polygons.size() && region < 0; ++r)
-      if (boxes[r].contains(c) && outside_convex(poly2[r], c) <= 0) region = int(r);
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t r = 0; r < polygons.size() && region < 0; ++r) {
-      double d = outside_convex(poly2[r], c);
-      if (d < best) { best = d; region = int(r); }
-    }
-    f->info().region = region;
-    stack.push_back(f);
+  // Spreads `value` from the faces on `stack` to unlabelled finite faces not across a constraint.
+  auto flood = [&](std::vector<CDT::Face_handle>& stack, int value) {
     while (!stack.empty()) {
       auto g = stack.back();
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         auto h = g->neighbor(k);
         if (cdt.is_infinite(h) || g->is_constrained(k) || h->info().region != -1) continue;
-        h->info().region = region;
+        h->info().region = value;
         stack.push_back(h);
       }
     }
-  }
+  };
+  auto label = [&] {
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) f->info().region = -1;
+    std::vector<CDT::Face_handle> stack;
+    // Faces reachable from outside without crossing a constraint are outside the pattern (the hull
+    // pockets that rounding leaves along straight pattern edges).
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+      if (cdt.is_infinite(f)) stack.push_back(f);
+    flood(stack, -3);
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info().region != -1) continue;
+      Vec2 c = Vec2::Zero();
+      for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
+      c /= 3.0;
+      // The region containing the centroid; if rounding puts it outside all, the nearest one.
+      int region = -1;
+      for (size_t r = 0; r < polygons.size() && region < 0; ++r)
+        if (boxes[r].contains(c) && outside_convex(poly2[r], c) <= 0) region = int(r);
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t r = 0; r < polygons.size() && region < 0; ++r) {
+        double d = outside_convex(poly2[r], c);
+        if (d < best) { best = d; region = int(r); }
+      }
+      f->info().region = region;
+      stack.push_back(f);
+      flood(stack, region);
+    }
   };
   label();
   if (shape_bound > 0) {

@@ -229,15 +229,13 @@ void collect(App& a) {
   }
   a.messages = out->result.warnings;
   a.status.clear();
-  const bool new_tree = !a.have_result || out->result.tree.splits.size() != a.result.tree.splits.size() ||
-                        out->generation != a.shown_generation;
   a.result = std::move(out->result);
   a.level_mesh = std::move(out->level_mesh);
   a.have_result = true;
   a.last_good_scene = a.scene;
   a.shown_generation = out->generation;
   a.stepper.set_depth(a.result.depth);
-  a.mesh_dirty = a.mesh_dirty || new_tree || true;
+  a.mesh_dirty = true;  // a new mesh arrived: the sheet buffers are rebuilt once, here only
 }
 
 // ---------- drawing ----------

@@ -76,7 +76,8 @@ struct DragState {
 struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
-  render::VertexStream sheet3d, sheet2d, lines3d, lines2d, points3d, points2d, flagged;
+  render::VertexStream sheet3d, sheet2d, lines3d, lines2d, points3d, points2d, flagged3d, flagged2d;
+  MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
 
   Scene scene;                 // what the user edits
   Scene last_good_scene;       // the scene of the mesh on screen
@@ -311,6 +312,7 @@ void upload_mesh(App& a) {
   a.sheet2d.upload(s2);
   a.lines3d.upload(l3);
   a.lines2d.upload(l2);
+  a.shown_stats = compute_stats(M);
   a.mesh_dirty = false;
 }
 
@@ -328,6 +330,17 @@ void upload_points(App& a) {
   }
   a.points3d.upload(p3);
   a.points2d.upload(p2);
+  // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
+  std::vector<float> f3, f2;
+  const vec4 magenta(0.9f, 0.0f, 0.8f, 1);
+  for (int e : editor::mismatched_edges(a.scene, 1e-3)) {
+    size_t j = (e + 1) % a.scene.contour.size();
+    push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
+    push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),
+              vec3(float(a.scene.pattern[j].x()), float(a.scene.pattern[j].y()), 0), magenta);
+  }
+  a.flagged3d.upload(f3);
+  a.flagged2d.upload(f2);
 }
 
 void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph) {
@@ -354,17 +367,8 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
   glUniform1f(glGetUniformLocation(lp, "u_width"), 2.5f);
   (flat ? a.lines2d : a.lines3d).draw(GL_LINES);
-  // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
-  std::vector<float> bad;
-  for (int e : editor::mismatched_edges(a.scene, 1e-3)) {
-    size_t j = (e + 1) % a.scene.contour.size();
-    vec3 p = flat ? vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0) : to_glm(a.scene.contour[e]);
-    vec3 q = flat ? vec3(float(a.scene.pattern[j].x()), float(a.scene.pattern[j].y()), 0) : to_glm(a.scene.contour[j]);
-    push_line(bad, p, q, vec4(0.9f, 0.0f, 0.8f, 1));
-  }
-  a.flagged.upload(bad);
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f);
-  a.flagged.draw(GL_LINES);
+  (flat ? a.flagged2d : a.flagged3d).draw(GL_LINES);
   GLuint pp = a.shaders.point.get();
   glUseProgram(pp);
   glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
@@ -769,7 +773,7 @@ void panel(App& a) {
   }
   if (ImGui::CollapsingHeader("Fold options")) option_widgets(a);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen) && a.have_result) {
-    const MeshStats s = compute_stats(shown_mesh(a));
+    const MeshStats& s = a.shown_stats;
     ImGui::Text("vertices %d  triangles %d", s.vertices, s.triangles);
     ImGui::Text("folds: %d straight, %d curved; depth %d", a.result.straight_folds, a.result.curved_folds, a.result.depth);
     ImGui::Text("edge error: mean %.3f%%  max %.3f%%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
@@ -859,7 +863,7 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
     return false;
   }
   for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3});
-  for (auto* s : {&a.lines3d, &a.lines2d, &a.points3d, &a.points2d, &a.flagged}) s->init({3, 4});
+  for (auto* s : {&a.lines3d, &a.lines2d, &a.points3d, &a.points2d, &a.flagged3d, &a.flagged2d}) s->init({3, 4});
   layout_views(a);
   return true;
 }

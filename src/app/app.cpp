@@ -841,7 +841,9 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // Multisampling costs ~10 ms a frame on Mesa's software renderer; opt in with PAPERFOLD_MSAA=4.
+  const char* msaa = std::getenv("PAPERFOLD_MSAA");
+  glfwWindowHint(GLFW_SAMPLES, msaa ? std::clamp(std::atoi(msaa), 0, 16) : 0);
   a.window = glfwCreateWindow(w, h, "paperfold studio", nullptr, nullptr);
   if (!a.window) {
     glfwTerminate();

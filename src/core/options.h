@@ -35,9 +35,12 @@ struct FoldOptions {
   // Bounds on the recursion: depth of the subdivision tree and total number of splits.
   int max_depth = 40;
   int max_splits = 4000;
-  // Mesh: CGAL Delaunay refinement. shape bound b = 1/(4 B^2) with B = circumradius / shortest edge
-  // (0.125 gives a 20.7 degree minimum angle away from small input angles); 0 disables refinement.
-  double mesh_shape_bound = 0.125;
+  // Mesh: CGAL Delaunay refinement of the planar pieces. shape bound b = 1/(4 B^2) with
+  // B = circumradius / shortest edge (0.125 gives a 20.7 degree minimum angle away from small input
+  // angles); 0 (the default) keeps the constrained Delaunay triangulation of the pieces' own points.
+  // Refinement is cosmetic there (the map is affine on a planar piece) and costs most of the fold
+  // time on thin strips between rulings, so it is opt-in.
+  double mesh_shape_bound = 0.0;
   // Longest mesh edge as a share of the pattern's bounding-box diagonal; 0 means no size bound.
   double mesh_max_edge = 0.0;
   // Contour edges longer in 3D than in the pattern by more than this share give a warning.

@@ -1,5 +1,6 @@
 #include "core/curved_fold.h"
 
+#include <Eigen/Geometry>
 #include <LBFGS.h>
 
 #include <cmath>
@@ -92,7 +93,84 @@ struct BfgsObjective {
   }
 };
 
+// Residuals of the kinked fold: the free point K is the only unknown.
+struct KinkFunctor : Eigen::DenseFunctor<double> {
+  const CubicProblem& P;
+  KinkFunctor(const CubicProblem& p) : Eigen::DenseFunctor<double>(3, int(p.edges.size()) + 3), P(p) {}
+  Vec3 pos(int id, const Eigen::VectorXd& x) const { return id >= 0 ? P.fixed[id] : Vec3(x.head<3>()); }
+  int operator()(const InputType& x, ValueType& f) const {
+    f.resize(values());
+    for (size_t e = 0; e < P.edges.size(); ++e)
+      f[e] = (pos(P.edges[e][0], x) - pos(P.edges[e][1], x)).norm() - P.rest[e];
+    // A weak pull towards the chord point keeps under-determined problems well posed.
+    const Vec3 straight = P.p0 + P.s[0] * (P.p1 - P.p0);
+    f.tail<3>() = std::sqrt(P.regularization) * (x.head<3>() - straight);
+    return 0;
+  }
+  int df(const InputType& x, JacobianType& J) const {
+    J.setZero(values(), 3);
+    for (size_t e = 0; e < P.edges.size(); ++e) {
+      int u = P.edges[e][0], v = P.edges[e][1];
+      Vec3 d = pos(u, x) - pos(v, x);
+      double len = d.norm();
+      if (len < 1e-300) continue;
+      Vec3 g = d / len;
+      if (u < 0) J.block<1, 3>(e, 0) += g.transpose();
+      if (v < 0) J.block<1, 3>(e, 0) -= g.transpose();
+    }
+    J.bottomRows<3>() = std::sqrt(P.regularization) * Eigen::Matrix3d::Identity();
+    return 0;
+  }
+};
+
 }  // namespace
+
+KinkFit fit_kink(const CubicProblem& P, const Vec3& normal, double length, int max_iterations) {
+  KinkFit best;
+  const Vec3 axis = P.p1 - P.p0;
+  const double c = axis.norm();
+  const double s = P.s[0];
+  const Vec3 straight = P.p0 + s * axis;
+  auto error_at = [&](const Vec3& k) {
+    double e = P.fixed_error;
+    for (size_t i = 0; i < P.edges.size(); ++i) {
+      auto end = [&](int id) { return id >= 0 ? P.fixed[id] : k; };
+      double r = (end(P.edges[i][0]) - end(P.edges[i][1])).norm() - P.rest[i];
+      e += r * r;
+    }
+    return e;
+  };
+  best.point = straight;
+  best.error = error_at(straight);
+  std::vector<Vec3> starts{straight};
+  if (c > 1e-300) {
+    // Points at distance s*length from P0 and (1-s)*length from P1: a circle around the chord.
+    const double a = s * length, b = (1 - s) * length;
+    const double x0 = (a * a - b * b + c * c) / (2 * c);
+    const double r = std::sqrt(std::max(0.0, a * a - x0 * x0));
+    const Vec3 t = axis / c;
+    Vec3 n1 = normal - normal.dot(t) * t;
+    if (n1.norm() < 1e-9) n1 = t.unitOrthogonal();
+    n1.normalize();
+    const Vec3 n2 = t.cross(n1);
+    const Vec3 centre = P.p0 + x0 * t;
+    for (const Vec3& dir : {n1, Vec3(-n1), n2, Vec3(-n2)}) starts.push_back(centre + r * dir);
+  }
+  KinkFunctor f(P);
+  for (const Vec3& k0 : starts) {
+    Eigen::VectorXd x = k0;
+    Eigen::LevenbergMarquardt<KinkFunctor> lm(f);
+    lm.setMaxfev(max_iterations);
+    lm.minimize(x);
+    if (!x.allFinite()) continue;
+    const double e = error_at(x.head<3>());
+    if (e < best.error) {
+      best.error = e;
+      best.point = x.head<3>();
+    }
+  }
+  return best;
+}
 
 double cubic_error(const CubicProblem& P, const Vec3& a, const Vec3& b) {
   Residuals R{P, {}};

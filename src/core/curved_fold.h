@@ -35,4 +35,14 @@ double cubic_error(const CubicProblem& problem, const Vec3& a, const Vec3& b);
 // chosen solver (kSolverLevenbergMarquardt or kSolverLBFGS) and keeps the lowest E.
 CubicFit fit_cubic(const CubicProblem& problem, const Vec3& normal, double bulge, int solver, int max_iterations);
 
+struct KinkFit {
+  Vec3 point = Vec3::Zero();  // the free interior point
+  double error = 0;           // E at the solution
+};
+
+// Kinked fold: `problem` has one sample (at share s); its 3D position is free (3 unknowns) and fitted
+// with Levenberg-Marquardt from the straight point and from points on the circle where both pieces
+// keep their pattern lengths (total pattern length `length`), around the chord.
+KinkFit fit_kink(const CubicProblem& problem, const Vec3& normal, double length, int max_iterations);
+
 }  // namespace paperfold

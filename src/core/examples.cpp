@@ -144,7 +144,28 @@ ExampleScene make_example(const std::string& name, int n) {
       return h > 0 ? Vec3(q - 2 * h * pn) : q;
     };
     ex.curved = true;
-    ex.scene = from_truth(name, sample_boundary({{-1.6, -1}, {1.6, -1}, {1.6, 1}, {-1.6, 1}}, {}, n), ex.truth);
+    // The crease meets the border where h changes sign: those points are contour points, as in any
+    // real contour of a folded sheet (otherwise a contour edge itself would cut across the crease).
+    const std::vector<Vec2> corners{{-1.6, -1}, {1.6, -1}, {1.6, 1}, {-1.6, 1}};
+    auto h = [&](const Vec2& p) {
+      Vec3 q(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R)));
+      return pn.dot(q) - pd;
+    };
+    std::vector<Vec2> ends;
+    for (size_t i = 0; i < corners.size(); ++i) {
+      const Vec2 a = corners[i], b = corners[(i + 1) % corners.size()];
+      const int K = 400;
+      for (int k = 0; k < K; ++k) {
+        double t0 = double(k) / K, t1 = double(k + 1) / K;
+        if ((h(a + t0 * (b - a)) > 0) == (h(a + t1 * (b - a)) > 0)) continue;
+        for (int it = 0; it < 60; ++it) {
+          double tm = 0.5 * (t0 + t1);
+          ((h(a + tm * (b - a)) > 0) == (h(a + t0 * (b - a)) > 0) ? t0 : t1) = tm;
+        }
+        ends.push_back(a + 0.5 * (t0 + t1) * (b - a));
+      }
+    }
+    ex.scene = from_truth(name, sample_boundary(corners, ends, n), ex.truth);
   } else if (name == "compressed") {
     // A square whose bottom edge is pushed to 60 % of its length and lifted: the sheet must buckle.
     auto pattern = sample_boundary({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {}, n);

@@ -217,12 +217,30 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   try {
     R.tree = build_subdivision(scene, options);
     R.mesh = mesh_at_level(R.tree, -1, options);
+    const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(),
+                                  [](const Split& s) { return s.kind != SplitKind::Straight; });
+    if (bent && options.compare_straight) {
+      // A bent fold has to earn its place: fold again with straight folds only and keep the run
+      // whose edges keep their pattern lengths better (lower rms edge error).
+      FoldOptions straight = options;
+      straight.curved_folds = straight.kinked_folds = false;
+      SubdivisionTree t = build_subdivision(scene, straight);
+      FoldMesh m = mesh_at_level(t, -1, straight);
+      if (compute_stats(m).rms_edge_error < compute_stats(R.mesh).rms_edge_error) {
+        R.tree = std::move(t);
+        R.mesh = std::move(m);
+      }
+    }
   } catch (const std::exception& e) {
     R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
     return R;
   }
   for (const auto& m : R.tree.messages) R.warnings.push_back(m);
-  for (const auto& s : R.tree.splits) (s.kind == SplitKind::Straight ? R.straight_folds : R.curved_folds)++;
+  for (const auto& s : R.tree.splits) {
+    if (s.kind == SplitKind::Straight) ++R.straight_folds;
+    else if (s.kind == SplitKind::Curved) ++R.curved_folds;
+    else ++R.kinked_folds;
+  }
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);

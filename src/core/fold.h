@@ -44,7 +44,7 @@ struct FoldResult {
   SubdivisionTree tree;
   FoldMesh mesh;                   // the full-depth mesh
   MeshStats stats;
-  int straight_folds = 0, curved_folds = 0, depth = 0;
+  int straight_folds = 0, curved_folds = 0, kinked_folds = 0, depth = 0;
   double time_ms = 0;              // folding only
 };
 

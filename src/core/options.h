@@ -23,7 +23,13 @@ struct FoldOptions {
   int edge_search_samples = 6;
   // Insert cubic curved folds where every chord is compressed (paper §3.2).
   bool curved_folds = true;
-  // Keep a cubic only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
+  // Also try a kinked fold (one free interior point) where every chord is compressed; the candidate
+  // with the lowest E wins.
+  bool kinked_folds = true;
+  // When bent folds were used, also fold with straight folds only and keep the result with the lower
+  // rms edge error (the notes' advice: measure curved folds against a straight-only run).
+  bool compare_straight = true;
+  // Keep a cubic (or kinked fold) only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
   double curved_min_gain = 0.1;
   // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.
   double split_min_gain = 0.05;

@@ -27,7 +27,9 @@ const char* to_string(StopReason r) {
   }
   return "?";
 }
-const char* to_string(SplitKind k) { return k == SplitKind::Straight ? "straight" : "curved"; }
+const char* to_string(SplitKind k) {
+  return k == SplitKind::Straight ? "straight" : k == SplitKind::Curved ? "curved" : "kinked";
+}
 
 namespace {
 
@@ -304,8 +306,9 @@ class Builder {
   }
 
   // Splits region r along a chord with the given interior samples (3D) of the fold, in a->b order.
-  void apply_split(int r, const Chord& c, SplitKind kind, const std::vector<Vec3>& samples3, double before,
-                   double after, const Vec3& ca, const Vec3& cb) {
+  // samples3[k] lies at share sample_s[k] along the chord (in pattern space), in a->b order.
+  void apply_split(int r, const Chord& c, SplitKind kind, const std::vector<double>& sample_s,
+                   const std::vector<Vec3>& samples3, double before, double after, const Vec3& ca, const Vec3& cb) {
     const int split_index = int(T_.splits.size());
     Region R = T_.regions[r];  // copy: the vector may grow
     const int ida = end_id(R, c.a, split_index);
@@ -321,11 +324,10 @@ class Builder {
     S.cubic_b = cb;
     S.polyline.push_back(ida);
     const Vec2 A2 = T_.pattern[ida], B2 = T_.pattern[idb];
-    const int N = int(samples3.size()) + 1;
-    for (int k = 1; k < N; ++k) {
-      double s = double(k) / N;
+    for (size_t k = 0; k < samples3.size(); ++k) {
+      const double s = sample_s[k];
       T_.pattern.push_back((1 - s) * A2 + s * B2);
-      T_.position.push_back(samples3[k - 1]);
+      T_.position.push_back(samples3[k]);
       T_.point_split.push_back(split_index);
       S.polyline.push_back(int(T_.pattern.size()) - 1);
     }
@@ -357,12 +359,14 @@ class Builder {
   }
 
   // Builds the curved-fold least-squares problem for chord c (vertex ends) with N-1 samples.
-  CubicProblem cubic_problem(const Chord& c, int N) const {
+  // The least-squares problem of a fold along chord c with interior samples at shares `s` (increasing).
+  CubicProblem cubic_problem(const Chord& c, const std::vector<double>& s) const {
     const int m = int(P2_.size());
+    const int N = int(s.size()) + 1;
     CubicProblem P;
     P.p0 = P3_[c.a.edge];
     P.p1 = P3_[c.b.edge];
-    for (int k = 1; k < N; ++k) P.s.push_back(double(k) / N);
+    P.s = s;
     P.fixed = P3_;
     // Side polygons in local ids: boundary i in [0, m), sample k as -(k+1).
     std::vector<int> sideA, sideB;
@@ -411,7 +415,7 @@ class Builder {
     std::optional<Chord> chord = vertex_chord(area2);
     if (!chord && opt_.edge_search) chord = edge_chord(R0, area2);
     if (chord) {  // a straight fold that keeps its pattern length
-      apply_split(r, *chord, SplitKind::Straight, {}, 0, 0, Vec3::Zero(), Vec3::Zero());
+      apply_split(r, *chord, SplitKind::Straight, {}, {}, 0, 0, Vec3::Zero(), Vec3::Zero());
       return;
     }
     if (size < opt_.min_region_size * spacing_) { T_.regions[r].stop = StopReason::Small; return; }
@@ -425,23 +429,51 @@ class Builder {
     for (int i = c.a.edge;; i = (i + 1) % m) { a2.push_back(P2_[i]); a3.push_back(P3_[i]); if (i == c.b.edge) break; }
     for (int i = c.b.edge;; i = (i + 1) % m) { b2.push_back(P2_[i]); b3.push_back(P3_[i]); if (i == c.a.edge) break; }
     const double Es = polygon_error(a2, a3) + polygon_error(b2, b3);
+    // Candidates bent out of the chord: the cubic of the paper, and a kinked fold (the exact image of
+    // a straight pattern segment crossing one sharp crease: two straight pieces meeting at a free point).
+    SplitKind best_kind = SplitKind::Straight;
+    double best_error = (1 - opt_.curved_min_gain) * Es;
+    std::vector<double> best_s;
+    std::vector<Vec3> best_samples;
+    Vec3 best_a = Vec3::Zero(), best_b = Vec3::Zero();
+    const double d2 = (P2_[c.a.edge] - P2_[c.b.edge]).norm();
+    const double d3 = (P3_[c.a.edge] - P3_[c.b.edge]).norm();
+    const Vec3 normal = fit.rotation.col(2);
     if (opt_.curved_folds) {
-      const double d2 = (P2_[c.a.edge] - P2_[c.b.edge]).norm();
-      const double d3 = (P3_[c.a.edge] - P3_[c.b.edge]).norm();
       const int N = std::clamp(int(std::lround(d2 / spacing_)), 2, 32);
-      CubicProblem P = cubic_problem(c, N);
+      std::vector<double> s;
+      for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
+      CubicProblem P = cubic_problem(c, s);
       const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
-      Vec3 normal = fit.rotation.col(2);
       CubicFit cf = fit_cubic(P, normal, bulge, opt_.curve_solver, opt_.solver_max_iterations);
-      if (cf.error <= (1 - opt_.curved_min_gain) * Es && cf.error <= (1 - opt_.split_min_gain) * E0) {
-        std::vector<Vec3> samples;
-        for (double s : P.s) samples.push_back(cubic_point(P.p0, P.p1, cf.a, cf.b, s));
-        apply_split(r, c, SplitKind::Curved, samples, E0, cf.error, cf.a, cf.b);
-        return;
+      if (cf.error < best_error) {
+        best_kind = SplitKind::Curved;
+        best_error = cf.error;
+        best_s = s;
+        best_samples.clear();
+        for (double t : s) best_samples.push_back(cubic_point(P.p0, P.p1, cf.a, cf.b, t));
+        best_a = cf.a;
+        best_b = cf.b;
       }
     }
+    if (opt_.kinked_folds) {
+      for (double t : {0.2, 0.35, 0.5, 0.65, 0.8}) {
+        CubicProblem P = cubic_problem(c, {t});
+        KinkFit kf = fit_kink(P, normal, d2, opt_.solver_max_iterations);
+        if (kf.error < best_error) {
+          best_kind = SplitKind::Kinked;
+          best_error = kf.error;
+          best_s = {t};
+          best_samples = {kf.point};
+        }
+      }
+    }
+    if (best_kind != SplitKind::Straight && best_error <= (1 - opt_.split_min_gain) * E0) {
+      apply_split(r, c, best_kind, best_s, best_samples, E0, best_error, best_a, best_b);
+      return;
+    }
     if (Es <= (1 - opt_.split_min_gain) * E0) {
-      apply_split(r, c, SplitKind::Straight, {}, E0, Es, Vec3::Zero(), Vec3::Zero());
+      apply_split(r, c, SplitKind::Straight, {}, {}, E0, Es, Vec3::Zero(), Vec3::Zero());
       return;
     }
     T_.regions[r].stop = StopReason::NoGain;

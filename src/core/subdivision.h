@@ -10,7 +10,9 @@
 
 namespace paperfold {
 
-enum class SplitKind { Straight = 0, Curved = 1 };
+// Straight: the 3D fold is the chord. Curved: a cubic (paper §3.2). Kinked: two straight pieces
+// meeting at one free point (a straight pattern segment crossing one sharp crease).
+enum class SplitKind { Straight = 0, Curved = 1, Kinked = 2 };
 
 // Why a region was not split further.
 enum class StopReason { Split = 0, Triangle, Planar, Small, NoGain, DepthLimit, SplitBudget, NoChord };

@@ -20,6 +20,7 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["time_ms"] = R.time_ms;
   j["warnings"] = nlohmann::json::array();
   for (const auto& w : R.warnings) j["warnings"].push_back(w.text);
+  j["kinked_folds"] = R.kinked_folds;
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

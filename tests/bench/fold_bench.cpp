@@ -8,8 +8,9 @@
 
 using namespace paperfold;
 
-static void BM_FoldStraight(benchmark::State& st) {
-  ExampleScene ex = make_example("cylinder", int(st.range(0)));
+// Folds example `name` with st.range(0) contour points and reports its size and fold counts.
+static void fold_example(benchmark::State& st, const char* name) {
+  ExampleScene ex = make_example(name, int(st.range(0)));
   FoldOptions o;
   FoldResult R;
   for (auto _ : st) {
@@ -19,22 +20,12 @@ static void BM_FoldStraight(benchmark::State& st) {
   st.counters["points"] = double(ex.scene.pattern.size());
   st.counters["triangles"] = R.stats.triangles;
   st.counters["splits"] = double(R.tree.splits.size());
-}
-BENCHMARK(BM_FoldStraight)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
-
-static void BM_FoldCurved(benchmark::State& st) {
-  ExampleScene ex = make_example("curved-fold", int(st.range(0)));
-  FoldOptions o;
-  FoldResult R;
-  for (auto _ : st) {
-    R = fold(ex.scene, o);
-    benchmark::DoNotOptimize(R.mesh.triangles.data());
-  }
-  st.counters["points"] = double(ex.scene.pattern.size());
-  st.counters["curved"] = R.curved_folds;
-  st.counters["splits"] = double(R.tree.splits.size());
+  st.counters["bent"] = R.curved_folds + R.kinked_folds;
   st.counters["rms_err"] = R.stats.rms_edge_error;
 }
+static void BM_FoldStraight(benchmark::State& st) { fold_example(st, "cylinder"); }
+static void BM_FoldCurved(benchmark::State& st) { fold_example(st, "curved-fold"); }
+BENCHMARK(BM_FoldStraight)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldCurved)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
 
 // Curve solvers on the curved-fold scene: time and the summed E after the curved splits.
@@ -42,6 +33,8 @@ static void BM_CurveSolver(benchmark::State& st) {
   ExampleScene ex = make_example("curved-fold", 128);
   FoldOptions o;
   o.curve_solver = int(st.range(0));
+  o.kinked_folds = false;       // cubics only, and keep them, so both solvers are measured on the
+  o.compare_straight = false;   // same kind of work
   FoldResult R;
   for (auto _ : st) R = fold(ex.scene, o);
   double e = 0;

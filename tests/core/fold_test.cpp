@@ -133,19 +133,25 @@ TEST(Fold, EdgeSearchFindsRulingsBetweenUnmatchedSamples) {
   EXPECT_LE(a.stats.mean_rel_edge_error, own * 1.01);
 }
 
-TEST(Fold, CurvedFoldSceneStaysBoundedAndIsComparedWithStraightOnly) {
-  ExampleScene ex = make_example("curved-fold", 48);
-  FoldOptions curved, straight;
-  straight.curved_folds = false;
-  FoldResult a = fold(ex.scene, curved), b = fold(ex.scene, straight);
-  ASSERT_TRUE(a.ok && b.ok);
-  EXPECT_GT(a.curved_folds, 0);
-  EXPECT_EQ(b.curved_folds, 0);
-  // Measured bounds (README table): looser than issue 2's curved-fold targets, which are not met yet.
-  for (const FoldResult* r : {&a, &b}) {
-    EXPECT_LT(r->stats.mean_rel_edge_error, 0.06);
-    EXPECT_NEAR(r->stats.area_ratio, 1.0, 0.06);
-    EXPECT_LT(test_support::truth_distance(r->mesh, ex.truth).max, 0.06);
+TEST(Fold, CurvedFoldSceneMeetsTheCurvedTargetsAndIsComparedWithStraightOnly) {
+  for (int n : {48, 96}) {
+    ExampleScene ex = make_example("curved-fold", n);
+    FoldOptions bent, straight;
+    straight.curved_folds = false;
+    straight.kinked_folds = false;
+    FoldResult a = fold(ex.scene, bent), b = fold(ex.scene, straight);
+    ASSERT_TRUE(a.ok && b.ok);
+    EXPECT_GT(a.curved_folds + a.kinked_folds, 0) << n;
+    EXPECT_EQ(b.curved_folds + b.kinked_folds, 0) << n;
+    // Issue 2's curved-fold targets, for the default run.
+    EXPECT_LT(a.stats.mean_rel_edge_error, 0.01) << n;
+    EXPECT_LT(a.stats.max_rel_edge_error, 0.08) << n;
+    EXPECT_NEAR(a.stats.area_ratio, 1.0, 0.01) << n;
+    const double da = test_support::truth_distance(a.mesh, ex.truth).max;
+    const double db = test_support::truth_distance(b.mesh, ex.truth).max;
+    EXPECT_LT(da, 0.03) << n;
+    // Folds bent out of the chord put vertices on the crease: closer to the truth than straight only.
+    EXPECT_LT(da, db) << n;
   }
 }
 

@@ -154,7 +154,9 @@ KinkFit fit_kink(const CubicProblem& P, const Vec3& normal, double length, int m
     n1.normalize();
     const Vec3 n2 = t.cross(n1);
     const Vec3 centre = P.p0 + x0 * t;
-    for (const Vec3& dir : {n1, Vec3(-n1), n2, Vec3(-n2)}) starts.push_back(centre + r * dir);
+    // Out of the region's plane on either side (where a crease bends the sheet), then in the plane.
+    for (const Vec3& dir : {n1, Vec3(-n1)}) starts.push_back(centre + r * dir);
+    (void)n2;
   }
   KinkFunctor f(P);
   for (const Vec3& k0 : starts) {

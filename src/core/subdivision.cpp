@@ -439,7 +439,20 @@ class Builder {
     const double d2 = (P2_[c.a.edge] - P2_[c.b.edge]).norm();
     const double d3 = (P3_[c.a.edge] - P3_[c.b.edge]).norm();
     const Vec3 normal = fit.rotation.col(2);
-    if (opt_.curved_folds) {
+    if (opt_.kinked_folds) {
+      for (double t : {0.2, 0.35, 0.5, 0.65, 0.8}) {
+        CubicProblem P = cubic_problem(c, {t});
+        KinkFit kf = fit_kink(P, normal, d2, opt_.solver_max_iterations);
+        if (kf.error < best_error) {
+          best_kind = SplitKind::Kinked;
+          best_error = kf.error;
+          best_s = {t};
+          best_samples = {kf.point};
+        }
+      }
+    }
+    // The cubic is tried unless a kinked fold already removed almost all of the error.
+    if (opt_.curved_folds && best_error > 1e-3 * Es) {
       const int N = std::clamp(int(std::lround(d2 / spacing_)), 2, 32);
       std::vector<double> s;
       for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
@@ -454,18 +467,6 @@ class Builder {
         for (double t : s) best_samples.push_back(cubic_point(P.p0, P.p1, cf.a, cf.b, t));
         best_a = cf.a;
         best_b = cf.b;
-      }
-    }
-    if (opt_.kinked_folds) {
-      for (double t : {0.2, 0.35, 0.5, 0.65, 0.8}) {
-        CubicProblem P = cubic_problem(c, {t});
-        KinkFit kf = fit_kink(P, normal, d2, opt_.solver_max_iterations);
-        if (kf.error < best_error) {
-          best_kind = SplitKind::Kinked;
-          best_error = kf.error;
-          best_s = {t};
-          best_samples = {kf.point};
-        }
       }
     }
     if (best_kind != SplitKind::Straight && best_error <= (1 - opt_.split_min_gain) * E0) {

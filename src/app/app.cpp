@@ -71,6 +71,7 @@ struct DragState {
   vec2 box_start{0}, box_end{0};
   bool orbit = false, pan = false;
   vec2 last_mouse{0};
+  bool was_left = false, was_right = false, was_middle = false;  // button states of the last frame
 };
 
 struct App {
@@ -113,9 +114,11 @@ struct App {
   float grid_spacing = 0.1f;
   int shot_scale = 1, shot_target = 0;  // 0 window, 1 pattern view, 2 sheet view
   std::string last_shot;
+  int shot_counter = 0;
   int width = 1400, height = 800;
   double last_time = 0;
   std::string shot_dir = ".";
+  std::vector<std::pair<int, int>> key_presses;  // (key, mods) since the last frame
 };
 
 // ---------- helpers ----------
@@ -452,12 +455,12 @@ void handle_mouse(App& a) {
   const bool right = glfwGetMouseButton(a.window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
   const bool middle = glfwGetMouseButton(a.window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
   const bool shift = glfwGetKey(a.window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(a.window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-  static bool was_left = false, was_right = false, was_middle = false;
-  const bool press_left = left && !was_left, release_left = !left && was_left;
-  const bool press_other = (right && !was_right) || (middle && !was_middle);
-  was_left = left;
-  was_right = right;
-  was_middle = middle;
+  DragState& d = a.drag;
+  const bool press_left = left && !d.was_left, release_left = !left && d.was_left;
+  const bool press_other = (right && !d.was_right) || (middle && !d.was_middle);
+  d.was_left = left;
+  d.was_right = right;
+  d.was_middle = middle;
   const vec2 delta = m - a.drag.last_mouse;
   a.drag.last_mouse = m;
 
@@ -626,15 +629,23 @@ std::string screenshot(App& a, const std::string& path, int target, int scale) {
 }
 
 void take_screenshot(App& a) {
-  static int counter = 0;
   char name[64];
-  std::snprintf(name, sizeof name, "paperfold-%03d.png", ++counter);
+  std::snprintf(name, sizeof name, "paperfold-%03d.png", ++a.shot_counter);
   std::string path = a.shot_dir + "/" + name;
   std::string err = screenshot(a, path, a.shot_target, a.shot_scale);
   a.last_shot = err.empty() ? "saved " + path : err;
 }
 
 // ---------- panel ----------
+
+void save_scene(App& a) {
+  std::string err = io::save_scene_file(a.path_buffer, a.scene);
+  a.status = err.empty() ? std::string("saved ") + a.path_buffer : err;
+  if (err.empty()) {
+    a.scene_path = a.path_buffer;
+    a.unsaved = false;
+  }
+}
 
 void option_widgets(App& a) {
   bool changed = false;
@@ -693,11 +704,7 @@ void panel(App& a) {
     ImGui::InputText("path", a.path_buffer, sizeof a.path_buffer);
     if (ImGui::Button("Open")) open_scene(a, a.path_buffer);
     ImGui::SameLine();
-    if (ImGui::Button("Save")) {
-      std::string err = io::save_scene_file(a.path_buffer, a.scene);
-      a.status = err.empty() ? std::string("saved ") + a.path_buffer : err;
-      if (err.empty()) { a.scene_path = a.path_buffer; a.unsaved = false; }
-    }
+    if (ImGui::Button("Save")) save_scene(a);
     ImGui::SameLine();
     if (ImGui::BeginCombo("##examples", "Examples")) {
       for (size_t i = 0; i < assets::count(); ++i) {
@@ -775,7 +782,8 @@ void panel(App& a) {
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen) && a.have_result) {
     const MeshStats& s = a.shown_stats;
     ImGui::Text("vertices %d  triangles %d", s.vertices, s.triangles);
-    ImGui::Text("folds: %d straight, %d curved; depth %d", a.result.straight_folds, a.result.curved_folds, a.result.depth);
+    ImGui::Text("folds: %d straight, %d curved, %d kinked; depth %d", a.result.straight_folds, a.result.curved_folds,
+                a.result.kinked_folds, a.result.depth);
     ImGui::Text("edge error: mean %.3f%%  max %.3f%%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
     ImGui::Text("area ratio %.4f   fold %.2f ms", s.area_ratio, a.result.time_ms);
   }
@@ -799,22 +807,34 @@ void panel(App& a) {
   }
 }
 
+// Shortcut keys come from the GLFW key callback (queued), so a press and release between two frames
+// is not lost.
 void keys(App& a) {
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureKeyboard) return;
-  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  if (ImGui::IsKeyPressed(GLFW_KEY_Z) && ctrl) {
-    if (shift ? a.history.redo(a.scene) : a.history.undo(a.scene)) request_fold(a);
+  std::vector<std::pair<int, int>> pressed;
+  pressed.swap(a.key_presses);
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  for (auto [key, mods] : pressed) {
+    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    if (key == GLFW_KEY_Z && ctrl) {
+      if (shift ? a.history.redo(a.scene) : a.history.undo(a.scene)) request_fold(a);
+    } else if (key == GLFW_KEY_S && ctrl) {
+      save_scene(a);
+    } else if (key == GLFW_KEY_F12) {
+      take_screenshot(a);
+    } else if (key == GLFW_KEY_F && !ctrl) {
+      frame_all(a);
+    } else if (key == GLFW_KEY_PAGE_UP) {
+      a.stepper.next();
+    } else if (key == GLFW_KEY_PAGE_DOWN) {
+      a.stepper.previous();
+    }
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_S) && ctrl) {
-    std::string err = io::save_scene_file(a.path_buffer, a.scene);
-    a.status = err.empty() ? std::string("saved ") + a.path_buffer : err;
-    if (err.empty()) a.unsaved = false;
-  }
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12)) take_screenshot(a);
-  if (ImGui::IsKeyPressed(GLFW_KEY_F)) frame_all(a);
-  if (ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP)) a.stepper.next();
-  if (ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN)) a.stepper.previous();
+}
+
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  App* a = static_cast<App*>(glfwGetWindowUserPointer(w));
+  if (a && action == GLFW_PRESS) a->key_presses.emplace_back(key, mods);
 }
 
 // ---------- window lifetime ----------
@@ -859,6 +879,9 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(a.window, true);
   glfwSetScrollCallback(a.window, on_scroll);
+  glfwSetKeyCallback(a.window, on_key);
+  // A click shorter than a frame still reaches the polling in handle_mouse.
+  glfwSetInputMode(a.window, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
   ImGui_ImplOpenGL3_Init("#version 330");
   if (std::string e = render::load_shaders(a.shaders); !e.empty()) {
     error = "paperfold: " + e + "\n";
@@ -905,6 +928,18 @@ void frame(App& a) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+void write_layout(const App& a, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) return;
+  int ww, wh;
+  glfwGetWindowSize(a.window, &ww, &wh);
+  for (const Vec2& p : screen_points(a, ViewId::Sheet))
+    std::fprintf(f, "%d %d\n", int(p.x() * ww / a.width), int(p.y() * wh / a.height));
+  std::fclose(f);
+  std::rename(tmp.c_str(), path.c_str());
+}
+
 bool load_initial(App& a, const std::string& path, std::string& error) {
   if (path.empty()) {
     set_scene(a, io::default_scene(), "scene.json");
@@ -936,9 +971,13 @@ int run_studio(const std::string& scene_path) {
   a.worker.wait_idle();
   collect(a);
   frame_all(a);
-  while (!glfwWindowShouldClose(a.window)) {
+  // For scripted end-to-end tests (tests/app/drag_e2e.sh): once the first frames are up, the window
+  // pixel of each contour point in the 3D view, one "x y" line per point.
+  const char* layout_out = std::getenv("PAPERFOLD_LAYOUT_OUT");
+  for (int frames = 0; !glfwWindowShouldClose(a.window); ++frames) {
     frame(a);
     glfwSwapBuffers(a.window);
+    if (layout_out && frames == 5) write_layout(a, layout_out);
   }
   close_window(a);
   return 0;

@@ -112,3 +112,40 @@ TEST(View, WithoutADisplayTheStudioPointsToXvfbAndTheCli) {
   EXPECT_NE(s.str().find("xvfb-run"), std::string::npos) << s.str();
   EXPECT_NE(s.str().find("paperfold fold"), std::string::npos) << s.str();
 }
+
+// The real studio driven by xdotool (tests/app/drag_e2e.sh): press on contour point 0 in the 3D view,
+// drag it, Ctrl+S, F12. The saved scene has the point moved; the screenshot after differs from before.
+TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
+  const std::string work = tmp("e2e");
+  std::filesystem::remove_all(work);
+  const std::string scene = std::string(PAPERFOLD_ASSETS) + "/oblique-fold.json";
+  std::string cmd = std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1600x1000x24' " + PAPERFOLD_E2E + " " +
+                    PAPERFOLD_BIN + " " + scene + " " + work + " > " + work + ".log 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << cmd;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  auto first_contour_point = [](const std::string& s) {
+    auto at = s.find("\"contour\"");
+    if (at == std::string::npos) return std::string();
+    auto open = s.find('[', s.find('[', at) + 1);
+    return s.substr(open, s.find(']', open) - open);
+  };
+  const std::string before = slurp(scene), after = slurp(work + "/scene.json");
+  ASSERT_NE(first_contour_point(after), "") << "Ctrl+S wrote a scene";
+  EXPECT_NE(first_contour_point(before), first_contour_point(after)) << "contour point 0 moved";
+  Image a, b;
+  int n = 0;
+  unsigned char* p1 = stbi_load((work + "/paperfold-001.png").c_str(), &a.w, &a.h, &n, 3);
+  unsigned char* p2 = stbi_load((work + "/paperfold-002.png").c_str(), &b.w, &b.h, &n, 3);
+  ASSERT_TRUE(p1 && p2) << "F12 wrote a screenshot before and after the drag";
+  ASSERT_EQ(a.w * a.h, b.w * b.h);
+  long diff = 0;
+  for (long i = 0; i < long(a.w) * a.h * 3; ++i) diff += p1[i] != p2[i];
+  stbi_image_free(p1);
+  stbi_image_free(p2);
+  EXPECT_GT(diff, 2000) << "the sheet was refolded on screen";
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# End-to-end, as a person would: the real studio under Xvfb, driven by xdotool: F12, press on contour
+# point 0 in the 3D view and drag it up, Ctrl+S, F12. Run inside xvfb-run.
+# Usage: drag_e2e.sh PAPERFOLD_BIN SCENE WORKDIR
+# Leaves WORKDIR/scene.json (saved by Ctrl+S) and WORKDIR/paperfold-001.png, -002.png (before, after).
+set -euo pipefail
+bin=$1; scene=$2; work=$3
+mkdir -p "$work"
+cp "$scene" "$work/scene.json"
+PAPERFOLD_LAYOUT_OUT="$work/layout.txt" PAPERFOLD_SHOT_DIR="$work" "$bin" "$work/scene.json" > "$work/studio.log" 2>&1 &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+for _ in $(seq 150); do [ -f "$work/layout.txt" ] && break; sleep 0.1; done
+[ -f "$work/layout.txt" ] || { echo "the studio did not come up"; cat "$work/studio.log"; exit 1; }
+wid=$(xdotool search --sync --name "paperfold studio" | head -1)
+eval "$(xdotool getwindowgeometry --shell "$wid")"  # X, Y: the window's position on the screen
+read -r px py < "$work/layout.txt"
+x=$((X + px)); y=$((Y + py))
+step() { xdotool "$@"; sleep 0.15; }
+step mousemove 900 600
+step key F12
+step mousemove "$x" "$y"
+step mousedown 1
+for k in 1 2 3 4 5 6 7 8 9 10; do step mousemove "$x" $((y - 8 * k)); done
+step mouseup 1
+sleep 1
+step key ctrl+s
+step key F12
+sleep 1
+for _ in $(seq 50); do [ -f "$work/paperfold-002.png" ] && break; sleep 0.1; done

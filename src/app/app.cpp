@@ -1035,7 +1035,7 @@ int run_view(const ViewArgs& args) {
     // refolds, uploads the new mesh and draws both views; timed to glFinish.
     editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
     const double diag = bounds3(a).diagonal().norm();
-    std::vector<double> frame_ms, fold_ms;
+    std::vector<double> frame_ms, fold_ms, wait_ms;
     for (int i = 0; i < args.bench_drag; ++i) {
       auto t0 = std::chrono::steady_clock::now();
       const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
@@ -1043,17 +1043,22 @@ int run_view(const ViewArgs& args) {
       request_fold(a);
       a.worker.wait_idle();
       collect(a);
+      auto t1 = std::chrono::steady_clock::now();
       frame(a);
       glFinish();
-      frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      auto t2 = std::chrono::steady_clock::now();
+      frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
+      wait_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       fold_ms.push_back(a.result.time_ms);
     }
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    std::printf("paperfold: %s, %zu contour points: drag frame median %.2f ms (fold %.2f ms) over %d frames\n",
-                a.scene.name.c_str(), a.scene.contour.size(), median(frame_ms), median(fold_ms), args.bench_drag);
+    std::printf("paperfold: %s, %zu contour points: drag frame median %.2f ms (edit to mesh %.2f ms, of it folding "
+                "%.2f ms; upload + draw %.2f ms) over %d frames\n",
+                a.scene.name.c_str(), a.scene.contour.size(), median(frame_ms), median(wait_ms), median(fold_ms),
+                median(frame_ms) - median(wait_ms), args.bench_drag);
   }
   std::string err = screenshot(a, args.screenshot, 0, args.scale);
   close_window(a);

@@ -209,6 +209,8 @@ class Builder {
           double v = std::abs(f(t).first);
           if (v < bv) { bv = v; bt = t; }
         }
+        // |f| changes by at most lip / K between samples: no root near the best one, no search.
+        if (bv - lip / K > tol_abs) continue;
         // Golden-section search on |f| around the best sample.
         double lo = std::max(0.0, bt - 1.0 / K), hi = std::min(1.0, bt + 1.0 / K);
         const double g = 0.5 * (std::sqrt(5.0) - 1);

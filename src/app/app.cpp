@@ -26,6 +26,7 @@
 
 #include "app/worker.h"
 #include "editor/editor.h"
+#include "io/mesh_formats.h"
 #include "io/scene_json.h"
 #include "render/render.h"
 
@@ -84,6 +85,8 @@ struct App {
   Scene last_good_scene;       // the scene of the mesh on screen
   std::string scene_path;      // where Save writes
   char path_buffer[512] = {0};
+  char export_buffer[512] = "sheet.glb";
+  bool export_textured = false;
   FoldOptions options;
   FoldWorker worker;
   uint64_t generation = 0, shown_generation = 0;
@@ -201,6 +204,12 @@ bool set_camera(App& a, const std::string& name) {
     a.cam3.pitch = glm::radians(std::clamp(p, -89.0f, 89.0f));
   }
   return true;
+}
+
+// Imported files (.fold, .svg) are saved as a scene next to them, never over the original.
+std::string save_path_for(const std::string& opened) {
+  const bool scene = opened.size() >= 5 && opened.compare(opened.size() - 5, 5, ".json") == 0;
+  return scene ? opened : opened + ".json";
 }
 
 void request_fold(App& a) {
@@ -686,12 +695,13 @@ void option_widgets(App& a) {
 }
 
 void open_scene(App& a, const std::string& path) {
-  io::SceneLoad L = io::load_scene_file(path);
+  io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold crease pattern, .svg outline
   if (!L.ok()) {
     a.messages = L.errors;  // the current scene stays
     return;
   }
-  set_scene(a, *L.scene, path);
+  set_scene(a, *L.scene, save_path_for(path));
+  a.messages = L.warnings;
   frame_all(a);
 }
 
@@ -720,7 +730,17 @@ void panel(App& a) {
       }
       ImGui::EndCombo();
     }
-    if (ImGui::Button("Undo") || false) { if (a.history.undo(a.scene)) request_fold(a); }
+    ImGui::InputText("export", a.export_buffer, sizeof a.export_buffer);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("mesh file by extension: %s", io::supported_mesh_extensions());
+    ImGui::SameLine();
+    if (ImGui::Button("Export") && a.have_result) {
+      io::ExportOptions o;
+      o.obj_textured = a.export_textured;
+      std::string err = io::write_mesh_file(a.export_buffer, shown_mesh(a), a.result.tree, a.scene.name, o);
+      a.status = err.empty() ? std::string("exported ") + a.export_buffer : err;
+    }
+    ImGui::Checkbox("OBJ with texture", &a.export_textured);
+    if (ImGui::Button("Undo")) { if (a.history.undo(a.scene)) request_fold(a); }
     ImGui::SameLine();
     if (ImGui::Button("Redo")) { if (a.history.redo(a.scene)) request_fold(a); }
     ImGui::SameLine();
@@ -945,12 +965,13 @@ bool load_initial(App& a, const std::string& path, std::string& error) {
     set_scene(a, io::default_scene(), "scene.json");
     return true;
   }
-  io::SceneLoad L = io::load_scene_file(path);
+  io::SceneLoad L = io::load_any_scene(path);
   if (!L.ok()) {
     error = L.errors[0].text;
     return false;
   }
-  set_scene(a, *L.scene, path);
+  set_scene(a, *L.scene, save_path_for(path));
+  a.messages = L.warnings;
   return true;
 }
 

@@ -7,7 +7,7 @@
 
 #include "core/examples.h"
 #include "core/fold.h"
-#include "io/obj.h"
+#include "io/mesh_formats.h"
 #include "io/report.h"
 #include "io/scene_json.h"
 
@@ -55,7 +55,7 @@ int run_fold(const FoldArgs& a) {
   if (a.scene.empty()) {
     scene = io::default_scene();
   } else {
-    io::SceneLoad L = io::load_scene_file(a.scene);
+    io::SceneLoad L = io::load_any_scene(a.scene);
     print_messages(L.warnings, "warning: ");
     if (!L.ok()) {
       print_messages(L.errors, "error: ");
@@ -84,14 +84,16 @@ int run_fold(const FoldArgs& a) {
   FoldMesh level_mesh;
   if (cut) level_mesh = mesh_at_level(R.tree, a.level, options);
   const FoldMesh& mesh = cut ? level_mesh : R.mesh;
+  // Check every output's extension before writing any, so bad arguments write nothing.
   for (const auto& out : a.outputs) {
-    auto dot = out.rfind('.');
-    std::string ext = dot == std::string::npos ? "" : out.substr(dot + 1);
-    if (ext != "obj") {
-      std::cerr << "paperfold: error: cannot write '" << out << "': only .obj output is supported so far\n";
+    if (!io::can_write_mesh(out)) {
+      std::cerr << "paperfold: error: cannot write '" << out << "': unknown extension (supported: "
+                << io::supported_mesh_extensions() << ")\n";
       return 2;
     }
-    if (std::string e = io::write_obj(out, mesh, scene.name); !e.empty()) {
+  }
+  for (const auto& out : a.outputs) {
+    if (std::string e = io::write_mesh_file(out, mesh, R.tree, scene.name, a.export_options); !e.empty()) {
       std::cerr << "paperfold: error: " << e << "\n";
       return 1;
     }
@@ -101,6 +103,25 @@ int run_fold(const FoldArgs& a) {
     if (a.report == "-" || a.outputs.empty()) std::cout << report;
   } else if (!write_text(a.report, report)) {
     std::cerr << "paperfold: error: cannot write report '" << a.report << "'\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_convert(const std::string& in, const std::string& out) {
+  io::SceneLoad L = io::load_any_scene(in);
+  print_messages(L.warnings, "warning: ");
+  if (!L.ok()) {
+    print_messages(L.errors, "error: ");
+    return 2;
+  }
+  const auto dot = out.rfind('.');
+  if (dot == std::string::npos || out.substr(dot) != ".json") {
+    std::cerr << "paperfold: error: convert writes a scene .json, not '" << out << "'\n";
+    return 2;
+  }
+  if (std::string e = io::save_scene_file(out, *L.scene); !e.empty()) {
+    std::cerr << "paperfold: error: " << e << "\n";
     return 1;
   }
   return 0;

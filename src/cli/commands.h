@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/options.h"
+#include "io/mesh_formats.h"
 
 namespace paperfold::cli {
 
@@ -19,8 +20,12 @@ struct FoldArgs {
   std::string report;
   int level = -1;
   OptionOverrides overrides;
+  io::ExportOptions export_options;
 };
 int run_fold(const FoldArgs& args);
+
+// Any readable scene (.json, .fold, .svg) to a scene .json.
+int run_convert(const std::string& in, const std::string& out);
 
 int run_example(const std::string& name, int points, const std::string& out);
 

@@ -43,11 +43,19 @@ int main(int argc, char** argv) {
   paperfold::cli::FoldArgs fold_args;
   std::vector<std::string> storage;
   auto* fold = app.add_subcommand("fold", "fold a scene headless: mesh files and a JSON report");
-  fold->add_option("scene", fold_args.scene, "scene JSON (default: the embedded default scene)");
-  fold->add_option("-o,--output", fold_args.outputs, "mesh file to write (.obj); may be repeated");
+  fold->add_option("scene", fold_args.scene, "")->description("scene: .json, .fold (crease pattern + folded frame) or .svg outline");
+  fold->add_option("-o,--output", fold_args.outputs, "mesh file to write, by extension: .obj .glb .ply .fold .svg; may be repeated");
+  fold->add_flag("--textured", fold_args.export_options.obj_textured, "OBJ: also write .mtl and a grid .png, vt normalised");
+  fold->add_flag("--svg-labels", fold_args.export_options.svg_labels, "SVG: label creases with fold angle and level");
+  fold->add_flag("--fold-join-edges", fold_args.export_options.fold.join_flat_edges, "FOLD: flat triangulation edges as J, not F");
   fold->add_option("--report", fold_args.report, "report JSON path ('-' for stdout; stdout when no -o)");
   fold->add_option("--level", fold_args.level, "cut the recursion at this subdivision level")->check(CLI::NonNegativeNumber);
   add_option_flags(fold, fold_args.overrides, storage);
+
+  std::string conv_in, conv_out;
+  auto* convert = app.add_subcommand("convert", "convert a .fold or .svg outline into a scene .json");
+  convert->add_option("input", conv_in, "input .fold, .svg or .json")->required();
+  convert->add_option("output", conv_out, "scene .json to write")->required();
 
   std::string ex_name, ex_out;
   int ex_points = 48;
@@ -74,6 +82,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (fold->parsed()) return paperfold::cli::run_fold(fold_args);
+  if (convert->parsed()) return paperfold::cli::run_convert(conv_in, conv_out);
   if (example->parsed()) return paperfold::cli::run_example(ex_name, ex_points, ex_out);
 #ifdef PAPERFOLD_HAS_STUDIO
   if (view->parsed()) return paperfold::app::run_view(view_args);

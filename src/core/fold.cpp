@@ -114,11 +114,13 @@ FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& o
   for (int k = 0; k < nv; ++k) slot[order[k]] = k;
   M.position.resize(nv);
   M.pattern.resize(nv);
+  M.vertex_point.resize(nv);
   // Mean value coordinates per region, for interior Steiner points.
   std::vector<double> w;
   for (int k = 0; k < nv; ++k) {
     int i = order[k];
     M.pattern[k] = P.pattern[i];
+    M.vertex_point[k] = P.source_point[i];
     if (P.source_point[i] >= 0) {
       M.position[k] = T.position[P.source_point[i]];
     } else if (P.on_segment[i][0] >= 0) {

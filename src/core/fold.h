@@ -17,6 +17,7 @@ struct FoldMesh {
   // Per vertex. Vertices 0..n-1 are the scene's contour points in input order.
   std::vector<Vec3> position;
   std::vector<Vec2> pattern;
+  std::vector<int> vertex_point;  // subdivision-tree point id, -1 for a Steiner point of the refinement
   // Per triangle, counter-clockwise in pattern space; the region (tree index) it belongs to.
   std::vector<Tri> triangles;
   std::vector<int> triangle_region;

@@ -14,14 +14,15 @@ namespace paperfold::io {
 namespace {
 
 using json = nlohmann::json;
-constexpr int kMaxNesting = 64;
 
 Message err(const std::string& source, const std::string& code, const std::string& text, int index = -1) {
   return {Message::Severity::Error, code, source + ": " + text, index};
 }
 
+}  // namespace
+
 // Deepest bracket nesting outside strings (so deeply nested input is refused before parsing).
-int nesting_depth(const std::string& text) {
+int json_nesting_depth(const std::string& text) {
   int depth = 0, worst = 0;
   bool in_string = false, escape = false;
   for (char c : text) {
@@ -37,6 +38,8 @@ int nesting_depth(const std::string& text) {
   }
   return worst;
 }
+
+namespace {
 
 void line_column(const std::string& text, size_t byte, int& line, int& column) {
   line = 1;
@@ -64,8 +67,8 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
     L.errors.push_back(err(source, "empty_file", "the file is empty"));
     return L;
   }
-  if (nesting_depth(text) > kMaxNesting) {
-    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxNesting) + " levels"));
+  if (json_nesting_depth(text) > kMaxJsonNesting) {
+    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
     return L;
   }
   json j;

@@ -30,6 +30,10 @@ std::string save_scene_file(const std::string& path, const Scene& scene);
 Scene default_scene();
 std::string default_scene_json();
 
+// Deepest [ / { nesting outside strings; inputs deeper than kMaxJsonNesting are refused unparsed.
+inline constexpr int kMaxJsonNesting = 64;
+int json_nesting_depth(const std::string& text);
+
 // Options as a JSON object (field name -> value), and back (used for "settings").
 std::string options_to_json(const FoldOptions& options);
 

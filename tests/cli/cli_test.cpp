@@ -102,3 +102,31 @@ TEST(Cli, EmbeddedDefaultAndExamples) {
   EXPECT_NE(e.out.find("\"contour\""), std::string::npos);
   EXPECT_EQ(run("example nosuch").code, 2);
 }
+
+TEST(Cli, OutputsByExtensionSeveralAtOnce) {
+  const std::string base = tmp("multi");
+  CliRun r = run("fold " + asset("accordion.json") + " -o " + base + ".obj -o " + base + ".glb -o " + base +
+                 ".ply -o " + base + ".fold -o " + base + ".svg --svg-labels --report " + base + ".json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* ext : {".obj", ".glb", ".ply", ".fold", ".svg", ".json"})
+    EXPECT_GT(std::filesystem::file_size(base + ext), 100u) << ext;
+  CliRun bad = run("fold " + asset("accordion.json") + " -o " + base + "2.obj -o " + base + "2.stl");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("unknown extension"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "2.obj")) << "nothing written when one output is bad";
+}
+
+TEST(Cli, ConvertFoldToScene) {
+  // Our own FOLD export converts back into a scene that folds.
+  const std::string f = tmp("conv.fold"), s = tmp("conv.json");
+  ASSERT_EQ(run("fold " + asset("oblique-fold.json") + " -o " + f).code, 0);
+  CliRun c = run("convert " + f + " " + s);
+  ASSERT_EQ(c.code, 0) << c.err;
+  CliRun r = run("fold " + s);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["max_rel_edge_error"].get<double>() < 1e-6, true);
+  std::ofstream(tmp("broken.fold")) << "{\"vertices_coords\": [[0,0]], \"edges_vertices\": []}";
+  CliRun b = run("convert " + tmp("broken.fold") + " " + tmp("never.json"));
+  EXPECT_EQ(b.code, 2);
+  EXPECT_FALSE(b.err.empty());
+}

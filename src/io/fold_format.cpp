@@ -1,0 +1,327 @@
+#include "io/fold_format.h"
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+namespace paperfold::io {
+namespace {
+
+using json = nlohmann::json;
+
+Message err(const std::string& source, const std::string& code, const std::string& text, int index = -1) {
+  return {Message::Severity::Error, code, source + ": " + text, index};
+}
+
+// Frame k: 0 is the key frame, k > 0 is file_frames[k-1]; frame_inherit pulls in the parent's fields.
+bool resolve_frame(const json& file, int k, json& out, std::string& problem, int depth = 0) {
+  if (depth > 32) {
+    problem = "frame_parent chain is too long or cyclic";
+    return false;
+  }
+  if (k == 0) {
+    out = json::object();
+    for (auto it = file.begin(); it != file.end(); ++it)
+      if (it.key().rfind("file_", 0) != 0) out[it.key()] = it.value();
+    return true;
+  }
+  const json& frames = file["file_frames"];
+  const json& f = frames[k - 1];
+  if (!f.is_object()) {
+    problem = "file_frames[" + std::to_string(k - 1) + "] is not an object";
+    return false;
+  }
+  out = json::object();
+  if (f.value("frame_inherit", false)) {
+    const json& parent = f.contains("frame_parent") ? f["frame_parent"] : json(0);
+    if (!parent.is_number_integer() || parent.get<int>() < 0 || parent.get<int>() > int(frames.size()) ||
+        parent.get<int>() == k) {
+      problem = "file_frames[" + std::to_string(k - 1) + "].frame_parent is not a valid frame index";
+      return false;
+    }
+    if (!resolve_frame(file, parent.get<int>(), out, problem, depth + 1)) return false;
+  }
+  for (auto it = f.begin(); it != f.end(); ++it) out[it.key()] = it.value();
+  return true;
+}
+
+// Reads vertices_coords; dim is 2 or 3 (2D coordinates read as z = 0).
+bool read_coords(const json& frame, const std::string& where, std::vector<Vec3>& out, bool& planar, std::string& problem) {
+  if (!frame.contains("vertices_coords") || !frame["vertices_coords"].is_array()) {
+    problem = where + " has no vertices_coords";
+    return false;
+  }
+  const json& V = frame["vertices_coords"];
+  planar = true;
+  out.clear();
+  for (size_t i = 0; i < V.size(); ++i) {
+    const json& p = V[i];
+    if (!p.is_array() || p.size() < 2 || p.size() > 3) {
+      problem = where + ".vertices_coords[" + std::to_string(i) + "] must be 2 or 3 numbers";
+      return false;
+    }
+    Vec3 q(0, 0, 0);
+    for (size_t d = 0; d < p.size(); ++d) {
+      if (!p[d].is_number()) {
+        problem = where + ".vertices_coords[" + std::to_string(i) + "] must be 2 or 3 numbers";
+        return false;
+      }
+      q[d] = p[d].get<double>();
+    }
+    if (q.z() != 0) planar = false;
+    out.push_back(q);
+  }
+  return true;
+}
+
+}  // namespace
+
+SceneLoad parse_fold(const std::string& text, const std::string& source) {
+  SceneLoad L;
+  if (json_nesting_depth(text) > kMaxJsonNesting) {
+    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
+    return L;
+  }
+  json file;
+  try {
+    file = json::parse(text);
+  } catch (const json::parse_error& e) {
+    L.errors.push_back(err(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
+    return L;
+  }
+  if (!file.is_object()) {
+    L.errors.push_back(err(source, "wrong_type", "a FOLD file is a JSON object"));
+    return L;
+  }
+  const int frames = 1 + (file.contains("file_frames") && file["file_frames"].is_array() ? int(file["file_frames"].size()) : 0);
+  // The flat frame: the first with planar coordinates and border edges; the folded frame: another
+  // frame with as many vertices and non-planar 3D coordinates.
+  int flat = -1, folded = -1;
+  std::vector<Vec3> flat_coords, folded_coords;
+  json flat_frame;
+  std::string problem;
+  for (int k = 0; k < frames && flat < 0; ++k) {
+    json f;
+    if (!resolve_frame(file, k, f, problem)) {
+      L.errors.push_back(err(source, "bad_frame", problem));
+      return L;
+    }
+    std::vector<Vec3> c;
+    bool planar = false;
+    const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
+    if (!f.contains("vertices_coords")) continue;
+    if (!read_coords(f, where, c, planar, problem)) {
+      L.errors.push_back(err(source, "wrong_type", problem));
+      return L;
+    }
+    if (planar && f.contains("edges_vertices")) {
+      flat = k;
+      flat_coords = c;
+      flat_frame = f;
+    }
+  }
+  if (flat < 0) {
+    L.errors.push_back(err(source, "no_flat_frame",
+                           "no flat crease-pattern frame (2D vertices_coords with edges); folded-only files are "
+                           "not supported yet"));
+    return L;
+  }
+  // The folded frame: a frame over the same vertices with 3D coordinates (a genuinely non-planar one
+  // first, preferring a child of the flat frame). Frames with another vertex count are other patterns.
+  int mismatched = -1, mismatched_count = 0;
+  int best_score = -1;
+  for (int k = 0; k < frames; ++k) {
+    if (k == flat) continue;
+    json f;
+    if (!resolve_frame(file, k, f, problem)) continue;
+    if (!f.contains("vertices_coords")) continue;
+    std::vector<Vec3> c;
+    bool planar = false;
+    const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
+    if (!read_coords(f, where, c, planar, problem)) {
+      L.errors.push_back(err(source, "wrong_type", problem));
+      return L;
+    }
+    if (c.size() != flat_coords.size()) {
+      if (mismatched < 0) { mismatched = k; mismatched_count = int(c.size()); }
+      continue;
+    }
+    const int parent = f.contains("frame_parent") && f["frame_parent"].is_number_integer() ? f["frame_parent"].get<int>() : -1;
+    const int score = (planar ? 0 : 2) + (parent == flat ? 1 : 0);
+    if (score > best_score) {
+      best_score = score;
+      folded = k;
+      folded_coords = c;
+    }
+  }
+  if (folded < 0 && mismatched >= 0) {
+    L.errors.push_back(err(source, "count_mismatch",
+                           (mismatched == 0 ? std::string("key frame") : "file_frames[" + std::to_string(mismatched - 1) + "]") +
+                               " has " + std::to_string(mismatched_count) + " vertices_coords but the flat frame has " +
+                               std::to_string(flat_coords.size()) + "; no frame folds the flat one"));
+    return L;
+  }
+  const json& F = flat_frame;
+  const int nv = int(flat_coords.size());
+  if (!F["edges_vertices"].is_array()) {
+    L.errors.push_back(err(source, "wrong_type", "edges_vertices must be an array"));
+    return L;
+  }
+  const json& E = F["edges_vertices"];
+  if (!F.contains("edges_assignment") || !F["edges_assignment"].is_array()) {
+    L.errors.push_back(err(source, "missing_field", "edges_assignment is missing: the border edges (B) cannot be found"));
+    return L;
+  }
+  const json& A = F["edges_assignment"];
+  if (A.size() != E.size()) {
+    L.errors.push_back(err(source, "count_mismatch", "edges_assignment has " + std::to_string(A.size()) +
+                                                        " entries but edges_vertices has " + std::to_string(E.size())));
+    return L;
+  }
+  if (F.contains("edges_foldAngle") && F["edges_foldAngle"].is_array() && F["edges_foldAngle"].size() != E.size()) {
+    L.errors.push_back(err(source, "count_mismatch", "edges_foldAngle has " + std::to_string(F["edges_foldAngle"].size()) +
+                                                        " entries but edges_vertices has " + std::to_string(E.size())));
+    return L;
+  }
+  if (!F.contains("faces_vertices") || !F["faces_vertices"].is_array() || F["faces_vertices"].empty()) {
+    L.errors.push_back(err(source, "missing_field", "faces_vertices is missing or empty"));
+    return L;
+  }
+  static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
+  std::map<int, std::vector<int>> border;  // vertex -> border neighbours
+  int border_edges = 0;
+  for (size_t e = 0; e < E.size(); ++e) {
+    const json& ev = E[e];
+    if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_integer() || !ev[1].is_number_integer()) {
+      L.errors.push_back(err(source, "wrong_type", "edges_vertices[" + std::to_string(e) + "] must be two vertex indices", int(e)));
+      return L;
+    }
+    const int u = ev[0].get<int>(), v = ev[1].get<int>();
+    if (u < 0 || v < 0 || u >= nv || v >= nv || u == v) {
+      L.errors.push_back(err(source, "bad_index", "edges_vertices[" + std::to_string(e) + "] names vertex " +
+                                                      std::to_string(u < 0 || u >= nv ? u : v) + " of " + std::to_string(nv), int(e)));
+      return L;
+    }
+    if (!A[e].is_string() || !known.count(A[e].get<std::string>())) {
+      L.errors.push_back(err(source, "unknown_assignment", "edges_assignment[" + std::to_string(e) + "] = " + A[e].dump() +
+                                                              " is not one of B, M, V, F, U, C, J", int(e)));
+      return L;
+    }
+    if (A[e] == "B" || A[e] == "b") {
+      border[u].push_back(v);
+      border[v].push_back(u);
+      ++border_edges;
+    }
+  }
+  if (border_edges == 0) {
+    L.errors.push_back(err(source, "no_border", "no border edges (edges_assignment \"B\")"));
+    return L;
+  }
+  for (const auto& [v, nb] : border) {
+    if (nb.size() != 2) {
+      L.errors.push_back(err(source, "bad_border", "border vertex " + std::to_string(v) + " has " +
+                                                      std::to_string(nb.size()) + " border edges, not 2", v));
+      return L;
+    }
+  }
+  // Walk the loops.
+  std::set<int> seen;
+  std::vector<std::vector<int>> loops;
+  for (const auto& [start, nb] : border) {
+    if (seen.count(start)) continue;
+    std::vector<int> loop{start};
+    seen.insert(start);
+    int prev = start, cur = nb[0];
+    while (cur != start) {
+      loop.push_back(cur);
+      seen.insert(cur);
+      const auto& n2 = border[cur];
+      int next = n2[0] == prev ? n2[1] : n2[0];
+      prev = cur;
+      cur = next;
+      if (loop.size() > border.size()) break;
+    }
+    loops.push_back(std::move(loop));
+  }
+  if (loops.size() > 1) {
+    L.errors.push_back(err(source, "several_borders", "the border has " + std::to_string(loops.size()) +
+                                                         " loops; only a sheet with one outline (no holes, one piece) is supported"));
+    return L;
+  }
+  Scene s;
+  s.name = file.value("file_title", file.value("frame_title", source));
+  for (int v : loops[0]) {
+    s.pattern.emplace_back(flat_coords[v].x(), flat_coords[v].y());
+    s.contour.push_back(folded >= 0 ? folded_coords[v] : flat_coords[v]);
+  }
+  if (folded < 0)
+    L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; opened as a flat sheet", -1});
+  L.scene = std::move(s);
+  return L;
+}
+
+std::string mesh_to_fold(const FoldMesh& M, const SubdivisionTree& T, const std::string& name,
+                         const FoldExportOptions& options) {
+  using ojson = nlohmann::ordered_json;
+  // Arrays are filled as locals and moved in: ordered_json keeps its keys in a vector, so references
+  // into it do not survive adding the next key.
+  ojson V = ojson::array(), EV = ojson::array(), EA = ojson::array(), EF = ojson::array(), FV = ojson::array();
+  for (const auto& p : M.pattern) V.push_back({p.x(), p.y()});
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    EV.push_back({M.edges[e][0], M.edges[e][1]});
+    switch (M.edge_class[e]) {
+      case EdgeClass::Boundary: EA.push_back("B"); break;
+      case EdgeClass::Mountain: EA.push_back("M"); break;
+      case EdgeClass::Valley: EA.push_back("V"); break;
+      case EdgeClass::Flat: EA.push_back(options.join_flat_edges ? "J" : "F"); break;
+    }
+    const bool crease = M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley;
+    EF.push_back(crease ? M.edge_dihedral[e] * 180.0 / M_PI : 0.0);
+  }
+  for (const auto& t : M.triangles) FV.push_back({t[0], t[1], t[2]});
+  // Where each split's fold runs (mesh vertex ids) and, for cubics, the curve's coefficients.
+  std::map<int, int> vertex_of_point;
+  for (size_t v = 0; v < M.vertex_point.size(); ++v)
+    if (M.vertex_point[v] >= 0) vertex_of_point[M.vertex_point[v]] = int(v);
+  ojson splits = ojson::array();
+  for (const auto& s : T.splits) {
+    ojson poly = ojson::array();
+    for (int p : s.polyline) {
+      auto it = vertex_of_point.find(p);
+      poly.push_back(it == vertex_of_point.end() ? -1 : it->second);
+    }
+    ojson entry = {{"level", s.level}, {"kind", to_string(s.kind)}, {"polyline", std::move(poly)}};
+    if (s.kind == SplitKind::Curved) {
+      entry["cubic"] = {{"form", "c(s) = P0 + s (P1 - P0) + s (1 - s) (a + b s)"},
+                        {"a", {s.cubic_a.x(), s.cubic_a.y(), s.cubic_a.z()}},
+                        {"b", {s.cubic_b.x(), s.cubic_b.y(), s.cubic_b.z()}}};
+    }
+    splits.push_back(std::move(entry));
+  }
+  ojson folded_coords = ojson::array();
+  for (const auto& p : M.position) folded_coords.push_back({p.x(), p.y(), p.z()});
+  ojson folded;
+  folded["frame_classes"] = {"foldedForm"};
+  folded["frame_parent"] = 0;
+  folded["frame_inherit"] = true;
+  folded["vertices_coords"] = std::move(folded_coords);
+
+  ojson j;
+  j["file_spec"] = 1.2;
+  j["file_creator"] = "paperfold";
+  j["file_title"] = name;
+  j["file_classes"] = {"singleModel"};
+  j["frame_classes"] = {"creasePattern"};
+  j["frame_title"] = "crease pattern";
+  j["vertices_coords"] = std::move(V);
+  j["edges_vertices"] = std::move(EV);
+  j["edges_assignment"] = std::move(EA);
+  j["edges_foldAngle"] = std::move(EF);
+  j["faces_vertices"] = std::move(FV);
+  j["paperfold:splits"] = std::move(splits);
+  j["file_frames"] = ojson::array({std::move(folded)});
+  return j.dump(1) + "\n";
+}
+
+}  // namespace paperfold::io

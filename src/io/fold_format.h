@@ -1,0 +1,24 @@
+// FOLD (spec 1.2), the origami ecosystem's JSON format: import a crease pattern with its folded form
+// as a scene, export a fold mesh as a crease pattern frame with a folded-form child frame.
+#pragma once
+#include <string>
+
+#include "core/fold.h"
+#include "io/scene_json.h"
+
+namespace paperfold::io {
+
+// The border loop (edges "B", in order) of the flat frame is the pattern; the same vertices in the
+// folded frame (3D, in the key frame or in file_frames) are the contour. A file with only a flat frame
+// opens as a flat sheet. Problems are named with the field and index.
+SceneLoad parse_fold(const std::string& text, const std::string& source = "fold");
+
+struct FoldExportOptions {
+  bool join_flat_edges = false;  // other triangulation edges as "J" (join) instead of "F" (flat)
+};
+// Crease pattern key frame (2D), folded-form child frame (3D), B/M/V/F(J), edges_foldAngle in degrees
+// (valley positive), faces_vertices; subdivision splits and cubic coefficients under "paperfold:".
+std::string mesh_to_fold(const FoldMesh& mesh, const SubdivisionTree& tree, const std::string& name,
+                         const FoldExportOptions& options = {});
+
+}  // namespace paperfold::io

@@ -1,0 +1,435 @@
+#include "io/mesh_formats.h"
+
+#include <stb_image_write.h>
+
+#include <Eigen/Geometry>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "io/obj.h"
+
+#include <tiny_gltf.h>
+
+namespace paperfold::io {
+namespace {
+
+std::string write_text(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot write " + path;
+    out << text;
+    if (!out) return "writing " + path + " failed";
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot replace " + path;
+  return {};
+}
+
+std::string extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e.empty() ? e : e.substr(1);
+}
+
+long long key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
+}
+
+}  // namespace
+
+RenderMesh split_normals(const FoldMesh& M) {
+  RenderMesh R;
+  Eigen::AlignedBox2d box;
+  for (const auto& p : M.pattern) box.extend(p);
+  R.uv_offset = box.min();
+  R.uv_scale = std::max(box.sizes().maxCoeff(), 1e-300);
+  std::map<long long, bool> sharp;  // creases and border
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    sharp[key(M.edges[e][0], M.edges[e][1])] = M.edge_class[e] != EdgeClass::Flat;
+  const size_t F = M.triangles.size();
+  std::vector<Vec3> fn(F);
+  for (size_t f = 0; f < F; ++f) {
+    const Tri& t = M.triangles[f];
+    fn[f] = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]);  // area weighted
+  }
+  // Corners (face, k) around each vertex, joined across smooth edges (union-find).
+  std::vector<int> parent(F * 3);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::map<std::pair<long long, int>, int> corner_at;  // (edge, vertex) -> first corner seen
+  for (size_t f = 0; f < F; ++f) {
+    const Tri& t = M.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const int v = t[k];
+      for (int other : {t[(k + 1) % 3], t[(k + 2) % 3]}) {
+        const long long e = key(v, other);
+        if (sharp.count(e) && sharp[e]) continue;
+        auto [it, fresh] = corner_at.emplace(std::make_pair(e, v), int(f * 3 + k));
+        if (!fresh) parent[find(int(f * 3 + k))] = find(it->second);
+      }
+    }
+  }
+  std::map<int, int> vertex_of_group;
+  std::map<int, Vec3> normal_of_group;
+  for (size_t c = 0; c < F * 3; ++c) normal_of_group[find(int(c))] += fn[c / 3];
+  for (size_t f = 0; f < F; ++f) {
+    Tri out;
+    for (int k = 0; k < 3; ++k) {
+      const int g = find(int(f * 3 + k));
+      auto [it, fresh] = vertex_of_group.emplace(g, int(R.position.size()));
+      if (fresh) {
+        const int v = M.triangles[f][k];
+        R.position.push_back(M.position[v]);
+        Vec3 n = normal_of_group[g];
+        R.normal.push_back(n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 0, 1));
+        R.uv.push_back((M.pattern[v] - R.uv_offset) / R.uv_scale);
+      }
+      out[k] = it->second;
+    }
+    R.triangles.push_back(out);
+  }
+  return R;
+}
+
+std::string mesh_to_ply(const FoldMesh& M, const std::string& name) {
+  std::ostringstream o;
+  o.precision(12);
+  o << "ply\nformat ascii 1.0\ncomment paperfold fold mesh " << name
+    << "\ncomment u v = pattern coordinates in scene units\n";
+  o << "element vertex " << M.position.size()
+    << "\nproperty double x\nproperty double y\nproperty double z\nproperty double u\nproperty double v\n";
+  o << "element face " << M.triangles.size()
+    << "\nproperty list uchar int vertex_indices\nproperty double rel_edge_error\n";
+  o << "element edge " << M.edges.size()
+    << "\nproperty int vertex1\nproperty int vertex2\nproperty double rel_error\nproperty double dihedral\n"
+       "property int split\nproperty uchar edge_class\nend_header\n";
+  for (size_t v = 0; v < M.position.size(); ++v)
+    o << M.position[v].x() << " " << M.position[v].y() << " " << M.position[v].z() << " " << M.pattern[v].x() << " "
+      << M.pattern[v].y() << "\n";
+  std::map<long long, double> err;
+  for (size_t e = 0; e < M.edges.size(); ++e) err[key(M.edges[e][0], M.edges[e][1])] = M.edge_rel_error[e];
+  for (const auto& t : M.triangles) {
+    double f = std::max({err[key(t[0], t[1])], err[key(t[1], t[2])], err[key(t[2], t[0])]});
+    o << "3 " << t[0] << " " << t[1] << " " << t[2] << " " << f << "\n";
+  }
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    o << M.edges[e][0] << " " << M.edges[e][1] << " " << M.edge_rel_error[e] << " " << M.edge_dihedral[e] << " "
+      << M.edge_split[e] << " " << int(M.edge_class[e]) << "\n";
+  return o.str();
+}
+
+std::string mesh_to_svg(const FoldMesh& M, const SubdivisionTree& T, bool labels) {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : M.pattern) box.extend(p);
+  const double size = std::max(box.sizes().maxCoeff(), 1e-300);
+  const double W = 1000.0, margin = 20.0, k = (W - 2 * margin) / size;
+  const double H = box.sizes().y() * k + 2 * margin, Wd = box.sizes().x() * k + 2 * margin;
+  auto X = [&](const Vec2& p) { return margin + (p.x() - box.min().x()) * k; };
+  auto Y = [&](const Vec2& p) { return margin + (box.max().y() - p.y()) * k; };  // SVG y points down
+  std::ostringstream o;
+  o.precision(6);
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Wd
+    << "\" height=\"" << H << "\" viewBox=\"0 0 " << Wd << " " << H << "\">\n";
+  o << "<!-- paperfold crease pattern: border black, mountain red dash-dot, valley blue dashed -->\n";
+  const char* style[4] = {"stroke=\"#000000\" stroke-width=\"2\"",
+                          "stroke=\"#ff0000\" stroke-width=\"1.5\" stroke-dasharray=\"10 3 2 3\"",
+                          "stroke=\"#0000ff\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"", ""};
+  const char* group[4] = {"border", "mountain", "valley", ""};
+  for (int c = 0; c < 3; ++c) {
+    o << "<g id=\"" << group[c] << "\" fill=\"none\" " << style[c] << ">\n";
+    for (size_t e = 0; e < M.edges.size(); ++e) {
+      if (int(M.edge_class[e]) != c) continue;
+      const Vec2 &a = M.pattern[M.edges[e][0]], &b = M.pattern[M.edges[e][1]];
+      o << "<line x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"/>\n";
+    }
+    o << "</g>\n";
+  }
+  if (labels) {
+    o << "<g id=\"labels\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#333333\">\n";
+    for (size_t e = 0; e < M.edges.size(); ++e) {
+      if (M.edge_class[e] != EdgeClass::Mountain && M.edge_class[e] != EdgeClass::Valley) continue;
+      const Vec2 m = 0.5 * (M.pattern[M.edges[e][0]] + M.pattern[M.edges[e][1]]);
+      const int s = M.edge_split[e];
+      o << "<text x=\"" << X(m) << "\" y=\"" << Y(m) << "\">" << std::lround(M.edge_dihedral[e] * 180 / M_PI) << "°";
+      if (s >= 0 && s < int(T.splits.size())) o << " L" << T.splits[s].level;
+      o << "</text>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::string write_textured_obj(const std::string& path, const FoldMesh& M, const std::string& name) {
+  const RenderMesh R = split_normals(M);
+  const std::filesystem::path p(path);
+  const std::string stem = p.stem().string();
+  const std::string mtl = (p.parent_path() / (stem + ".mtl")).string();
+  const std::string png = (p.parent_path() / (stem + ".png")).string();
+  // A grid texture: 10 x 10 squares over the pattern's bounding square.
+  const int S = 512;
+  std::vector<unsigned char> img(size_t(S) * S * 3);
+  for (int y = 0; y < S; ++y)
+    for (int x = 0; x < S; ++x) {
+      const bool line = x % (S / 10) < 2 || y % (S / 10) < 2;
+      unsigned char* q = &img[(size_t(y) * S + x) * 3];
+      q[0] = line ? 90 : 245;
+      q[1] = line ? 110 : 240;
+      q[2] = line ? 160 : 225;
+    }
+  if (!stbi_write_png(png.c_str(), S, S, 3, img.data(), S * 3)) return "cannot write " + png;
+  std::ostringstream m;
+  m << "# paperfold material\nnewmtl paper\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd " << stem << ".png\n";
+  if (std::string e = write_text(mtl, m.str()); !e.empty()) return e;
+  std::ostringstream o;
+  o.precision(12);
+  o << "# paperfold fold mesh, textured: vt = (pattern - offset) / scale; pattern = vt * scale + offset\n";
+  o << "# paperfold uv_offset " << R.uv_offset.x() << " " << R.uv_offset.y() << " uv_scale " << R.uv_scale << "\n";
+  o << "mtllib " << stem << ".mtl\no " << (name.empty() ? "sheet" : name) << "\nusemtl paper\n";
+  for (const auto& x : R.position) o << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
+  for (const auto& u : R.uv) o << "vt " << u.x() << " " << u.y() << "\n";
+  for (const auto& n : R.normal) o << "vn " << n.x() << " " << n.y() << " " << n.z() << "\n";
+  for (const auto& t : R.triangles) {
+    o << "f";
+    for (int k : t) o << " " << k + 1 << "/" << k + 1 << "/" << k + 1;
+    o << "\n";
+  }
+  return write_text(path, o.str());
+}
+
+std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name) {
+  const RenderMesh R = split_normals(M);
+  tinygltf::Model model;
+  tinygltf::Buffer buffer;
+  auto append = [&](const void* data, size_t bytes) {
+    size_t offset = buffer.data.size();
+    const auto* b = static_cast<const unsigned char*>(data);
+    buffer.data.insert(buffer.data.end(), b, b + bytes);
+    while (buffer.data.size() % 4) buffer.data.push_back(0);
+    return offset;
+  };
+  std::vector<float> pos, nrm, uv;
+  std::vector<uint32_t> idx;
+  Eigen::AlignedBox3f box;
+  for (size_t v = 0; v < R.position.size(); ++v) {
+    Eigen::Vector3f p = R.position[v].cast<float>();
+    box.extend(p);
+    pos.insert(pos.end(), {p.x(), p.y(), p.z()});
+    nrm.insert(nrm.end(), {float(R.normal[v].x()), float(R.normal[v].y()), float(R.normal[v].z())});
+    uv.insert(uv.end(), {float(R.uv[v].x()), float(1.0 - R.uv[v].y())});  // glTF: v points down the image
+  }
+  for (const auto& t : R.triangles) idx.insert(idx.end(), {uint32_t(t[0]), uint32_t(t[1]), uint32_t(t[2])});
+  struct View { size_t offset, bytes; int target; };
+  const View views[4] = {{append(pos.data(), pos.size() * 4), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER},
+                         {append(nrm.data(), nrm.size() * 4), nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER},
+                         {append(uv.data(), uv.size() * 4), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER},
+                         {append(idx.data(), idx.size() * 4), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER}};
+  model.buffers.push_back(buffer);
+  const int types[4] = {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC2, TINYGLTF_TYPE_SCALAR};
+  const size_t counts[4] = {R.position.size(), R.position.size(), R.position.size(), idx.size()};
+  for (int i = 0; i < 4; ++i) {
+    tinygltf::BufferView bv;
+    bv.buffer = 0;
+    bv.byteOffset = views[i].offset;
+    bv.byteLength = views[i].bytes;
+    bv.target = views[i].target;
+    model.bufferViews.push_back(bv);
+    tinygltf::Accessor a;
+    a.bufferView = i;
+    a.componentType = i == 3 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT : TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.count = counts[i];
+    a.type = types[i];
+    if (i == 0 && !box.isEmpty()) {
+      a.minValues = {box.min().x(), box.min().y(), box.min().z()};
+      a.maxValues = {box.max().x(), box.max().y(), box.max().z()};
+    }
+    model.accessors.push_back(a);
+  }
+  tinygltf::Material mat;
+  mat.name = "paper";
+  mat.doubleSided = true;
+  mat.pbrMetallicRoughness.baseColorFactor = {0.96, 0.94, 0.88, 1.0};
+  mat.pbrMetallicRoughness.metallicFactor = 0.0;
+  mat.pbrMetallicRoughness.roughnessFactor = 0.9;
+  model.materials.push_back(mat);
+  tinygltf::Primitive prim;
+  prim.attributes = {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}};
+  prim.indices = 3;
+  prim.material = 0;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.name = name.empty() ? "sheet" : name;
+  mesh.primitives.push_back(prim);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.mesh = 0;
+  node.name = mesh.name;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  model.asset.version = "2.0";
+  model.asset.generator = "paperfold";
+  // Pattern coordinates in scene units stay recoverable: uv = (pattern - offset) / scale.
+  model.asset.extras = tinygltf::Value(tinygltf::Value::Object{
+      {"paperfold_uv_offset", tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(R.uv_offset.x()), tinygltf::Value(R.uv_offset.y())})},
+      {"paperfold_uv_scale", tinygltf::Value(R.uv_scale)}});
+  tinygltf::TinyGLTF gltf;
+  const std::string tmp = path + ".tmp";
+  if (!gltf.WriteGltfSceneToFile(&model, tmp, false, true, false, true)) return "cannot write " + path;
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot replace " + path;
+  return {};
+}
+
+const char* supported_mesh_extensions() { return "obj, glb, ply, fold, svg"; }
+
+bool can_write_mesh(const std::string& path) {
+  const std::string ext = extension(path);
+  return ext == "obj" || ext == "glb" || ext == "ply" || ext == "fold" || ext == "svg";
+}
+
+std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const SubdivisionTree& tree,
+                            const std::string& name, const ExportOptions& options) {
+  const std::string ext = extension(path);
+  if (ext == "obj") return options.obj_textured ? write_textured_obj(path, mesh, name) : write_obj(path, mesh, name);
+  if (ext == "glb") return write_glb(path, mesh, name);
+  if (ext == "ply") return write_text(path, mesh_to_ply(mesh, name));
+  if (ext == "fold") return write_text(path, mesh_to_fold(mesh, tree, name, options.fold));
+  if (ext == "svg") return write_text(path, mesh_to_svg(mesh, tree, options.svg_labels));
+  return "cannot write '" + path + "': unknown extension '." + ext + "' (supported: " + supported_mesh_extensions() + ")";
+}
+
+SceneLoad parse_svg_outline(const std::string& text, const std::string& source) {
+  SceneLoad L;
+  auto fail = [&](const std::string& code, const std::string& msg) {
+    L.errors.push_back({Message::Severity::Error, code, source + ": " + msg, -1});
+    return L;
+  };
+  // Attribute value of the first element named tag.
+  auto attribute = [&](const std::string& tag, const std::string& attr, size_t& at) -> std::string {
+    at = text.find("<" + tag);
+    while (at != std::string::npos && std::isalpha(static_cast<unsigned char>(text[at + 1 + tag.size()])))
+      at = text.find("<" + tag, at + 1);
+    if (at == std::string::npos) return {};
+    const size_t end = text.find('>', at);
+    const std::string element = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    for (char q : {'"', '\''}) {
+      const std::string needle = " " + attr + "=" + q;
+      size_t a = element.find(needle);
+      if (a == std::string::npos) {
+        const std::string needle2 = "\n" + attr + "=" + q;
+        a = element.find(needle2);
+      }
+      if (a == std::string::npos) continue;
+      a += needle.size();
+      const size_t b = element.find(q, a);
+      return element.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    }
+    return {};
+  };
+  std::vector<Vec2> pts;
+  size_t at = 0;
+  std::string points = attribute("polygon", "points", at);
+  if (!points.empty()) {
+    for (char& c : points)
+      if (c == ',') c = ' ';
+    std::istringstream in(points);
+    double x, y;
+    while (in >> x >> y) pts.emplace_back(x, y);
+  } else {
+    std::string d = attribute("path", "d", at);
+    if (d.empty()) return fail("no_outline", "no <polygon points=...> or <path d=...> found");
+    // Tokenise commands and numbers.
+    std::vector<std::string> tok;
+    for (size_t i = 0; i < d.size();) {
+      const char c = d[i];
+      if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E') {
+        tok.emplace_back(1, c);
+        ++i;
+      } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.') {
+        size_t j = i + 1;
+        while (j < d.size() && (std::isdigit(static_cast<unsigned char>(d[j])) || d[j] == '.' || d[j] == 'e' ||
+                                d[j] == 'E' || ((d[j] == '-' || d[j] == '+') && (d[j - 1] == 'e' || d[j - 1] == 'E'))))
+          ++j;
+        tok.push_back(d.substr(i, j - i));
+        i = j;
+      } else {
+        ++i;
+      }
+    }
+    char cmd = 0;
+    Vec2 cur(0, 0);
+    bool closed = false;
+    for (size_t i = 0; i < tok.size();) {
+      if (std::isalpha(static_cast<unsigned char>(tok[i][0]))) {
+        cmd = tok[i][0];
+        ++i;
+        if (cmd == 'Z' || cmd == 'z') { closed = true; break; }
+        continue;
+      }
+      auto num = [&](size_t k) { return std::stod(tok.at(k)); };
+      try {
+        const bool rel = std::islower(static_cast<unsigned char>(cmd));
+        switch (std::toupper(static_cast<unsigned char>(cmd))) {
+          case 'M':
+          case 'L': {
+            Vec2 p(num(i), num(i + 1));
+            cur = rel ? Vec2(cur + p) : p;
+            i += 2;
+            if (cmd == 'M') cmd = 'L';
+            if (cmd == 'm') cmd = 'l';
+            break;
+          }
+          case 'H': cur.x() = rel ? cur.x() + num(i) : num(i); i += 1; break;
+          case 'V': cur.y() = rel ? cur.y() + num(i) : num(i); i += 1; break;
+          default:
+            return fail("unsupported_path", std::string("path command '") + cmd +
+                                                "' is a curve; only straight segments (M L H V Z) are supported");
+        }
+      } catch (const std::exception&) {
+        return fail("malformed_path", "path data ends in the middle of a command");
+      }
+      pts.push_back(cur);
+    }
+    if (!closed) return fail("open_path", "the outline path is not closed (no Z)");
+  }
+  if (pts.size() >= 2 && pts.front() == pts.back()) pts.pop_back();
+  Scene s;
+  s.name = source;
+  for (const Vec2& p : pts) {
+    s.pattern.emplace_back(p.x(), -p.y());  // SVG y points down; the pattern's y points up
+    s.contour.emplace_back(p.x(), -p.y(), 0.0);
+  }
+  L.scene = std::move(s);
+  L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG outline opens as a flat sheet", -1});
+  return L;
+}
+
+SceneLoad load_any_scene(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != "fold" && ext != "svg") return load_scene_file(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SceneLoad L;
+    L.errors.push_back({Message::Severity::Error, "cannot_open", path + ": cannot open the file", -1});
+    return L;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  SceneLoad L = ext == "fold" ? parse_fold(ss.str(), path) : parse_svg_outline(ss.str(), path);
+  if (L.scene && (L.scene->name.empty() || L.scene->name == path))
+    L.scene->name = std::filesystem::path(path).stem().string();
+  return L;
+}
+
+}  // namespace paperfold::io

@@ -1,0 +1,49 @@
+// Mesh files for the tools users go on to: OBJ (+MTL and texture), glTF binary, PLY, SVG crease
+// patterns; and the one entry that picks a writer by file extension.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/fold.h"
+#include "io/fold_format.h"
+
+namespace paperfold::io {
+
+struct ExportOptions {
+  bool obj_textured = false;     // OBJ: write name.mtl and name.png, vt normalised to [0,1]
+  bool svg_labels = false;       // SVG: fold angle and subdivision level next to each crease
+  FoldExportOptions fold;
+};
+
+// A copy of the mesh with vertices split along creases (and the border), so normals are shared only
+// across smooth edges: sharp creases render sharp. Normals per vertex; uv normalised to [0,1]
+// with uv = (pattern - uv_offset) / uv_scale.
+struct RenderMesh {
+  std::vector<Vec3> position, normal;
+  std::vector<Vec2> uv;
+  std::vector<Tri> triangles;
+  Vec2 uv_offset = Vec2::Zero();
+  double uv_scale = 1;
+};
+RenderMesh split_normals(const FoldMesh& mesh);
+
+std::string mesh_to_ply(const FoldMesh& mesh, const std::string& name);
+std::string mesh_to_svg(const FoldMesh& mesh, const SubdivisionTree& tree, bool labels);
+// Writes path (.obj) plus, when textured, the .mtl and a grid .png next to it.
+std::string write_textured_obj(const std::string& path, const FoldMesh& mesh, const std::string& name);
+std::string write_glb(const std::string& path, const FoldMesh& mesh, const std::string& name);
+
+// By extension: .obj .glb .ply .fold .svg. Returns an empty string on success, otherwise the reason.
+std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const SubdivisionTree& tree,
+                            const std::string& name, const ExportOptions& options = {});
+const char* supported_mesh_extensions();  // "obj, glb, ply, fold, svg"
+bool can_write_mesh(const std::string& path);  // the extension is one of those
+
+// SVG pattern outline: the first <polygon> or <path> (M/L/H/V/Z with straight segments only) is the
+// pattern; the contour is the flat sheet. Other SVG content is ignored.
+SceneLoad parse_svg_outline(const std::string& text, const std::string& source = "svg");
+
+// Any scene file by extension: .json (scene), .fold, .svg.
+SceneLoad load_any_scene(const std::string& path);
+
+}  // namespace paperfold::io

@@ -1,0 +1,366 @@
+// FOLD, OBJ (+MTL), glTF binary, PLY and SVG: round trips, independent readers, the shared FOLD samples
+// and every rejection with its message.
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "io/fold_format.h"
+#include "io/mesh_formats.h"
+
+using namespace paperfold;
+
+namespace {
+
+std::string tmp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("pf_formats_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+FoldResult folded(const char* name, int n = 40) {
+  FoldResult R = fold(make_example(name, n).scene, FoldOptions{});
+  EXPECT_TRUE(R.ok);
+  return R;
+}
+std::string first_error(const io::SceneLoad& L) { return L.errors.empty() ? "" : L.errors[0].text; }
+
+// Equal as closed loops: same points in the same cyclic order, either direction.
+template <class P>
+bool same_loop(const std::vector<P>& a, const std::vector<P>& b, double tol) {
+  if (a.size() != b.size() || a.empty()) return false;
+  const size_t n = a.size();
+  for (int dir : {1, -1})
+    for (size_t shift = 0; shift < n; ++shift) {
+      bool ok = true;
+      for (size_t i = 0; i < n && ok; ++i) ok = (a[i] - b[(shift + dir * long(i) + n * n) % n]).norm() <= tol;
+      if (ok) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+TEST(FoldFormat, RoundTripGivesTheSamePatternAndContour) {
+  for (const char* name : {"oblique-fold", "accordion", "curved-fold"}) {
+    ExampleScene ex = make_example(name, 40);
+    FoldResult R = fold(ex.scene, FoldOptions{});
+    ASSERT_TRUE(R.ok);
+    io::SceneLoad L = io::parse_fold(io::mesh_to_fold(R.mesh, R.tree, name), name);
+    ASSERT_TRUE(L.ok()) << first_error(L);
+    // The exported border is the contour, plus any chord ends inserted on contour edges.
+    const auto& P = ex.scene.pattern;
+    std::vector<Vec2> border2;
+    std::vector<Vec3> border3;
+    for (size_t i = 0; i < L.scene->pattern.size(); ++i) {
+      const Vec2 q = L.scene->pattern[i];
+      bool original = false;
+      for (const auto& p : P) original |= (p - q).norm() < 1e-9;
+      if (original) {
+        border2.push_back(q);
+        border3.push_back(L.scene->contour[i]);
+      }
+    }
+    EXPECT_TRUE(same_loop(border2, P, 1e-9)) << name;
+    EXPECT_TRUE(same_loop(border3, ex.scene.contour, 1e-9)) << name;
+  }
+}
+
+TEST(FoldFormat, ExportHasAssignmentsAnglesFacesAndAFoldedFrame) {
+  FoldResult R = folded("accordion", 60);
+  auto j = nlohmann::json::parse(io::mesh_to_fold(R.mesh, R.tree, "acc"));
+  EXPECT_EQ(j["faces_vertices"].size(), R.mesh.triangles.size());
+  EXPECT_EQ(j["edges_assignment"].size(), j["edges_vertices"].size());
+  EXPECT_EQ(j["edges_foldAngle"].size(), j["edges_vertices"].size());
+  int m = 0, v = 0;
+  for (size_t e = 0; e < j["edges_assignment"].size(); ++e) {
+    const std::string a = j["edges_assignment"][e];
+    const double angle = j["edges_foldAngle"][e];
+    if (a == "M") {
+      ++m;
+      EXPECT_LT(angle, 0);
+    } else if (a == "V") {
+      ++v;
+      EXPECT_GT(angle, 0);
+    } else {
+      EXPECT_EQ(angle, 0);
+    }
+  }
+  EXPECT_GT(m, 0);
+  EXPECT_GT(v, 0);
+  EXPECT_EQ(j["file_frames"][0]["frame_classes"][0], "foldedForm");
+  EXPECT_EQ(j["file_frames"][0]["vertices_coords"].size(), R.mesh.position.size());
+  EXPECT_EQ(j["vertices_coords"][0].size(), 2u) << "the key frame is the 2D crease pattern";
+  EXPECT_EQ(j["paperfold:splits"].size(), R.tree.splits.size());
+  io::FoldExportOptions join;
+  join.join_flat_edges = true;
+  auto jj = nlohmann::json::parse(io::mesh_to_fold(R.mesh, R.tree, "acc", join));
+  bool any_j = false;
+  for (const auto& a : jj["edges_assignment"]) any_j |= a == "J";
+  EXPECT_TRUE(any_j);
+}
+
+TEST(FoldFormat, SharedSamplesImport) {
+  const std::filesystem::path dir = std::filesystem::path(PAPERFOLD_SOURCE_DIR) / ".." / "shared" / "fold-examples";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir << " on this machine";
+  // Flat crease pattern + folded frame (Rabbit Ear pairs): they import, and the convex ones fold.
+  for (const char* f : {"strip-with-angle.fold", "panels-6x2-90deg.fold", "square-tube-with-overlap.fold",
+                        "command-strip.fold", "maze-u.fold", "cube-octagon.fold"}) {
+    io::SceneLoad L = io::load_any_scene((dir / f).string());
+    ASSERT_TRUE(L.ok()) << f << ": " << first_error(L);
+    EXPECT_GE(L.scene->pattern.size(), 4u) << f;
+    FoldResult R = fold(*L.scene, FoldOptions{});
+    EXPECT_TRUE(R.ok) << f << ": " << (R.errors.empty() ? "" : R.errors[0].text);
+    if (R.ok) {
+      EXPECT_GT(R.mesh.triangles.size(), 0u) << f;
+    }
+  }
+  // The folded strip is an exact isometry with straight creases: the fold recovers it exactly.
+  io::SceneLoad strip = io::load_any_scene((dir / "strip-with-angle.fold").string());
+  FoldResult R = fold(*strip.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-6);
+  // A flat-only file opens as a flat sheet (the cube net is not convex: the engine then says so).
+  io::SceneLoad cube = io::load_any_scene((dir / "cube-cp.fold").string());
+  ASSERT_TRUE(cube.ok()) << first_error(cube);
+  ASSERT_FALSE(cube.warnings.empty());
+  EXPECT_EQ(cube.warnings[0].code, "flat_only");
+  EXPECT_EQ(fold(*cube.scene, FoldOptions{}).errors[0].code, "non_convex");
+  // Folded-only files (no crease pattern frame) are refused with a message.
+  io::SceneLoad box = io::load_any_scene((dir / "box.fold").string());
+  ASSERT_FALSE(box.ok());
+  EXPECT_EQ(box.errors[0].code, "no_flat_frame");
+}
+
+namespace {
+// A small valid FOLD file: a unit square with a diagonal valley, folded.
+nlohmann::json square_fold() {
+  return nlohmann::json::parse(R"({
+    "vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]],
+    "edges_assignment": ["B","B","B","B","V"],
+    "edges_foldAngle": [0,0,0,0,90],
+    "faces_vertices": [[0,1,2],[0,2,3]],
+    "file_frames": [{"frame_classes": ["foldedForm"], "frame_parent": 0, "frame_inherit": true,
+                     "vertices_coords": [[0,0,0],[1,0,0],[1,1,0],[0.5,0.5,0.7071067811865476]]}]})");
+}
+io::SceneLoad parse(const nlohmann::json& j) { return io::parse_fold(j.dump(), "t.fold"); }
+}  // namespace
+
+TEST(FoldFormat, ReadsTheFoldedFrameThroughInheritance) {
+  io::SceneLoad L = parse(square_fold());
+  ASSERT_TRUE(L.ok()) << first_error(L);
+  EXPECT_EQ(L.scene->pattern.size(), 4u);
+  EXPECT_NEAR(L.scene->contour[3].z(), 0.7071, 1e-3);
+}
+
+TEST(FoldFormat, RejectionsNameTheFieldAndIndex) {
+  auto j = square_fold();
+  j["edges_assignment"] = {"F", "F", "F", "F", "V"};
+  EXPECT_NE(first_error(parse(j)).find("no border edges"), std::string::npos);
+
+  j = square_fold();
+  j["edges_assignment"][4] = "Q";
+  auto L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "unknown_assignment");
+  EXPECT_NE(first_error(L).find("edges_assignment[4]"), std::string::npos) << first_error(L);
+
+  j = square_fold();
+  j["edges_assignment"].erase(4);
+  L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "count_mismatch");
+  EXPECT_NE(first_error(L).find("edges_assignment has 4 entries but edges_vertices has 5"), std::string::npos);
+
+  j = square_fold();
+  j["edges_foldAngle"].erase(0);
+  EXPECT_EQ(parse(j).errors[0].code, "count_mismatch");
+
+  j = square_fold();
+  j.erase("faces_vertices");
+  L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "missing_field");
+  EXPECT_NE(first_error(L).find("faces_vertices"), std::string::npos);
+
+  j = square_fold();
+  j["file_frames"][0]["vertices_coords"].erase(3);
+  L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "count_mismatch");
+  EXPECT_NE(first_error(L).find("file_frames[0] has 3 vertices_coords"), std::string::npos) << first_error(L);
+
+  j = square_fold();
+  j["edges_vertices"][2] = {2, 9};
+  L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "bad_index");
+  EXPECT_NE(first_error(L).find("edges_vertices[2]"), std::string::npos);
+
+  // Two border loops: two separate squares.
+  j = nlohmann::json::parse(R"({
+    "vertices_coords": [[0,0],[1,0],[1,1],[0,1],[2,0],[3,0],[3,1],[2,1]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[4,5],[5,6],[6,7],[7,4]],
+    "edges_assignment": ["B","B","B","B","B","B","B","B"],
+    "faces_vertices": [[0,1,2,3],[4,5,6,7]]})");
+  L = parse(j);
+  EXPECT_EQ(L.errors[0].code, "several_borders");
+  EXPECT_NE(first_error(L).find("2 loops"), std::string::npos);
+
+  EXPECT_EQ(io::parse_fold("{\"vertices_coords\": [[0,", "t.fold").errors[0].code, "malformed_json");
+  EXPECT_EQ(io::parse_fold(std::string(5000, '['), "t.fold").errors[0].code, "too_deep");
+}
+
+TEST(MeshFiles, ObjReadBackGivesPositionsAndUvs) {
+  FoldResult R = folded("oblique-fold");
+  const std::string path = tmp("t.obj");
+  ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "t", {}), "");
+  std::istringstream in(slurp(path));
+  std::string line;
+  size_t v = 0, vt = 0;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string tag;
+    l >> tag;
+    if (tag == "v") { Vec3 p; l >> p.x() >> p.y() >> p.z(); EXPECT_LT((p - R.mesh.position[v++]).norm(), 1e-9); }
+    if (tag == "vt") { Vec2 p; l >> p.x() >> p.y(); EXPECT_LT((p - R.mesh.pattern[vt++]).norm(), 1e-9); }
+  }
+  EXPECT_EQ(v, R.mesh.position.size());
+  EXPECT_EQ(vt, R.mesh.pattern.size());
+}
+
+TEST(MeshFiles, TexturedObjHasMaterialTextureSplitNormalsAndRecoverableUvs) {
+  FoldResult R = folded("accordion", 60);
+  const std::string path = tmp("tex.obj");
+  io::ExportOptions o;
+  o.obj_textured = true;
+  ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "tex", o), "");
+  const std::string obj = slurp(path);
+  EXPECT_NE(obj.find("mtllib"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".mtl")));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".png")));
+  // uv in [0,1], pattern = uv * scale + offset, and more vertices than the mesh (split at creases).
+  double ox = 0, oy = 0, s = 0;
+  std::istringstream in(obj);
+  std::string line;
+  std::vector<Vec3> v;
+  std::vector<Vec2> vt;
+  size_t vn = 0;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string tag;
+    l >> tag;
+    if (tag == "#" && line.find("uv_offset") != std::string::npos) {
+      std::string w;
+      l >> w >> w >> ox >> oy >> w >> s;  // "# paperfold uv_offset X Y uv_scale S"
+    }
+    if (tag == "v") { Vec3 p; l >> p.x() >> p.y() >> p.z(); v.push_back(p); }
+    if (tag == "vt") { Vec2 p; l >> p.x() >> p.y(); vt.push_back(p); }
+    if (tag == "vn") ++vn;
+  }
+  ASSERT_GT(s, 0);
+  EXPECT_GT(v.size(), R.mesh.position.size()) << "vertices are split along creases";
+  EXPECT_EQ(vn, v.size());
+  for (size_t i = 0; i < vt.size(); ++i) {
+    EXPECT_GE(vt[i].minCoeff(), -1e-9);
+    EXPECT_LE(vt[i].maxCoeff(), 1 + 1e-9);
+    const Vec2 pattern = vt[i] * s + Vec2(ox, oy);
+    bool found = false;
+    for (size_t k = 0; k < R.mesh.pattern.size() && !found; ++k)
+      found = (R.mesh.pattern[k] - pattern).norm() < 1e-6 && (R.mesh.position[k] - v[i]).norm() < 1e-6;
+    EXPECT_TRUE(found) << "vertex " << i << " maps back to a mesh vertex";
+  }
+}
+
+TEST(MeshFiles, GlbReadBackWithTinyGltf) {
+  FoldResult R = folded("oblique-fold");
+  const std::string path = tmp("t.glb");
+  ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "t", {}), "");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const auto& prim = model.meshes[0].primitives[0];
+  for (const char* a : {"POSITION", "NORMAL", "TEXCOORD_0"}) EXPECT_TRUE(prim.attributes.count(a)) << a;
+  const auto& acc = model.accessors[prim.attributes.at("POSITION")];
+  const auto& view = model.bufferViews[acc.bufferView];
+  const float* p = reinterpret_cast<const float*>(model.buffers[view.buffer].data.data() + view.byteOffset + acc.byteOffset);
+  // Every written position is a mesh vertex.
+  for (size_t i = 0; i < acc.count; ++i) {
+    Vec3 q(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+    double best = 1e9;
+    for (const auto& x : R.mesh.position) best = std::min(best, (x - q).norm());
+    EXPECT_LT(best, 1e-5);
+  }
+  EXPECT_EQ(model.accessors[prim.indices].count, R.mesh.triangles.size() * 3);
+}
+
+TEST(MeshFiles, PlyCarriesPatternCoordinatesAndErrors) {
+  FoldResult R = folded("cylinder", 48);
+  const std::string path = tmp("t.ply");
+  ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "t", {}), "");
+  std::istringstream in(slurp(path));
+  std::string line;
+  size_t nv = 0, nf = 0, ne = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream l(line);
+    std::string a, b;
+    l >> a >> b;
+    if (a == "element" && b == "vertex") l >> nv;
+    if (a == "element" && b == "face") l >> nf;
+    if (a == "element" && b == "edge") l >> ne;
+  }
+  ASSERT_EQ(nv, R.mesh.position.size());
+  ASSERT_EQ(nf, R.mesh.triangles.size());
+  ASSERT_EQ(ne, R.mesh.edges.size());
+  for (size_t v = 0; v < nv; ++v) {
+    Vec3 x;
+    Vec2 u;
+    in >> x.x() >> x.y() >> x.z() >> u.x() >> u.y();
+    EXPECT_LT((x - R.mesh.position[v]).norm(), 1e-9);
+    EXPECT_LT((u - R.mesh.pattern[v]).norm(), 1e-9);
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    int k, a, b, c;
+    double err;
+    in >> k >> a >> b >> c >> err;
+    EXPECT_EQ(k, 3);
+    EXPECT_GE(err, 0);
+  }
+  int u, v, split, cls;
+  double rel, dihedral;
+  in >> u >> v >> rel >> dihedral >> split >> cls;
+  EXPECT_NEAR(rel, R.mesh.edge_rel_error[0], 1e-9);
+}
+
+TEST(MeshFiles, SvgCreasePatternUsesOrigamiStyles) {
+  FoldResult R = folded("accordion", 60);
+  const std::string svg = io::mesh_to_svg(R.mesh, R.tree, true);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("stroke=\"#ff0000\""), std::string::npos) << "mountain red";
+  EXPECT_NE(svg.find("stroke=\"#0000ff\""), std::string::npos) << "valley blue";
+  EXPECT_NE(svg.find("stroke=\"#000000\""), std::string::npos) << "border black";
+  EXPECT_NE(svg.find("stroke-dasharray=\"6 4\""), std::string::npos) << "valley dashed";
+  EXPECT_NE(svg.find("<text"), std::string::npos) << "labels";
+  EXPECT_NE(io::write_mesh_file(tmp("t.xyz"), R.mesh, R.tree, "t", {}).find("unknown extension"), std::string::npos);
+}
+
+TEST(SvgOutline, PolygonAndPathImportAsAFlatSheet) {
+  io::SceneLoad L = io::parse_svg_outline(R"(<svg><polygon points="0,0 10,0 10,5 0,5"/></svg>)");
+  ASSERT_TRUE(L.ok()) << first_error(L);
+  EXPECT_EQ(L.scene->pattern.size(), 4u);
+  EXPECT_EQ(L.scene->contour[2], Vec3(10, -5, 0));
+  L = io::parse_svg_outline(R"(<svg><path d="M 0 0 L 4 0 l 0 3 H 0 Z"/></svg>)");
+  ASSERT_TRUE(L.ok()) << first_error(L);
+  EXPECT_EQ(L.scene->pattern.size(), 4u);
+  EXPECT_TRUE(fold(*L.scene, FoldOptions{}).ok);
+  EXPECT_EQ(io::parse_svg_outline(R"(<svg><path d="M 0 0 C 1 1 2 2 3 3 Z"/></svg>)").errors[0].code, "unsupported_path");
+  EXPECT_EQ(io::parse_svg_outline(R"(<svg><path d="M 0 0 L 1 0 L 1 1"/></svg>)").errors[0].code, "open_path");
+  EXPECT_EQ(io::parse_svg_outline("<svg><rect/></svg>").errors[0].code, "no_outline");
+}

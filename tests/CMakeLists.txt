@@ -17,7 +17,7 @@ target_link_libraries(editor_tests PRIVATE paperfold_editor GTest::gtest_main)
 gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # CLI tests run the real binary on the assets and read its report.
-add_executable(cli_tests cli/cli_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/bad_input_test.cpp)
 target_link_libraries(cli_tests PRIVATE pf_json GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   PAPERFOLD_BIN="$<TARGET_FILE:paperfold>" PAPERFOLD_ASSETS="${PROJECT_SOURCE_DIR}/assets")

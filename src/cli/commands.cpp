@@ -45,8 +45,10 @@ bool write_text(const std::string& path, const std::string& text) {
   out << text;
   return bool(out);
 }
-void print_messages(const std::vector<Message>& ms, const char* prefix) {
-  for (const auto& m : ms) std::cerr << "paperfold: " << prefix << m.text << "\n";
+// "paperfold: error [code]: text" — the bracketed code is the stable message class scripts can test.
+void print_messages(const std::vector<Message>& ms, const char* severity) {
+  for (const auto& m : ms)
+    std::cerr << "paperfold: " << severity << (m.code.empty() ? "" : " [" + m.code + "]") << ": " << m.text << "\n";
 }
 }  // namespace
 
@@ -56,26 +58,26 @@ int run_fold(const FoldArgs& a) {
     scene = io::default_scene();
   } else {
     io::SceneLoad L = io::load_any_scene(a.scene);
-    print_messages(L.warnings, "warning: ");
+    print_messages(L.warnings, "warning");
     if (!L.ok()) {
-      print_messages(L.errors, "error: ");
+      print_messages(L.errors, "error");
       return 2;
     }
     scene = *L.scene;
   }
   FoldOptions options = scene.settings;
   if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) {
-    std::cerr << "paperfold: error: " << bad << "\n";
+    std::cerr << "paperfold: error [bad_option]: " << bad << "\n";
     return 2;
   }
   FoldResult R = fold(scene, options);
   if (!R.ok) {
     bool internal = false;
     for (const auto& e : R.errors) internal |= e.code == "internal";
-    print_messages(R.errors, "error: ");
+    print_messages(R.errors, "error");
     return internal ? 1 : 2;
   }
-  print_messages(R.warnings, "warning: ");
+  print_messages(R.warnings, "warning");
   if (a.level > R.depth) {
     std::cerr << "paperfold: warning: level " << a.level << " is beyond the depth " << R.depth
               << "; writing the full mesh\n";
@@ -87,14 +89,14 @@ int run_fold(const FoldArgs& a) {
   // Check every output's extension before writing any, so bad arguments write nothing.
   for (const auto& out : a.outputs) {
     if (!io::can_write_mesh(out)) {
-      std::cerr << "paperfold: error: cannot write '" << out << "': unknown extension (supported: "
+      std::cerr << "paperfold: error [unknown_extension]: cannot write '" << out << "': unknown extension (supported: "
                 << io::supported_mesh_extensions() << ")\n";
       return 2;
     }
   }
   for (const auto& out : a.outputs) {
     if (std::string e = io::write_mesh_file(out, mesh, R.tree, scene.name, a.export_options); !e.empty()) {
-      std::cerr << "paperfold: error: " << e << "\n";
+      std::cerr << "paperfold: error [write_failed]: " << e << "\n";
       return 1;
     }
   }
@@ -102,7 +104,7 @@ int run_fold(const FoldArgs& a) {
   if (a.report.empty() || a.report == "-") {
     if (a.report == "-" || a.outputs.empty()) std::cout << report;
   } else if (!write_text(a.report, report)) {
-    std::cerr << "paperfold: error: cannot write report '" << a.report << "'\n";
+    std::cerr << "paperfold: error [write_failed]: cannot write report '" << a.report << "'\n";
     return 1;
   }
   return 0;
@@ -110,18 +112,18 @@ int run_fold(const FoldArgs& a) {
 
 int run_convert(const std::string& in, const std::string& out) {
   io::SceneLoad L = io::load_any_scene(in);
-  print_messages(L.warnings, "warning: ");
+  print_messages(L.warnings, "warning");
   if (!L.ok()) {
-    print_messages(L.errors, "error: ");
+    print_messages(L.errors, "error");
     return 2;
   }
   const auto dot = out.rfind('.');
   if (dot == std::string::npos || out.substr(dot) != ".json") {
-    std::cerr << "paperfold: error: convert writes a scene .json, not '" << out << "'\n";
+    std::cerr << "paperfold: error [unknown_extension]: convert writes a scene .json, not '" << out << "'\n";
     return 2;
   }
   if (std::string e = io::save_scene_file(out, *L.scene); !e.empty()) {
-    std::cerr << "paperfold: error: " << e << "\n";
+    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
     return 1;
   }
   return 0;
@@ -132,7 +134,7 @@ int run_example(const std::string& name, int points, const std::string& out) {
   try {
     ex = make_example(name, points);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "paperfold: error: " << e.what() << "; known:";
+    std::cerr << "paperfold: error [unknown_example]: " << e.what() << "; known:";
     for (const auto& n : example_names()) std::cerr << " " << n;
     std::cerr << "\n";
     return 2;
@@ -143,7 +145,7 @@ int run_example(const std::string& name, int points, const std::string& out) {
     return 0;
   }
   if (std::string e = io::save_scene_file(out, ex.scene); !e.empty()) {
-    std::cerr << "paperfold: error: " << e << "\n";
+    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
     return 1;
   }
   return 0;

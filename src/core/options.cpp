@@ -33,6 +33,8 @@ const OptionField kFields[] = {
      OptionField::Type::Int, 1, 10000, PF_I(solver_max_iterations)},
     {"min_region_size", "Regions smaller than this many contour spacings are not split.",
      OptionField::Type::Double, 0, 1e6, PF_D(min_region_size)},
+    {"max_points", "Largest contour accepted (the chord search is quadratic in a region's size).",
+     OptionField::Type::Int, 3, 1000000, PF_I(max_points)},
     {"max_depth", "Deepest level of the subdivision tree.", OptionField::Type::Int, 0, 200, PF_I(max_depth)},
     {"max_splits", "Total number of splits allowed.", OptionField::Type::Int, 0, 1000000, PF_I(max_splits)},
     {"mesh_shape_bound", "CGAL shape bound 1/(4B^2) for Delaunay refinement; 0 turns refinement off.",

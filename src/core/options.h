@@ -38,6 +38,8 @@ struct FoldOptions {
   int solver_max_iterations = 50;
   // Regions whose pattern diameter is below min_region_size * mean contour spacing are leaves.
   double min_region_size = 1.5;
+  // Scenes with more contour points are refused (the chord search is quadratic in a region's size).
+  int max_points = 10000;
   // Bounds on the recursion: depth of the subdivision tree and total number of splits.
   int max_depth = 40;
   int max_splits = 4000;

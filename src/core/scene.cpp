@@ -52,6 +52,12 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
                                                    " points; at least 3 are needed"));
     return v;
   }
+  if (n > options.max_points) {
+    v.errors.push_back(error("too_many_points", "the pattern has " + std::to_string(n) + " points; at most " +
+                                                    std::to_string(options.max_points) +
+                                                    " are accepted (option max_points)"));
+    return v;
+  }
   if (C.size() != P.size()) {
     v.errors.push_back(error("count_mismatch", "the pattern has " + std::to_string(P.size()) +
                                                    " points but the contour has " +

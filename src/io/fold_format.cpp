@@ -86,7 +86,10 @@ SceneLoad parse_fold(const std::string& text, const std::string& source) {
   json file;
   try {
     file = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::out_of_range& e) {
+    L.errors.push_back(err(source, "non_finite", std::string("a number is beyond the range of doubles: ") + e.what()));
+    return L;
+  } catch (const json::exception& e) {
     L.errors.push_back(err(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
     return L;
   }

@@ -83,6 +83,12 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
                            "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
                                ": " + (pos != std::string::npos ? what.substr(pos) : what)));
     return L;
+  } catch (const json::out_of_range& e) {  // e.g. 1e999: a number beyond double
+    L.errors.push_back(err(source, "non_finite", std::string("a number is beyond the range of doubles: ") + e.what()));
+    return L;
+  } catch (const json::exception& e) {
+    L.errors.push_back(err(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
+    return L;
   }
   if (!j.is_object()) {
     L.errors.push_back(err(source, "wrong_type", "the top level must be an object with \"pattern\" and \"contour\""));

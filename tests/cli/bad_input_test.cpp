@@ -1,0 +1,132 @@
+// The bad-input table (also in the README): each row runs `paperfold fold FILE -o OUT.obj --report
+// OUT.json` and asserts the exit code, the message class printed as "[code]" and, for refused input,
+// that nothing was written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace {
+
+struct Row {
+  const char* name;
+  std::function<std::string()> content;  // file text
+  const char* extension;                 // ".json" or ".fold"
+  int exit_code;                         // 2 refused, 0 folded
+  const char* code;                      // message class expected on stderr
+};
+
+std::string points_json(const std::vector<std::array<double, 2>>& p, const std::vector<std::array<double, 3>>& c) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "{\"pattern\": [";
+  for (size_t i = 0; i < p.size(); ++i) o << (i ? "," : "") << "[" << p[i][0] << "," << p[i][1] << "]";
+  o << "], \"contour\": [";
+  for (size_t i = 0; i < c.size(); ++i) o << (i ? "," : "") << "[" << c[i][0] << "," << c[i][1] << "," << c[i][2] << "]";
+  o << "]}";
+  return o.str();
+}
+std::string square(double scale = 1, bool clockwise = false) {
+  std::vector<std::array<double, 2>> p{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  if (clockwise) std::reverse(p.begin(), p.end());
+  std::vector<std::array<double, 3>> c;
+  for (auto& q : p) {
+    q[0] *= scale;
+    q[1] *= scale;
+    c.push_back({q[0], q[1], 0});
+  }
+  return points_json(p, c);
+}
+std::string circle(int n) {
+  std::vector<std::array<double, 2>> p;
+  std::vector<std::array<double, 3>> c;
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * M_PI * i / n;
+    p.push_back({std::cos(a), std::sin(a)});
+    c.push_back({std::cos(a), std::sin(a), 0});
+  }
+  return points_json(p, c);
+}
+const char* kFoldSquare = R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
+  "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],
+  "faces_vertices": [[0,1,2],[0,2,3]]})";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  auto at = s.find(from);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+const std::vector<Row>& rows() {
+  static const std::vector<Row> r = {
+      {"empty_file", [] { return std::string(); }, ".json", 2, "empty_file"},
+      {"truncated_json", [] { return square().substr(0, 30); }, ".json", 2, "malformed_json"},
+      {"wrong_types", [] { return std::string(R"({"pattern": "square", "contour": []})"); }, ".json", 2, "wrong_type"},
+      {"nan_literal", [] { return replace(square(), "[1,1,0]", "[1,NaN,0]"); }, ".json", 2, "malformed_json"},
+      {"infinite_number", [] { return replace(square(), "[1,1,0]", "[1,1e999,0]"); }, ".json", 2, "non_finite"},
+      {"huge_coordinates", [] { return square(1e300); }, ".json", 2, "too_large"},
+      {"all_points_equal", [] { return points_json({{1, 1}, {1, 1}, {1, 1}}, {{1, 1, 0}, {1, 1, 0}, {1, 1, 0}}); }, ".json", 2, "repeated_point"},
+      {"collinear_pattern", [] { return points_json({{0, 0}, {1, 0}, {2, 0}}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}); }, ".json", 2, "zero_area"},
+      {"two_points", [] { return points_json({{0, 0}, {1, 0}}, {{0, 0, 0}, {1, 0, 0}}); }, ".json", 2, "too_few_points"},
+      {"counts_differ", [] { return points_json({{0, 0}, {1, 0}, {1, 1}}, {{0, 0, 0}, {1, 0, 0}}); }, ".json", 2, "count_mismatch"},
+      {"repeated_points", [] { return points_json({{0, 0}, {1, 0}, {1, 0}, {1, 1}}, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0}}); }, ".json", 2, "repeated_point"},
+      {"self_intersecting", [] { return points_json({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}}); }, ".json", 2, "self_intersecting"},
+      {"non_convex", [] { return points_json({{0, 0}, {2, 0}, {2, 2}, {1, 0.5}, {0, 2}}, {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 0.5, 0}, {0, 2, 0}}); }, ".json", 2, "non_convex"},
+      {"counter_clockwise", [] { return square(); }, ".json", 0, ""},
+      {"clockwise", [] { return square(1, true); }, ".json", 0, ""},
+      {"contour_stretched_far", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {5, 0, 0}, {5, 5, 0}, {0, 1, 0}}); }, ".json", 0, "stretched_edge"},
+      {"contour_touches_itself", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}}); }, ".json", 0, ""},
+      {"points_100000", [] { return circle(100000); }, ".json", 2, "too_many_points"},
+      {"deeply_nested", [] { return std::string(200000, '['); }, ".json", 2, "too_deep"},
+      {"fold_several_border_loops", [] { return std::string(R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1],[2,0],[3,0],[3,1],[2,1]],
+          "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[4,5],[5,6],[6,7],[7,4]], "edges_assignment": ["B","B","B","B","B","B","B","B"],
+          "faces_vertices": [[0,1,2,3],[4,5,6,7]]})"); }, ".fold", 2, "several_borders"},
+      {"fold_no_faces", [] { return replace(kFoldSquare, R"("faces_vertices": [[0,1,2],[0,2,3]])", R"("faces_vertices": [])"); }, ".fold", 2, "missing_field"},
+      {"fold_unknown_assignment", [] { return replace(kFoldSquare, R"("V"])", R"("Q"])"); }, ".fold", 2, "unknown_assignment"},
+      {"fold_mismatched_lengths", [] { return replace(kFoldSquare, R"(,"V"])", "]"); }, ".fold", 2, "count_mismatch"},
+      {"fold_no_border", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"); }, ".fold", 2, "no_border"},
+  };
+  return r;
+}
+
+class BadInput : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(BadInput, AnswersWithTheRightMessageAndWritesNothingElse) {
+  const Row& row = rows()[GetParam()];
+  const auto dir = std::filesystem::temp_directory_path() / ("pf_bad_" + std::to_string(getpid()) + "_" + row.name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto in = dir / (std::string("input") + row.extension);
+  std::ofstream(in, std::ios::binary) << row.content();
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " fold " + in.string() + " -o " +
+                          (dir / "out.obj").string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
+  int s = std::system(cmd.c_str());
+  const int code = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  std::ifstream e(err);
+  std::stringstream text;
+  text << e.rdbuf();
+  EXPECT_EQ(code, row.exit_code) << row.name << ": " << text.str();
+  if (*row.code) {
+    EXPECT_NE(text.str().find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text.str();
+  }
+  size_t files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) files += f.path().filename() != "stderr.txt" && f.path() != in;
+  if (row.exit_code != 0) {
+    EXPECT_EQ(files, 0u) << row.name << ": refused input must write nothing";
+  } else {
+    EXPECT_EQ(files, 2u) << row.name << ": mesh and report";
+  }
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::Range<size_t>(0, rows().size()),
+                         [](const auto& info) { return std::string(rows()[info.param].name); });
+
+}  // namespace

@@ -33,7 +33,11 @@ bool resolve_frame(const json& file, int k, json& out, std::string& problem, int
     return false;
   }
   out = json::object();
-  if (f.value("frame_inherit", false)) {
+  if (f.contains("frame_inherit") && !f["frame_inherit"].is_boolean()) {
+    problem = "file_frames[" + std::to_string(k - 1) + "].frame_inherit must be true or false";
+    return false;
+  }
+  if (f.contains("frame_inherit") && f["frame_inherit"].get<bool>()) {
     const json& parent = f.contains("frame_parent") ? f["frame_parent"] : json(0);
     if (!parent.is_number_integer() || parent.get<int>() < 0 || parent.get<int>() > int(frames.size()) ||
         parent.get<int>() == k) {
@@ -77,7 +81,8 @@ bool read_coords(const json& frame, const std::string& where, std::vector<Vec3>&
 
 }  // namespace
 
-SceneLoad parse_fold(const std::string& text, const std::string& source) {
+namespace {
+SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source) {
   SceneLoad L;
   if (json_nesting_depth(text) > kMaxJsonNesting) {
     L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
@@ -253,7 +258,9 @@ SceneLoad parse_fold(const std::string& text, const std::string& source) {
     return L;
   }
   Scene s;
-  s.name = file.value("file_title", file.value("frame_title", source));
+  s.name = source;
+  for (const char* key : {"frame_title", "file_title"})
+    if (file.contains(key) && file[key].is_string()) s.name = file[key].get<std::string>();
   for (int v : loops[0]) {
     s.pattern.emplace_back(flat_coords[v].x(), flat_coords[v].y());
     s.contour.push_back(folded >= 0 ? folded_coords[v] : flat_coords[v]);
@@ -262,6 +269,19 @@ SceneLoad parse_fold(const std::string& text, const std::string& source) {
     L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; opened as a flat sheet", -1});
   L.scene = std::move(s);
   return L;
+}
+
+}  // namespace
+
+SceneLoad parse_fold(const std::string& text, const std::string& source) {
+  try {
+    return parse_fold_unguarded(text, source);
+  } catch (const nlohmann::json::exception& e) {
+    // A field of an unexpected type that no check above names (found by fuzzing): still a message.
+    SceneLoad L;
+    L.errors.push_back(err(source, "wrong_type", std::string("a field has an unexpected type: ") + e.what()));
+    return L;
+  }
 }
 
 std::string mesh_to_fold(const FoldMesh& M, const SubdivisionTree& T, const std::string& name,

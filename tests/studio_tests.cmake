@@ -7,4 +7,11 @@ target_compile_definitions(view_tests PRIVATE
   PAPERFOLD_BIN="$<TARGET_FILE:paperfold>" PAPERFOLD_ASSETS="${PROJECT_SOURCE_DIR}/assets" XVFB_RUN="${XVFB_RUN}"
   PAPERFOLD_E2E="${CMAKE_CURRENT_SOURCE_DIR}/app/drag_e2e.sh")
 add_dependencies(view_tests paperfold)
-gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# Under the sanitizers: Mesa (llvmpipe) leaks driver option strings from a dlclose'd module that
+# LeakSanitizer can neither name nor suppress, so the window tests keep ASan and UBSan but not leak
+# checking; the engine, I/O, editor and CLI tests keep all three.
+set(_view_env "")
+if(PAPERFOLD_SANITIZE)
+  set(_view_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ${_view_env})

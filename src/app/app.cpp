@@ -122,6 +122,10 @@ struct App {
   double last_time = 0;
   std::string shot_dir = ".";
   std::vector<std::pair<int, int>> key_presses;  // (key, mods) since the last frame
+  // What waits for an answer to "unsaved changes": quitting, or opening a file or an example.
+  enum class Pending { None, Quit, OpenFile, OpenExample } pending = Pending::None;
+  std::string pending_target;
+  bool quit = false;
 };
 
 // ---------- helpers ----------
@@ -705,6 +709,64 @@ void open_scene(App& a, const std::string& path) {
   frame_all(a);
 }
 
+void open_example(App& a, const std::string& name) {
+  io::SceneLoad L = io::parse_scene_json(std::string(assets::find(name)), name);
+  if (!L.ok()) {
+    a.messages = L.errors;
+    return;
+  }
+  set_scene(a, *L.scene, name);
+  frame_all(a);
+}
+
+void do_pending(App& a) {
+  switch (a.pending) {
+    case App::Pending::Quit: a.quit = true; break;
+    case App::Pending::OpenFile: open_scene(a, a.pending_target); break;
+    case App::Pending::OpenExample: open_example(a, a.pending_target); break;
+    case App::Pending::None: break;
+  }
+  a.pending = App::Pending::None;
+}
+
+// Runs the action now, or first asks about unsaved changes (the modal in unsaved_prompt).
+void ask_or_do(App& a, App::Pending action, const std::string& target) {
+  a.pending = action;
+  a.pending_target = target;
+  if (!a.unsaved) do_pending(a);
+}
+
+void unsaved_prompt(App& a) {
+  if (a.pending == App::Pending::None) return;
+  ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", a.scene.name.c_str());
+    ImGui::TextDisabled("S: save, D: discard, Esc: cancel");
+    // Keys answer too (taken from the queue, so keys() does not also act on them).
+    int key = 0;
+    for (auto [k, mods] : a.key_presses)
+      if (!mods && (k == GLFW_KEY_S || k == GLFW_KEY_D || k == GLFW_KEY_ESCAPE)) key = k;
+    if (key) a.key_presses.clear();
+    if (ImGui::Button("Save") || key == GLFW_KEY_S) {
+      save_scene(a);
+      if (!a.unsaved) do_pending(a);
+      else a.pending = App::Pending::None;  // the save failed: the message says why; nothing is lost
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard") || key == GLFW_KEY_D) {
+      do_pending(a);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || key == GLFW_KEY_ESCAPE) {
+      a.pending = App::Pending::None;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
 void panel(App& a) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(a.height)));
@@ -712,21 +774,13 @@ void panel(App& a) {
   ImGui::Text("%s%s", a.scene.name.c_str(), a.unsaved ? " *" : "");
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::InputText("path", a.path_buffer, sizeof a.path_buffer);
-    if (ImGui::Button("Open")) open_scene(a, a.path_buffer);
+    if (ImGui::Button("Open")) ask_or_do(a, App::Pending::OpenFile, a.path_buffer);
     ImGui::SameLine();
     if (ImGui::Button("Save")) save_scene(a);
     ImGui::SameLine();
     if (ImGui::BeginCombo("##examples", "Examples")) {
       for (size_t i = 0; i < assets::count(); ++i) {
-        if (ImGui::Selectable(assets::name_at(i))) {
-          io::SceneLoad L = io::parse_scene_json(std::string(assets::find(assets::name_at(i))), assets::name_at(i));
-          if (L.ok()) {
-            set_scene(a, *L.scene, std::string(assets::name_at(i)));
-            frame_all(a);
-          } else {
-            a.messages = L.errors;
-          }
-        }
+        if (ImGui::Selectable(assets::name_at(i))) ask_or_do(a, App::Pending::OpenExample, assets::name_at(i));
       }
       ImGui::EndCombo();
     }
@@ -839,6 +893,8 @@ void keys(App& a) {
       if (shift ? a.history.redo(a.scene) : a.history.undo(a.scene)) request_fold(a);
     } else if (key == GLFW_KEY_S && ctrl) {
       save_scene(a);
+    } else if (key == GLFW_KEY_Q && ctrl) {
+      ask_or_do(a, App::Pending::Quit, "");
     } else if (key == GLFW_KEY_F12) {
       take_screenshot(a);
     } else if (key == GLFW_KEY_F && !ctrl) {
@@ -934,6 +990,7 @@ void frame(App& a) {
   a.stepper.tick(now - a.last_time);
   a.last_time = now;
   panel(a);
+  unsaved_prompt(a);
   keys(a);
   handle_mouse(a);
   if (a.stepper.level != level_before) request_fold(a);  // reuses the tree; cuts at the new level
@@ -995,7 +1052,11 @@ int run_studio(const std::string& scene_path) {
   // For scripted end-to-end tests (tests/app/drag_e2e.sh): once the first frames are up, the window
   // pixel of each contour point in the 3D view, one "x y" line per point.
   const char* layout_out = std::getenv("PAPERFOLD_LAYOUT_OUT");
-  for (int frames = 0; !glfwWindowShouldClose(a.window); ++frames) {
+  for (int frames = 0; !a.quit; ++frames) {
+    if (glfwWindowShouldClose(a.window)) {  // the window's close button or the window manager
+      glfwSetWindowShouldClose(a.window, GLFW_FALSE);
+      ask_or_do(a, App::Pending::Quit, "");
+    }
     frame(a);
     glfwSwapBuffers(a.window);
     if (layout_out && frames == 5) write_layout(a, layout_out);

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end, as a person would: the real studio under Xvfb, driven by xdotool: F12, press on contour
-# point 0 in the 3D view and drag it up, Ctrl+S, F12. Run inside xvfb-run.
+# point 0 in the 3D view and drag it up, F12, Ctrl+Q (unsaved changes: the studio asks and stays),
+# S (save, then quit). Run inside xvfb-run.
 # Usage: drag_e2e.sh PAPERFOLD_BIN SCENE WORKDIR
-# Leaves WORKDIR/scene.json (saved by Ctrl+S) and WORKDIR/paperfold-001.png, -002.png (before, after).
+# Leaves WORKDIR/scene.json (saved from the prompt), WORKDIR/paperfold-001.png, -002.png (before, after),
+# WORKDIR/asked (the studio was still running after Ctrl+Q) and WORKDIR/exit_code.
 set -euo pipefail
 bin=$1; scene=$2; work=$3
 mkdir -p "$work"
@@ -24,7 +26,17 @@ step mousedown 1
 for k in 1 2 3 4 5 6 7 8 9 10; do step mousemove "$x" $((y - 8 * k)); done
 step mouseup 1
 sleep 1
-step key ctrl+s
 step key F12
-sleep 1
 for _ in $(seq 50); do [ -f "$work/paperfold-002.png" ] && break; sleep 0.1; done
+step key ctrl+q
+sleep 1
+kill -0 "$pid" 2>/dev/null && touch "$work/asked"
+step key s
+for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+trap - EXIT
+if kill -0 "$pid" 2>/dev/null; then
+  kill "$pid"
+  echo "still running" > "$work/exit_code"
+else
+  wait "$pid" && echo 0 > "$work/exit_code" || echo $? > "$work/exit_code"
+fi

@@ -114,7 +114,8 @@ TEST(View, WithoutADisplayTheStudioPointsToXvfbAndTheCli) {
 }
 
 // The real studio driven by xdotool (tests/app/drag_e2e.sh): press on contour point 0 in the 3D view,
-// drag it, Ctrl+S, F12. The saved scene has the point moved; the screenshot after differs from before.
+// drag it, F12, Ctrl+Q. The studio asks about the unsaved change instead of quitting; S saves and quits.
+// The saved scene has the point moved; the screenshot after differs from before.
 TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
   const std::string work = tmp("e2e");
   std::filesystem::remove_all(work);
@@ -135,7 +136,9 @@ TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
     return s.substr(open, s.find(']', open) - open);
   };
   const std::string before = slurp(scene), after = slurp(work + "/scene.json");
-  ASSERT_NE(first_contour_point(after), "") << "Ctrl+S wrote a scene";
+  EXPECT_TRUE(std::filesystem::exists(work + "/asked")) << "Ctrl+Q with unsaved changes did not quit at once";
+  EXPECT_EQ(slurp(work + "/exit_code"), "0\n") << "S in the prompt saved and quit";
+  ASSERT_NE(first_contour_point(after), "") << "the prompt's save wrote a scene";
   EXPECT_NE(first_contour_point(before), first_contour_point(after)) << "contour point 0 moved";
   Image a, b;
   int n = 0;

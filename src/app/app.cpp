@@ -75,11 +75,21 @@ struct DragState {
   bool was_left = false, was_right = false, was_middle = false;  // button states of the last frame
 };
 
+// What the point buffers were last built from; they are rebuilt only when it changes.
+struct PointsKey {
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> contour;
+  std::set<int> selected, pinned;
+  int hovered = -1;
+  bool operator==(const PointsKey&) const = default;
+};
+
 struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
   render::VertexStream sheet3d, sheet2d, lines3d, lines2d, points3d, points2d, flagged3d, flagged2d;
   MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
+  PointsKey points_key;         // inputs of the point buffers last uploaded
 
   Scene scene;                 // what the user edits
   Scene last_good_scene;       // the scene of the mesh on screen
@@ -334,6 +344,9 @@ void upload_mesh(App& a) {
 
 // Contour points and mismatched contour edges change every drag frame: a small buffer of their own.
 void upload_points(App& a) {
+  PointsKey key{a.scene.pattern, a.scene.contour, a.selection.points, a.pinned, a.hovered};
+  if (key == a.points_key) return;
+  a.points_key = std::move(key);
   std::vector<float> p3, p2;
   for (size_t i = 0; i < a.scene.contour.size(); ++i) {
     vec4 c(0.95f, 0.55f, 0.1f, 1);

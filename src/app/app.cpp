@@ -99,7 +99,6 @@ struct App {
   bool export_textured = false;
   FoldOptions options;
   FoldWorker worker;
-  uint64_t generation = 0, shown_generation = 0;
   FoldResult result;           // last good result (full depth)
   FoldMesh level_mesh;         // mesh of stepper.level when below depth
   bool have_result = false;
@@ -227,7 +226,7 @@ std::string save_path_for(const std::string& opened) {
 }
 
 void request_fold(App& a) {
-  FoldJob job{a.scene, a.options, a.stepper.level < a.stepper.depth ? a.stepper.level : -1, ++a.generation};
+  FoldJob job{a.scene, a.options, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
   a.worker.submit(std::move(job));
 }
 
@@ -260,7 +259,6 @@ void collect(App& a) {
   a.level_mesh = std::move(out->level_mesh);
   a.have_result = true;
   a.last_good_scene = a.scene;
-  a.shown_generation = out->generation;
   a.stepper.set_depth(a.result.depth);
   a.mesh_dirty = true;  // a new mesh arrived: the sheet buffers are rebuilt once, here only
 }

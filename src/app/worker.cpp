@@ -62,7 +62,6 @@ void FoldWorker::loop() {
       out.level_mesh = mesh_at_level(out.result.tree, job.level, job.options);
       out.level = job.level;
     }
-    out.generation = job.generation;
     last_result = out.result;
     last = std::move(job);
     {

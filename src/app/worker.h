@@ -14,14 +14,12 @@ struct FoldJob {
   Scene scene;
   FoldOptions options;
   int level = -1;  // < 0: full
-  uint64_t generation = 0;
 };
 
 struct FoldOutput {
   FoldResult result;
   FoldMesh level_mesh;  // the mesh of `level` when 0 <= level < depth
   int level = -1;
-  uint64_t generation = 0;
 };
 
 class FoldWorker {

@@ -67,11 +67,4 @@ void mean_value_weights(const std::vector<Vec2>& poly, const Vec2& p, std::vecto
   for (auto& x : w) x /= sum;
 }
 
-double diameter(const std::vector<Vec2>& polygon) {
-  double d = 0;
-  for (size_t i = 0; i < polygon.size(); ++i)
-    for (size_t j = i + 1; j < polygon.size(); ++j) d = std::max(d, (polygon[i] - polygon[j]).squaredNorm());
-  return std::sqrt(d);
-}
-
 }  // namespace paperfold

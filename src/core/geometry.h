@@ -20,9 +20,6 @@ RigidFit fit_rigid(const std::vector<Vec2>& pattern, const std::vector<Vec3>& co
 // Mean value coordinates (Floater 2003) of p strictly inside a polygon; weights sum to 1.
 void mean_value_weights(const std::vector<Vec2>& polygon, const Vec2& p, std::vector<double>& weights);
 
-// Largest distance between two points of the polygon (its diameter).
-double diameter(const std::vector<Vec2>& polygon);
-
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 }  // namespace paperfold

@@ -190,17 +190,6 @@ SceneLoad load_scene_file(const std::string& path, const FoldOptions& defaults) 
   return L;
 }
 
-std::string options_to_json(const FoldOptions& options) {
-  json o = json::object();
-  FoldOptions copy = options;
-  for (const auto& f : fold_option_fields()) {
-    if (f.as_double) o[f.name] = *f.as_double(copy);
-    else if (f.as_int) o[f.name] = *f.as_int(copy);
-    else o[f.name] = *f.as_bool(copy);
-  }
-  return o.dump();
-}
-
 std::string scene_to_json(const Scene& s) {
   // Hand-laid for readability: one point per line.
   std::ostringstream out;

@@ -34,7 +34,5 @@ std::string default_scene_json();
 inline constexpr int kMaxJsonNesting = 64;
 int json_nesting_depth(const std::string& text);
 
-// Options as a JSON object (field name -> value), and back (used for "settings").
-std::string options_to_json(const FoldOptions& options);
 
 }  // namespace paperfold::io

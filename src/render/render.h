@@ -31,8 +31,6 @@ class Handle {
 void delete_buffer(GLuint id);
 void delete_vertex_array(GLuint id);
 void delete_program(GLuint id);
-void delete_framebuffer(GLuint id);
-void delete_renderbuffer(GLuint id);
 using Buffer = Handle<delete_buffer>;
 using VertexArray = Handle<delete_vertex_array>;
 using Program = Handle<delete_program>;

@@ -8,7 +8,7 @@ foreach(target scene_json fold_file engine)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
   add_test(NAME fuzz_${target}
-    COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${target}> -DCORPUS=${corpus} -DTARGET=${target}
+    COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${target}> -DCORPUS=${corpus} -DFUZZ_TARGET=${target}
             -DASSETS=${PROJECT_SOURCE_DIR}/assets -DSHARED=${PROJECT_SOURCE_DIR}/../shared/fold-examples
             -DSECONDS=${FUZZ_SECONDS} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
   set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT 300)

@@ -1,6 +1,6 @@
 # Seeds a corpus and runs one fuzzer for SECONDS; a crash, leak or sanitizer report fails the test.
 file(MAKE_DIRECTORY ${CORPUS})
-if(TARGET STREQUAL "fold_file")
+if(FUZZ_TARGET STREQUAL "fold_file")
   file(GLOB seeds ${SHARED}/*.fold)
 else()
   file(GLOB seeds ${ASSETS}/*.json)
@@ -13,5 +13,5 @@ execute_process(COMMAND ${FUZZER} ${CORPUS} -max_total_time=${SECONDS} -timeout=
                         -max_len=65536 -print_final_stats=1
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "fuzz_${TARGET} found a problem (exit ${rc}); the reproducer is in the build directory")
+  message(FATAL_ERROR "fuzz_${FUZZ_TARGET} found a problem (exit ${rc}); the reproducer is in the build directory")
 endif()

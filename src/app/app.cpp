@@ -81,6 +81,7 @@ struct PointsKey {
   std::vector<Vec3> contour;
   std::set<int> selected, pinned;
   int hovered = -1;
+  float flag_tolerance = 0;
   bool operator==(const PointsKey&) const = default;
 };
 
@@ -123,6 +124,7 @@ struct App {
 
   bool wireframe = false, show_creases = true, show_error = false, show_folds2d = true;
   float error_max = 0.02f;
+  float flag_tolerance = 0.01f;  // contour edges whose 3D length is off their pattern length by more are flagged
   float grid_spacing = 0.1f;
   int shot_scale = 1, shot_target = 0;  // 0 window, 1 pattern view, 2 sheet view
   std::string last_shot;
@@ -342,7 +344,7 @@ void upload_mesh(App& a) {
 
 // Contour points and mismatched contour edges change every drag frame: a small buffer of their own.
 void upload_points(App& a) {
-  PointsKey key{a.scene.pattern, a.scene.contour, a.selection.points, a.pinned, a.hovered};
+  PointsKey key{a.scene.pattern, a.scene.contour, a.selection.points, a.pinned, a.hovered, a.flag_tolerance};
   if (key == a.points_key) return;
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
@@ -360,7 +362,7 @@ void upload_points(App& a) {
   // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
   std::vector<float> f3, f2;
   const vec4 magenta(0.9f, 0.0f, 0.8f, 1);
-  for (int e : editor::mismatched_edges(a.scene, 1e-3)) {
+  for (int e : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
     size_t j = (e + 1) % a.scene.contour.size();
     push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
     push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),
@@ -855,6 +857,7 @@ void panel(App& a) {
     ImGui::TextColored(ImVec4(0.1f, 0.25f, 0.95f, 1), "valley");
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.9f, 0.0f, 0.8f, 1), "stretched contour edge");
+    ImGui::SliderFloat("flag contour edges off by", &a.flag_tolerance, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
     ch |= ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
     if (ImGui::Button("Frame all")) frame_all(a);
     for (const char* v : {"front", "top", "right", "iso"}) {

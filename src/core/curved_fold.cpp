@@ -152,11 +152,9 @@ KinkFit fit_kink(const CubicProblem& P, const Vec3& normal, double length, int m
     Vec3 n1 = normal - normal.dot(t) * t;
     if (n1.norm() < 1e-9) n1 = t.unitOrthogonal();
     n1.normalize();
-    const Vec3 n2 = t.cross(n1);
     const Vec3 centre = P.p0 + x0 * t;
-    // Out of the region's plane on either side (where a crease bends the sheet), then in the plane.
+    // Out of the region's plane on either side, where a crease bends the sheet.
     for (const Vec3& dir : {n1, Vec3(-n1)}) starts.push_back(centre + r * dir);
-    (void)n2;
   }
   KinkFunctor f(P);
   for (const Vec3& k0 : starts) {

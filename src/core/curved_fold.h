@@ -42,7 +42,7 @@ struct KinkFit {
 
 // Kinked fold: `problem` has one sample (at share s); its 3D position is free (3 unknowns) and fitted
 // with Levenberg-Marquardt from the straight point and from points on the circle where both pieces
-// keep their pattern lengths (total pattern length `length`), around the chord.
+// keep their pattern lengths (total pattern length `length`), on both sides of the region's plane.
 KinkFit fit_kink(const CubicProblem& problem, const Vec3& normal, double length, int max_iterations);
 
 }  // namespace paperfold

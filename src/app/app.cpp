@@ -98,6 +98,7 @@ struct App {
   char path_buffer[512] = {0};
   char export_buffer[512] = "sheet.glb";
   bool export_textured = false;
+  bool draft_while_dragging = true;  // straight folds only during a drag, the full fold on release
   FoldOptions options;
   FoldWorker worker;
   FoldResult result;           // last good result (full depth)
@@ -227,8 +228,13 @@ std::string save_path_for(const std::string& opened) {
   return scene ? opened : opened + ".json";
 }
 
-void request_fold(App& a) {
-  FoldJob job{a.scene, a.options, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
+// Folds the current scene off the UI thread. A draft (while a drag is in progress, when the panel's
+// "draft while dragging" is on) uses straight folds only, which is several times cheaper on bent
+// sheets; releasing the drag asks for the full fold.
+void request_fold(App& a, bool draft = false) {
+  FoldOptions o = a.options;
+  if (draft && a.draft_while_dragging) o.curved_folds = o.kinked_folds = false;
+  FoldJob job{a.scene, o, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
   a.worker.submit(std::move(job));
 }
 
@@ -589,24 +595,26 @@ void handle_mouse(App& a) {
       Scene moved = a.drag.contour->moved(Vec3(off.x, off.y, off.z));
       if (moved.contour != a.scene.contour) {
         a.scene.contour = moved.contour;
-        request_fold(a);
+        request_fold(a, true);
       }
     }
     if (release_left) {
       commit_edit(a, a.drag.contour->start(), "drag contour");
       a.drag.contour.reset();
       a.drag.view = ViewId::None;
+      request_fold(a);  // full quality once the drag ends
     }
   } else if (a.drag.view == ViewId::Pattern) {
     vec2 off = to_pattern(a, m) - a.drag.start_pattern;
     Scene moved = editor::move_pattern(a.drag.pattern_start, a.drag.grabbed, Vec2(off.x, off.y));
     if (moved.pattern != a.scene.pattern) {
       a.scene.pattern = moved.pattern;
-      request_fold(a);
+      request_fold(a, true);
     }
     if (release_left) {
       commit_edit(a, a.drag.pattern_start, "drag pattern");
       a.drag.view = ViewId::None;
+      request_fold(a);
     }
   }
 }
@@ -822,6 +830,9 @@ void panel(App& a) {
     if (ImGui::Button("Pin selected")) for (int p : a.selection.points) a.pinned.insert(p);
     ImGui::SameLine();
     if (ImGui::Button("Unpin all")) a.pinned.clear();
+    ImGui::Checkbox("draft while dragging", &a.draft_while_dragging);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Fold with straight folds only during a drag (fast), with every option on release.");
     ImGui::TextDisabled("%zu selected, %zu pinned. Drag points; hold X/Y/Z for an axis.", a.selection.points.size(), a.pinned.size());
   }
   if (ImGui::CollapsingHeader("Levels", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -1126,6 +1137,7 @@ int run_view(const ViewArgs& args) {
     frame(a);
     if (i < 2) glfwSwapBuffers(a.window);
   }
+  a.draft_while_dragging = !args.full_folds;
   if (args.bench_drag > 0) {
     // A drag as the studio does it: each frame moves contour point 0 a little (length-preserving),
     // refolds, uploads the new mesh and draws both views; timed to glFinish.
@@ -1136,7 +1148,7 @@ int run_view(const ViewArgs& args) {
       auto t0 = std::chrono::steady_clock::now();
       const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
       a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
-      request_fold(a);
+      request_fold(a, true);  // as a drag does
       a.worker.wait_idle();
       collect(a);
       auto t1 = std::chrono::steady_clock::now();
@@ -1151,10 +1163,10 @@ int run_view(const ViewArgs& args) {
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    std::printf("paperfold: %s, %zu contour points: drag frame median %.2f ms (edit to mesh %.2f ms, of it folding "
-                "%.2f ms; upload + draw %.2f ms) over %d frames\n",
-                a.scene.name.c_str(), a.scene.contour.size(), median(frame_ms), median(wait_ms), median(fold_ms),
-                median(frame_ms) - median(wait_ms), args.bench_drag);
+    std::printf("paperfold: %s, %zu contour points, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
+                "folding %.2f ms; upload + draw %.2f ms) over %d frames\n",
+                a.scene.name.c_str(), a.scene.contour.size(), a.draft_while_dragging ? "draft folds" : "full folds",
+                median(frame_ms), median(wait_ms), median(fold_ms), median(frame_ms) - median(wait_ms), args.bench_drag);
   }
   std::string err = screenshot(a, args.screenshot, 0, args.scale);
   close_window(a);

@@ -7,6 +7,7 @@
 
 #include "core/examples.h"
 #include "core/fold.h"
+#include "io/files.h"
 #include "io/mesh_formats.h"
 #include "io/report.h"
 #include "io/scene_json.h"
@@ -40,11 +41,6 @@ std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& optio
 }
 
 namespace {
-bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  return bool(out);
-}
 // "paperfold: error [code]: text" — the bracketed code is the stable message class scripts can test.
 void print_messages(const std::vector<Message>& ms, const char* severity) {
   for (const auto& m : ms)
@@ -103,8 +99,8 @@ int run_fold(const FoldArgs& a) {
   const std::string report = io::report_json(R, mesh, cut ? a.level : R.depth);
   if (a.report.empty() || a.report == "-") {
     if (a.report == "-" || a.outputs.empty()) std::cout << report;
-  } else if (!write_text(a.report, report)) {
-    std::cerr << "paperfold: error [write_failed]: cannot write report '" << a.report << "'\n";
+  } else if (std::string e = io::write_file_atomic(a.report, report); !e.empty()) {
+    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
     return 1;
   }
   return 0;

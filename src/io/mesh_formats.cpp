@@ -11,24 +11,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "io/files.h"
 #include "io/obj.h"
 
 #include <tiny_gltf.h>
 
 namespace paperfold::io {
 namespace {
-
-std::string write_text(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot write " + path;
-    out << text;
-    if (!out) return "writing " + path + " failed";
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot replace " + path;
-  return {};
-}
 
 std::string extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -186,10 +175,13 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
       q[1] = line ? 110 : 240;
       q[2] = line ? 160 : 225;
     }
-  if (!stbi_write_png(png.c_str(), S, S, 3, img.data(), S * 3)) return "cannot write " + png;
+  std::string png_bytes;
+  auto sink = [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size); };
+  if (!stbi_write_png_to_func(sink, &png_bytes, S, S, 3, img.data(), S * 3)) return "cannot encode " + png;
+  if (std::string e = write_file_atomic(png, png_bytes); !e.empty()) return e;
   std::ostringstream m;
   m << "# paperfold material\nnewmtl paper\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd " << stem << ".png\n";
-  if (std::string e = write_text(mtl, m.str()); !e.empty()) return e;
+  if (std::string e = write_file_atomic(mtl, m.str()); !e.empty()) return e;
   std::ostringstream o;
   o.precision(12);
   o << "# paperfold fold mesh, textured: vt = (pattern - offset) / scale; pattern = vt * scale + offset\n";
@@ -203,7 +195,7 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
     for (int k : t) o << " " << k + 1 << "/" << k + 1 << "/" << k + 1;
     o << "\n";
   }
-  return write_text(path, o.str());
+  return write_file_atomic(path, o.str());
 }
 
 std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name) {
@@ -285,10 +277,9 @@ std::string write_glb(const std::string& path, const FoldMesh& M, const std::str
       {"paperfold_uv_offset", tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(R.uv_offset.x()), tinygltf::Value(R.uv_offset.y())})},
       {"paperfold_uv_scale", tinygltf::Value(R.uv_scale)}});
   tinygltf::TinyGLTF gltf;
-  const std::string tmp = path + ".tmp";
-  if (!gltf.WriteGltfSceneToFile(&model, tmp, false, true, false, true)) return "cannot write " + path;
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot replace " + path;
-  return {};
+  std::ostringstream glb;
+  if (!gltf.WriteGltfSceneToStream(&model, glb, false, true)) return "cannot encode " + path;
+  return write_file_atomic(path, glb.str());
 }
 
 const char* supported_mesh_extensions() { return "obj, glb, ply, fold, svg"; }
@@ -303,9 +294,9 @@ std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const
   const std::string ext = extension(path);
   if (ext == "obj") return options.obj_textured ? write_textured_obj(path, mesh, name) : write_obj(path, mesh, name);
   if (ext == "glb") return write_glb(path, mesh, name);
-  if (ext == "ply") return write_text(path, mesh_to_ply(mesh, name));
-  if (ext == "fold") return write_text(path, mesh_to_fold(mesh, tree, name, options.fold));
-  if (ext == "svg") return write_text(path, mesh_to_svg(mesh, tree, options.svg_labels));
+  if (ext == "ply") return write_file_atomic(path, mesh_to_ply(mesh, name));
+  if (ext == "fold") return write_file_atomic(path, mesh_to_fold(mesh, tree, name, options.fold));
+  if (ext == "svg") return write_file_atomic(path, mesh_to_svg(mesh, tree, options.svg_labels));
   return "cannot write '" + path + "': unknown extension '." + ext + "' (supported: " + supported_mesh_extensions() + ")";
 }
 

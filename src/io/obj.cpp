@@ -1,6 +1,7 @@
 #include "io/obj.h"
 
-#include <fstream>
+#include "io/files.h"
+
 #include <sstream>
 
 namespace paperfold::io {
@@ -19,15 +20,7 @@ std::string mesh_to_obj(const FoldMesh& M, const std::string& name) {
 }
 
 std::string write_obj(const std::string& path, const FoldMesh& mesh, const std::string& name) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot write " + path;
-    out << mesh_to_obj(mesh, name);
-    if (!out) return "writing " + path + " failed";
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot replace " + path;
-  return {};
+  return write_file_atomic(path, mesh_to_obj(mesh, name));
 }
 
 }  // namespace paperfold::io

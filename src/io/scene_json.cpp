@@ -1,5 +1,7 @@
 #include "io/scene_json.h"
 
+#include "io/files.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -214,21 +216,7 @@ std::string scene_to_json(const Scene& s) {
 }
 
 std::string save_scene_file(const std::string& path, const Scene& scene) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot write " + tmp;
-    out << scene_to_json(scene);
-    out.flush();
-    if (!out) return "writing " + tmp + " failed";
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return "cannot replace " + path + ": " + ec.message();
-  }
-  return {};
+  return write_file_atomic(path, scene_to_json(scene));
 }
 
 std::string default_scene_json() { return std::string(assets::default_json()); }

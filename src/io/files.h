@@ -1,0 +1,11 @@
+// Writing files so a failure never destroys what was there: a temporary file next to the target,
+// renamed over it once complete.
+#pragma once
+#include <string>
+
+namespace paperfold::io {
+
+// Returns an empty string on success, otherwise the reason (naming the path).
+std::string write_file_atomic(const std::string& path, const std::string& bytes);
+
+}  // namespace paperfold::io

@@ -15,8 +15,6 @@ const OptionField kFields[] = {
      OptionField::Type::Double, 1e-12, 0.5, PF_D(planarity_tolerance)},
     {"edge_search", "Search chord ends along contour edges, not only at vertices.",
      OptionField::Type::Bool, 0, 1, PF_B(edge_search)},
-    {"edge_search_samples", "Coarse samples per contour edge in the chord-end search.",
-     OptionField::Type::Int, 2, 64, PF_I(edge_search_samples)},
     {"curved_folds", "Insert cubic curved folds where every chord is compressed.",
      OptionField::Type::Bool, 0, 1, PF_B(curved_folds)},
     {"kinked_folds", "Also try kinked folds (two straight pieces meeting at a free point) on compressed chords.",

@@ -18,9 +18,8 @@ struct FoldOptions {
   // RMS residual below planarity_tolerance * region diameter.
   double planarity_tolerance = 1e-4;
   // Search chord ends along contour edges (the paper's t1, t2), not only at vertices, when no vertex
-  // pair is within tolerance. samples per edge for the coarse scan before golden-section refinement.
+  // pair is within tolerance (solved exactly: the squared-length difference is quadratic along an edge).
   bool edge_search = true;
-  int edge_search_samples = 6;
   // Insert cubic curved folds where every chord is compressed (paper §3.2).
   bool curved_folds = true;
   // Also try a kinked fold (one free interior point) where every chord is compressed; the candidate

@@ -177,61 +177,58 @@ class Builder {
     return best;
   }
 
-  // Chords from a vertex to a point inside a contour edge (the paper's t along Γ).
+  // Chords from a vertex to a point inside a contour edge (the paper's t along Γ). For a vertex i and
+  // an edge k→k+1, g(t) = |Γ(t) - Γ_i|² - |Γ̄(t) - Γ̄_i|² is a quadratic in t whose roots are exactly the
+  // chord ends that keep their pattern length; without a root, its extremum is the nearest miss.
   std::optional<Chord> edge_chord(const Region& R, double area2) const {
     const int m = int(P2_.size());
     std::optional<Chord> best;
-    const int K = opt_.edge_search_samples;
+    const double tiny = 1e-12 * spacing_;
     for (int k = 0; k < m; ++k) {
       if (!R.on_contour[k]) continue;
       const int k1 = (k + 1) % m;
-      const double len2 = (P2_[k1] - P2_[k]).norm(), len3 = (P3_[k1] - P3_[k]).norm();
-      const double lip = len2 + len3;  // |f'(t)| bound
+      const Vec2 e2 = P2_[k1] - P2_[k];
+      const Vec3 e3 = P3_[k1] - P3_[k];
+      const double qa = e3.squaredNorm() - e2.squaredNorm();
       for (int i = 0; i < m; ++i) {
         if (i == k || i == k1) continue;
-        ChordEnd a{i, 0};
-        auto f = [&](double t) {
-          ChordEnd b{k, t};
-          double d2 = (end2(b) - P2_[i]).norm();
-          double d3 = (end3(b) - P3_[i]).norm();
-          return std::pair<double, double>{d3 - d2, d2};
-        };
-        auto [f0, d0] = f(0.0);
-        auto [f1, d1] = f(1.0);
-        double tol_abs = opt_.length_tolerance * std::min(d0, d1);
-        // f is Lipschitz: outside this band no t on the edge can reach |f| <= tolerance.
-        if ((f0 + f1 + lip) / 2 < -tol_abs || (f0 + f1 - lip) / 2 > tol_abs) continue;
         int bal_guess = std::min((k - i + m) % m, (i - k1 + m) % m);
         if (best && bal_guess < best->balance) continue;
-        double bt = 0, bv = std::numeric_limits<double>::infinity();
-        for (int s = 1; s < K; ++s) {
-          double t = double(s) / K;
-          double v = std::abs(f(t).first);
-          if (v < bv) { bv = v; bt = t; }
+        const Vec2 a2 = P2_[k] - P2_[i];
+        const Vec3 a3 = P3_[k] - P3_[i];
+        const double qb = 2 * (a3.dot(e3) - a2.dot(e2));
+        const double qc = a3.squaredNorm() - a2.squaredNorm();
+        // Candidate t: the roots of qa t² + qb t + qc in (0, 1), else the extremum.
+        double ts[2];
+        int nt = 0;
+        const double scale = std::abs(qb) + std::abs(qc);
+        if (std::abs(qa) <= 1e-12 * scale) {
+          if (qb != 0) ts[nt++] = -qc / qb;
+        } else {
+          const double disc = qb * qb - 4 * qa * qc;
+          if (disc >= 0) {
+            const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+            ts[nt++] = q / qa;
+            if (q != 0) ts[nt++] = qc / q;
+          } else {
+            ts[nt++] = -qb / (2 * qa);
+          }
         }
-        // |f| changes by at most lip / K between samples: no root near the best one, no search.
-        if (bv - lip / K > tol_abs) continue;
-        // Golden-section search on |f| around the best sample.
-        double lo = std::max(0.0, bt - 1.0 / K), hi = std::min(1.0, bt + 1.0 / K);
-        const double g = 0.5 * (std::sqrt(5.0) - 1);
-        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-        double v1 = std::abs(f(x1).first), v2 = std::abs(f(x2).first);
-        for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
-          if (v1 < v2) { hi = x2; x2 = x1; v2 = v1; x1 = hi - g * (hi - lo); v1 = std::abs(f(x1).first); }
-          else { lo = x1; x1 = x2; v1 = v2; x2 = lo + g * (hi - lo); v2 = std::abs(f(x2).first); }
+        for (int c = 0; c < nt; ++c) {
+          const double t = ts[c];
+          if (!(t > 1e-6 && t < 1 - 1e-6)) continue;  // outside the edge, or a vertex (already tried)
+          ChordEnd b{k, t};
+          const double dt = (end2(b) - P2_[i]).norm();
+          if (dt <= tiny) continue;
+          const double e = ((end3(b) - P3_[i]).norm() - dt) / dt;
+          if (std::abs(e) > opt_.length_tolerance) continue;
+          ChordEnd a{i, 0};
+          if (!inside_chord(a, b, area2)) continue;
+          int bal = balance(a, b);
+          if (best && (bal < best->balance || (bal == best->balance && std::abs(e) >= std::abs(best->rel_error))))
+            continue;
+          best = Chord{a, b, e, bal};
         }
-        double t = 0.5 * (lo + hi);
-        if (t < 1e-6 || t > 1 - 1e-6) continue;  // that is a vertex, already tried
-        auto [ft, dt] = f(t);
-        if (dt <= 1e-12 * spacing_) continue;
-        double e = ft / dt;
-        if (std::abs(e) > opt_.length_tolerance) continue;
-        ChordEnd b{k, t};
-        if (!inside_chord(a, b, area2)) continue;
-        int bal = balance(a, b);
-        if (best && (bal < best->balance || (bal == best->balance && std::abs(e) >= std::abs(best->rel_error))))
-          continue;
-        best = Chord{a, b, e, bal};
       }
     }
     return best;

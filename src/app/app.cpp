@@ -11,10 +11,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -88,7 +90,8 @@ struct PointsKey {
 struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
-  render::VertexStream sheet3d, sheet2d, lines3d, lines2d, points3d, points2d, flagged3d, flagged2d;
+  render::VertexStream sheet3d, sheet2d, points3d, points2d;
+  render::LineStream lines3d, lines2d, flagged3d, flagged2d;
   MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
@@ -138,6 +141,9 @@ struct App {
   enum class Pending { None, Quit, OpenFile, OpenExample } pending = Pending::None;
   std::string pending_target;
   bool quit = false;
+  // --bench-drag's stage breakdown: when set, frame() waits for the GL work of each stage and adds
+  // its milliseconds here (CPU panel + upload, pattern view, sheet view, ImGui draw).
+  std::array<double, 4>* stage_ms = nullptr;
 };
 
 // ---------- helpers ----------
@@ -383,9 +389,12 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glEnable(GL_SCISSOR_TEST);
   glScissor(px, py, pw, ph);
   glClearColor(flat ? 0.93f : 0.78f, flat ? 0.93f : 0.8f, flat ? 0.92f : 0.84f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The pattern is flat: drawn in order (sheet, lines, points) without a depth buffer. On a software
+  // renderer every pass over the pixels counts.
+  glClear(flat ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
+  if (flat) glDisable(GL_DEPTH_TEST);
+  else glEnable(GL_DEPTH_TEST);
   glUseProgram(a.shaders.sheet.get());
   GLuint sp = a.shaders.sheet.get();
   glUniformMatrix4fv(glGetUniformLocation(sp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
@@ -401,9 +410,9 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniformMatrix4fv(glGetUniformLocation(lp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
   glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
   glUniform1f(glGetUniformLocation(lp, "u_width"), 2.5f);
-  (flat ? a.lines2d : a.lines3d).draw(GL_LINES);
+  (flat ? a.lines2d : a.lines3d).draw();
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f);
-  (flat ? a.flagged2d : a.flagged3d).draw(GL_LINES);
+  (flat ? a.flagged2d : a.flagged3d).draw();
   GLuint pp = a.shaders.point.get();
   glUseProgram(pp);
   glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
@@ -420,11 +429,13 @@ void layout_views(App& a) {
   a.rect3 = {x0 + w * a.split, 0, w * (1 - a.split), float(a.height)};
 }
 
-void draw_views(App& a, int scale = 1) {
+void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {}) {
   auto gl_rect = [&](const Rect& r) { return std::array<int, 4>{int(r.x * scale), int((a.height - r.y - r.h) * scale), int(r.w * scale), int(r.h * scale)}; };
   auto r2 = gl_rect(a.rect2), r3 = gl_rect(a.rect3);
   draw_view(a, true, view_proj2(a, a.rect2.w / a.rect2.h), vec3(a.cam2.center, 5.0f), r2[0], r2[1], r2[2], r2[3]);
+  if (after_view) after_view(0);
   draw_view(a, false, view_proj3(a, a.rect3.w / a.rect3.h), eye3(a), r3[0], r3[1], r3[2], r3[3]);
+  if (after_view) after_view(1);
 }
 
 // ---------- picking and dragging ----------
@@ -791,7 +802,11 @@ void unsaved_prompt(App& a) {
 void panel(App& a) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(a.height)));
+  // The panel's background is a clear of its strip (frame()), not a blended rectangle: on a software
+  // renderer that blend is a millisecond a frame.
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
   ImGui::Begin("paperfold", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PopStyleColor();
   ImGui::Text("%s%s", a.scene.name.c_str(), a.unsaved ? " *" : "");
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::InputText("path", a.path_buffer, sizeof a.path_buffer);
@@ -989,7 +1004,8 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
     return false;
   }
   for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3});
-  for (auto* s : {&a.lines3d, &a.lines2d, &a.points3d, &a.points2d, &a.flagged3d, &a.flagged2d}) s->init({3, 4});
+  for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
+  for (auto* s : {&a.lines3d, &a.lines2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
   return true;
 }
@@ -1004,6 +1020,7 @@ void close_window(App& a) {
 }
 
 void frame(App& a) {
+  auto t = std::chrono::steady_clock::now();
   glfwPollEvents();
   collect(a);
   layout_views(a);
@@ -1022,12 +1039,27 @@ void frame(App& a) {
   if (a.mesh_dirty && a.have_result) upload_mesh(a);
   upload_points(a);
   ImGui::Render();
-  glViewport(0, 0, a.width, a.height);
-  glClearColor(0.85f, 0.85f, 0.85f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  draw_views(a);
+  auto stage = [&](int i) {
+    if (!a.stage_ms) return;
+    glFinish();
+    auto now = std::chrono::steady_clock::now();
+    (*a.stage_ms)[i] += std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+  };
+  stage(0);
+  // No clear of the whole window: the views clear their own rectangles, the panel its strip.
+  {
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, int(kPanelWidth), a.height);
+    glClearColor(bg.x, bg.y, bg.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  draw_views(a, 1, [&](int view) { stage(1 + view); });
   glViewport(0, 0, a.width, a.height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  stage(3);
 }
 
 void write_layout(const App& a, const std::string& path) {
@@ -1140,7 +1172,8 @@ int run_view(const ViewArgs& args) {
   a.draft_while_dragging = !args.full_folds;
   if (args.bench_drag > 0) {
     // A drag as the studio does it: each frame moves contour point 0 a little (length-preserving),
-    // refolds, uploads the new mesh and draws both views; timed to glFinish.
+    // refolds, uploads the new mesh, draws both views and the panel and swaps; timed to glFinish.
+    glfwSwapInterval(0);  // the work, not the display's refresh
     editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
     const double diag = bounds3(a).diagonal().norm();
     std::vector<double> frame_ms, fold_ms, wait_ms;
@@ -1153,6 +1186,7 @@ int run_view(const ViewArgs& args) {
       collect(a);
       auto t1 = std::chrono::steady_clock::now();
       frame(a);
+      glfwSwapBuffers(a.window);
       glFinish();
       auto t2 = std::chrono::steady_clock::now();
       frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
@@ -1164,9 +1198,35 @@ int run_view(const ViewArgs& args) {
       return v[v.size() / 2];
     };
     std::printf("paperfold: %s, %zu contour points, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
-                "folding %.2f ms; upload + draw %.2f ms) over %d frames\n",
+                "folding %.2f ms; upload + draw + swap %.2f ms) over %d frames\n",
                 a.scene.name.c_str(), a.scene.contour.size(), a.draft_while_dragging ? "draft folds" : "full folds",
                 median(frame_ms), median(wait_ms), median(fold_ms), median(frame_ms) - median(wait_ms), args.bench_drag);
+    // The same frames again, waiting for the GL work after each stage: where the draw time goes.
+    std::array<double, 4> stages{};
+    double swap_ms = 0;
+    a.stage_ms = &stages;
+    for (int i = 0; i < args.bench_drag; ++i) {
+      const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
+      a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
+      request_fold(a, true);
+      a.worker.wait_idle();
+      collect(a);
+      frame(a);
+      auto t0 = std::chrono::steady_clock::now();
+      glfwSwapBuffers(a.window);
+      glFinish();
+      swap_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    a.stage_ms = nullptr;
+    // The drag ends: the release folds with every option, as in the studio (the screenshot shows it).
+    request_fold(a);
+    a.worker.wait_idle();
+    collect(a);
+    frame(a);
+    for (double& v : stages) v /= args.bench_drag;
+    std::printf("paperfold: stages (means, each waited for): panel + upload %.2f ms, pattern view %.2f ms, "
+                "sheet view %.2f ms, panel draw %.2f ms, swap %.2f ms\n", stages[0], stages[1], stages[2], stages[3],
+                swap_ms / args.bench_drag);
   }
   std::string err = screenshot(a, args.screenshot, 0, args.scale);
   close_window(a);

@@ -62,7 +62,7 @@ std::string load_shaders(Shaders& s) {
   std::string err;
   s.sheet = build_program(src("sheet.vert"), "", src("sheet.frag"), err);
   if (!err.empty()) return "sheet: " + err;
-  s.line = build_program(src("line.vert"), src("line.geom"), src("line.frag"), err);
+  s.line = build_program(src("line.vert"), "", src("line.frag"), err);
   if (!err.empty()) return "line: " + err;
   s.point = build_program(src("point.vert"), "", src("point.frag"), err);
   if (!err.empty()) return "point: " + err;
@@ -107,6 +107,28 @@ void VertexStream::draw(GLenum mode) const {
   glBindVertexArray(vao_.get());
   glDrawArrays(mode, 0, count_);
   glBindVertexArray(0);
+}
+
+void LineStream::init() { stream_.init({3, 3, 4, 2}); }
+
+void LineStream::upload(const std::vector<float>& seg) {
+  // Corners (end, side) of the two triangles: (p,+) (p,-) (q,+), (q,+) (p,-) (q,-).
+  static constexpr float kCorners[6][2] = {{0, 1}, {0, -1}, {1, 1}, {1, 1}, {0, -1}, {1, -1}};
+  const size_t n = seg.size() / 14;
+  expanded_.resize(n * 6 * 12);
+  float* out = expanded_.data();
+  for (size_t i = 0; i < n; ++i) {
+    const float* p = &seg[i * 14];
+    const float* q = p + 7;
+    for (const auto& c : kCorners) {
+      out = std::copy(p, p + 3, out);
+      out = std::copy(q, q + 3, out);
+      out = std::copy(p + 3, p + 7, out);
+      *out++ = c[0];
+      *out++ = c[1];
+    }
+  }
+  stream_.upload(expanded_);
 }
 
 bool OffscreenTarget::create(int w, int h) {

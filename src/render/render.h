@@ -56,6 +56,20 @@ class VertexStream {
   size_t capacity_ = 0;
 };
 
+// Thick line segments for the line program: upload pairs of (x y z r g b a) vertices, one pair per
+// segment; each becomes two triangles expanded to screen width in the vertex shader.
+class LineStream {
+ public:
+  void init();
+  void upload(const std::vector<float>& segments);
+  void draw() const { stream_.draw(GL_TRIANGLES); }
+  int segments() const { return stream_.count() / 6; }
+
+ private:
+  VertexStream stream_;
+  std::vector<float> expanded_;
+};
+
 struct Shaders {
   Program sheet, line, point;
 };

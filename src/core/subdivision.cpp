@@ -154,27 +154,42 @@ class Builder {
   }
   int balance(const ChordEnd& a, const ChordEnd& b) const { return std::min(side_count(a, b), side_count(b, a)); }
 
-  // Best straight chord within tolerance between two vertices (most balanced, then most exact).
+  // Best straight chord within tolerance between two vertices (most balanced, then most exact; ties go
+  // to the first pair (i, j) in lexicographic order). Balances are tried from the largest down, so a
+  // region with an exact chord near its middle is searched in O(m), not O(m²).
   std::optional<Chord> vertex_chord(double area2) const {
     const int m = int(P2_.size());
-    std::optional<Chord> best;
     const double eps = 1e-12 * spacing_;
-    for (int i = 0; i < m; ++i) {
-      for (int j = i + 2; j < m; ++j) {
-        if (i == 0 && j == m - 1) continue;
-        int bal = std::min(j - i - 1, m - (j - i) - 1);
-        if (best && bal < best->balance) continue;
-        double d2 = (P2_[i] - P2_[j]).norm();
-        if (d2 <= eps) continue;
-        double e = ((P3_[i] - P3_[j]).norm() - d2) / d2;
-        if (std::abs(e) > opt_.length_tolerance) continue;
-        if (best && bal == best->balance && std::abs(e) >= std::abs(best->rel_error)) continue;
-        ChordEnd a{i, 0}, b{j, 0};
-        if (!inside_chord(a, b, area2)) continue;
-        best = Chord{a, b, e, bal};
+    // A filter on squared lengths (no square roots for the rejected pairs), a hair wider than the test.
+    const double lo2 = std::pow(std::max(0.0, 1 - opt_.length_tolerance), 2) * (1 - 1e-9);
+    const double hi2 = std::pow(1 + opt_.length_tolerance, 2) * (1 + 1e-9);
+    for (int bal = (m - 2) / 2; bal >= 0; --bal) {
+      // The pairs with this balance: j - i = bal + 1 or m - bal - 1.
+      const int g1 = bal + 1, g2 = m - bal - 1;
+      std::optional<Chord> best;
+      const int gaps[2] = {g1, g2};
+      const int ngaps = g1 == g2 ? 1 : 2;
+      for (int i = 0; i < m; ++i) {
+        for (int q = 0; q < ngaps; ++q) {
+          const int g = gaps[q], j = i + g;
+          if (g < 2 || j >= m) continue;
+          if (i == 0 && j == m - 1) continue;
+          const double d2sq = (P2_[i] - P2_[j]).squaredNorm();
+          if (d2sq <= eps * eps) continue;
+          const double d3sq = (P3_[i] - P3_[j]).squaredNorm();
+          if (d3sq < lo2 * d2sq || d3sq > hi2 * d2sq) continue;
+          const double d2 = std::sqrt(d2sq);
+          const double e = (std::sqrt(d3sq) - d2) / d2;
+          if (std::abs(e) > opt_.length_tolerance) continue;
+          if (best && std::abs(e) >= std::abs(best->rel_error)) continue;
+          ChordEnd a{i, 0}, b{j, 0};
+          if (!inside_chord(a, b, area2)) continue;
+          best = Chord{a, b, e, bal};
+        }
       }
+      if (best) return best;
     }
-    return best;
+    return std::nullopt;
   }
 
   // Chords from a vertex to a point inside a contour edge (the paper's t along Γ). For a vertex i and

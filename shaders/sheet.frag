@@ -1,9 +1,10 @@
 #version 330 core
 // Paper-like shading: two-sided diffuse + soft ambient, a grid texture through the pattern coordinates
-// (stretch shows as distortion), optional per-vertex error colour blended in.
+// (stretch shows as distortion), optional per-triangle error colour blended in.
 in vec3 v_world;
 in vec2 v_pattern;
-in vec3 v_color;
+flat in vec3 v_color;
+flat in vec3 v_normal;  // unit face normal, computed once per triangle on upload
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;
 uniform float u_grid_spacing;
@@ -11,12 +12,11 @@ uniform float u_error_mix;   // 0: paper only, 1: error colours only
 uniform int u_flat;          // 1 in the 2D pattern view (no lighting)
 out vec4 frag_color;
 void main() {
-  vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
-  vec3 to_eye = normalize(u_eye - v_world);
-  bool back = dot(n, to_eye) < 0.0;
+  vec3 n = v_normal;
+  bool back = dot(n, u_eye - v_world) < 0.0;
   if (back) n = -n;
   vec3 paper = back ? vec3(0.86, 0.83, 0.74) : vec3(0.97, 0.95, 0.89);
-  float diffuse = max(dot(n, normalize(u_light_dir)), 0.0);
+  float diffuse = max(dot(n, u_light_dir), 0.0);
   float light = u_flat == 1 ? 1.0 : 0.35 + 0.65 * diffuse;
   // Grid lines every u_grid_spacing pattern units, antialiased by screen-space derivatives.
   vec2 g = v_pattern / u_grid_spacing;

@@ -96,7 +96,7 @@ struct App {
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
   Scene scene;                 // what the user edits
-  Scene last_good_scene;       // the scene of the mesh on screen
+  std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
   std::string scene_path;      // where Save writes
   char path_buffer[512] = {0};
   char export_buffer[512] = "sheet.glb";
@@ -237,11 +237,11 @@ std::string save_path_for(const std::string& opened) {
 // Folds the current scene off the UI thread. A draft (while a drag is in progress, when the panel's
 // "draft while dragging" is on) uses straight folds only, which is several times cheaper on bent
 // sheets; releasing the drag asks for the full fold.
-void request_fold(App& a, bool draft = false) {
+std::uint64_t request_fold(App& a, bool draft = false) {
   FoldOptions o = a.options;
   if (draft && a.draft_while_dragging) o.curved_folds = o.kinked_folds = false;
   FoldJob job{a.scene, o, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
-  a.worker.submit(std::move(job));
+  return a.worker.submit(std::move(job));
 }
 
 void set_scene(App& a, const Scene& s, const std::string& path) {
@@ -272,7 +272,7 @@ void collect(App& a) {
   a.result = std::move(out->result);
   a.level_mesh = std::move(out->level_mesh);
   a.have_result = true;
-  a.last_good_scene = a.scene;
+  a.shown_job = out->id;
   a.stepper.set_depth(a.result.depth);
   a.mesh_dirty = true;  // a new mesh arrived: the sheet buffers are rebuilt once, here only
 }
@@ -288,8 +288,8 @@ void upload_mesh(App& a) {
   const FoldMesh& M = shown_mesh(a);
   const int level = a.stepper.level;
   std::vector<float> s3, s2, l3, l2;
-  s3.reserve(M.triangles.size() * 24);
-  s2.reserve(M.triangles.size() * 24);
+  s3.reserve(M.triangles.size() * 33);
+  s2.reserve(a.show_error ? M.triangles.size() * 33 : 0);
   // Per-triangle error colour: the worst relative error of its edges (edge lookup by vertex pair).
   std::unordered_map<long long, int> edge_of;
   for (size_t e = 0; e < M.edges.size(); ++e)
@@ -306,11 +306,30 @@ void upload_mesh(App& a) {
       if (e >= 0) err = std::max(err, M.edge_rel_error[e]);
     }
     vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
+    const Vec3 n3 = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]);
+    const vec3 n = n3.norm() > 0 ? to_glm(n3.normalized()) : vec3(0.0f);
     for (int k : t) {
       vec3 p = to_glm(M.position[k]);
       vec2 u(float(M.pattern[k].x()), float(M.pattern[k].y()));
-      s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b});
-      s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, c.r, c.g, c.b});
+      s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b, n.x, n.y, n.z});
+      if (a.show_error) s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, c.r, c.g, c.b, 0.0f, 0.0f, 1.0f});
+    }
+  }
+  // Without error colours the pattern view is plain paper: the outline as a few large triangles
+  // (collinear outline points dropped, then a fan; patterns are convex) instead of the mesh, whose
+  // long thin triangles are what a software rasteriser is slowest at.
+  if (!a.show_error) {
+    const auto& T = a.result.tree;
+    const int n = T.contour_points;
+    std::vector<vec2> corner;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 d0 = T.pattern[i] - T.pattern[(i + n - 1) % n], d1 = T.pattern[(i + 1) % n] - T.pattern[i];
+      const double c = d0.x() * d1.y() - d0.y() * d1.x();
+      if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(vec2(float(T.pattern[i].x()), float(T.pattern[i].y())));
+    }
+    for (size_t i = 1; i + 1 < corner.size(); ++i) {
+      for (const vec2& u : {corner[0], corner[i], corner[i + 1]})
+        s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f});
     }
   }
   const auto& splits = a.result.tree.splits;
@@ -1003,7 +1022,7 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
     error = "paperfold: " + e + "\n";
     return false;
   }
-  for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3});
+  for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3});
   for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
   for (auto* s : {&a.lines3d, &a.lines2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
@@ -1174,6 +1193,8 @@ int run_view(const ViewArgs& args) {
     // A drag as the studio does it: each frame moves contour point 0 a little (length-preserving),
     // refolds, uploads the new mesh, draws both views and the panel and swaps; timed to glFinish.
     glfwSwapInterval(0);  // the work, not the display's refresh
+    std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+                a.width, a.height);
     editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
     const double diag = bounds3(a).diagonal().norm();
     std::vector<double> frame_ms, fold_ms, wait_ms;
@@ -1218,15 +1239,39 @@ int run_view(const ViewArgs& args) {
       swap_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
     a.stage_ms = nullptr;
+    for (double& v : stages) v /= args.bench_drag;
+    std::printf("paperfold: stages (means, each waited for): panel + upload %.2f ms, pattern view %.2f ms, "
+                "sheet view %.2f ms, panel draw %.2f ms, swap %.2f ms\n", stages[0], stages[1], stages[2], stages[3],
+                swap_ms / args.bench_drag);
+    // The studio's own loop: the fold runs on the worker while the frame draws the newest mesh it has.
+    // Frame time, and latency from an edit to the frame that shows its mesh.
+    std::vector<double> loop_ms, latency_ms;
+    std::unordered_map<std::uint64_t, std::chrono::steady_clock::time_point> submitted;
+    std::uint64_t last_shown = a.shown_job;
+    auto prev = std::chrono::steady_clock::now();
+    for (int i = 0; i < args.bench_drag; ++i) {
+      const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
+      a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
+      submitted[request_fold(a, true)] = std::chrono::steady_clock::now();
+      frame(a);
+      glfwSwapBuffers(a.window);
+      glFinish();
+      auto now = std::chrono::steady_clock::now();
+      loop_ms.push_back(std::chrono::duration<double, std::milli>(now - prev).count());
+      prev = now;
+      if (a.shown_job != last_shown && submitted.count(a.shown_job)) {
+        latency_ms.push_back(std::chrono::duration<double, std::milli>(now - submitted[a.shown_job]).count());
+        last_shown = a.shown_job;
+      }
+    }
+    std::printf("paperfold: studio loop (fold in the background): frame median %.2f ms, edit to screen median "
+                "%.2f ms, %zu of %d frames showed a new mesh\n",
+                median(loop_ms), latency_ms.empty() ? 0.0 : median(latency_ms), latency_ms.size(), args.bench_drag);
     // The drag ends: the release folds with every option, as in the studio (the screenshot shows it).
     request_fold(a);
     a.worker.wait_idle();
     collect(a);
     frame(a);
-    for (double& v : stages) v /= args.bench_drag;
-    std::printf("paperfold: stages (means, each waited for): panel + upload %.2f ms, pattern view %.2f ms, "
-                "sheet view %.2f ms, panel draw %.2f ms, swap %.2f ms\n", stages[0], stages[1], stages[2], stages[3],
-                swap_ms / args.bench_drag);
   }
   std::string err = screenshot(a, args.screenshot, 0, args.scale);
   close_window(a);

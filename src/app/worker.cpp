@@ -15,12 +15,15 @@ FoldWorker::~FoldWorker() {
   thread_.join();
 }
 
-void FoldWorker::submit(FoldJob job) {
+std::uint64_t FoldWorker::submit(FoldJob job) {
+  std::uint64_t id;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    id = job.id = next_id_++;
     pending_ = std::move(job);
   }
   cv_.notify_all();
+  return id;
 }
 
 std::optional<FoldOutput> FoldWorker::take() {
@@ -55,6 +58,7 @@ void FoldWorker::loop() {
       working_ = true;
     }
     FoldOutput out;
+    out.id = job.id;
     const bool same = last && last->scene.pattern == job.scene.pattern && last->scene.contour == job.scene.contour &&
                       last->options == job.options;
     out.result = same ? last_result : fold(job.scene, job.options);

@@ -47,6 +47,7 @@ using glm::vec3;
 using glm::vec4;
 
 constexpr float kPanelWidth = 340;
+constexpr float kLineWidth = 2.5f;  // pixels: mesh edges and fold lines in both views
 
 struct Camera3D {
   float yaw = 0.8f, pitch = 0.55f, distance = 5.0f;
@@ -91,7 +92,7 @@ struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
   render::VertexStream sheet3d, sheet2d, points3d, points2d;
-  render::LineStream lines3d, lines2d, flagged3d, flagged2d;
+  render::LineStream lines2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader
   MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
@@ -283,27 +284,63 @@ void push_line(std::vector<float>& v, const vec3& p, const vec3& q, const vec4& 
   for (const vec3& x : {p, q}) v.insert(v.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
 }
 
-// Rebuilds the sheet and line buffers from the shown mesh (only when a new mesh arrived).
+// Rebuilds the sheet and line buffers from the shown mesh (only when a new mesh arrived). In the 3D
+// view the mesh's edge lines (creases, boundary, the level's new folds, error colours, wireframe) are
+// drawn by the sheet shader itself, from three edge colours per triangle: no separate line geometry,
+// which a software rasteriser pays for by the length of every thin quad.
 void upload_mesh(App& a) {
   const FoldMesh& M = shown_mesh(a);
   const int level = a.stepper.level;
-  std::vector<float> s3, s2, l3, l2;
-  s3.reserve(M.triangles.size() * 33);
-  s2.reserve(a.show_error ? M.triangles.size() * 33 : 0);
-  // Per-triangle error colour: the worst relative error of its edges (edge lookup by vertex pair).
-  std::unordered_map<long long, int> edge_of;
-  for (size_t e = 0; e < M.edges.size(); ++e)
-    edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
+  const auto& splits = a.result.tree.splits;
+  // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
+  std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
+  std::vector<float> l2;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    const auto [u, v] = M.edges[e];
+    vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
+    const int s = M.edge_split[e];
+    const EdgeClass c = M.edge_class[e];
+    const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth;
+    vec4& col = edge_color[e];
+    if (new_fold) {
+      col = vec4(1.0f, 0.85f, 0.0f, 1);
+      push_line(l2, pu, pv, col);
+      continue;
+    }
+    if (a.show_error) {
+      col = vec4(colormap(float(M.edge_rel_error[e] / std::max(1e-9f, a.error_max))), 1);
+      push_line(l2, pu, pv, col);
+      continue;
+    }
+    if (a.show_creases && (c == EdgeClass::Mountain || c == EdgeClass::Valley)) {
+      float k = std::clamp(float(std::abs(M.edge_dihedral[e]) / 3.1416f) * 1.5f + 0.35f, 0.35f, 1.0f);
+      vec3 mv = c == EdgeClass::Mountain ? vec3(0.9f, 0.1f, 0.1f) : vec3(0.1f, 0.25f, 0.95f);
+      col = vec4(glm::mix(vec3(0.95f), mv, k), 1);
+    } else if (c == EdgeClass::Boundary) {
+      col = vec4(0.25f, 0.22f, 0.2f, 1);
+      push_line(l2, pu, pv, col);
+    } else if (a.wireframe) {
+      col = vec4(0.55f, 0.55f, 0.6f, 1);
+      push_line(l2, pu, pv, col);
+    }
+    if (a.show_folds2d && s >= 0 && s < int(splits.size())) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
+  }
+  std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
+  for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
   auto eid = [&](int u, int v) {
     if (u > v) std::swap(u, v);
     auto it = edge_of.find((long long)u << 32 | v);
     return it == edge_of.end() ? -1 : it->second;
   };
+  std::vector<float> s3, s2;
+  s3.reserve(M.triangles.size() * 3 * 23);
   for (const Tri& t : M.triangles) {
+    // Edge k is the one opposite corner k; the triangle's error colour is the worst of its edges.
+    int te[3];
     double err = 0;
     for (int k = 0; k < 3; ++k) {
-      int e = eid(t[k], t[(k + 1) % 3]);
-      if (e >= 0) err = std::max(err, M.edge_rel_error[e]);
+      te[k] = eid(t[(k + 1) % 3], t[(k + 2) % 3]);
+      if (te[k] >= 0) err = std::max(err, M.edge_rel_error[te[k]]);
     }
     vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
     const Vec3 n3 = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]);
@@ -312,7 +349,13 @@ void upload_mesh(App& a) {
       vec3 p = to_glm(M.position[k]);
       vec2 u(float(M.pattern[k].x()), float(M.pattern[k].y()));
       s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b, n.x, n.y, n.z});
-      if (a.show_error) s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, c.r, c.g, c.b, 0.0f, 0.0f, 1.0f});
+      for (int j = 0; j < 3; ++j) {
+        vec4 ec = te[j] >= 0 ? edge_color[te[j]] : vec4(0.0f);
+        // An outline edge has the sheet on one side only: drawn at full width there.
+        if (te[j] >= 0 && M.edge_class[te[j]] == EdgeClass::Boundary && ec.a > 0) ec.a = 2;
+        s3.insert(s3.end(), {ec.r, ec.g, ec.b, ec.a});
+      }
+      if (a.show_error) s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, c.r, c.g, c.b, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
     }
   }
   // Without error colours the pattern view is plain paper: the outline as a few large triangles
@@ -329,45 +372,11 @@ void upload_mesh(App& a) {
     }
     for (size_t i = 1; i + 1 < corner.size(); ++i) {
       for (const vec2& u : {corner[0], corner[i], corner[i + 1]})
-        s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f});
+        s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
     }
-  }
-  const auto& splits = a.result.tree.splits;
-  for (size_t e = 0; e < M.edges.size(); ++e) {
-    const auto [u, v] = M.edges[e];
-    vec3 p = to_glm(M.position[u]), q = to_glm(M.position[v]);
-    vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
-    const int s = M.edge_split[e];
-    const EdgeClass c = M.edge_class[e];
-    const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth + 1 &&
-                          a.stepper.level != a.stepper.depth;
-    if (a.show_error) {
-      vec3 col = colormap(float(M.edge_rel_error[e] / std::max(1e-9f, a.error_max)));
-      push_line(l3, p, q, vec4(col, 1));
-      push_line(l2, pu, pv, vec4(col, 1));
-    }
-    if (new_fold) {
-      push_line(l3, p, q, vec4(1.0f, 0.85f, 0.0f, 1));
-      push_line(l2, pu, pv, vec4(1.0f, 0.85f, 0.0f, 1));
-      continue;
-    }
-    if (a.show_creases && (c == EdgeClass::Mountain || c == EdgeClass::Valley)) {
-      float k = std::clamp(float(std::abs(M.edge_dihedral[e]) / 3.1416f) * 1.5f + 0.35f, 0.35f, 1.0f);
-      vec3 col = c == EdgeClass::Mountain ? vec3(0.9f, 0.1f, 0.1f) : vec3(0.1f, 0.25f, 0.95f);
-      push_line(l3, p, q, vec4(glm::mix(vec3(0.95f), col, k), 1));
-    } else if (c == EdgeClass::Boundary) {
-      push_line(l3, p, q, vec4(0.25f, 0.22f, 0.2f, 1));
-      push_line(l2, pu, pv, vec4(0.25f, 0.22f, 0.2f, 1));
-    } else if (a.wireframe && !a.show_error) {
-      push_line(l3, p, q, vec4(0.55f, 0.55f, 0.6f, 1));
-      push_line(l2, pu, pv, vec4(0.55f, 0.55f, 0.6f, 1));
-    }
-    if (a.show_folds2d && s >= 0 && s < int(splits.size()) && !a.show_error)
-      push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
   }
   a.sheet3d.upload(s3);
   a.sheet2d.upload(s2);
-  a.lines3d.upload(l3);
   a.lines2d.upload(l2);
   a.shown_stats = compute_stats(M);
   a.mesh_dirty = false;
@@ -423,13 +432,14 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform1f(glGetUniformLocation(sp, "u_grid_spacing"), a.grid_spacing);
   glUniform1f(glGetUniformLocation(sp, "u_error_mix"), a.show_error ? 0.85f : 0.0f);
   glUniform1i(glGetUniformLocation(sp, "u_flat"), flat ? 1 : 0);
+  glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth);
   (flat ? a.sheet2d : a.sheet3d).draw(GL_TRIANGLES);
   GLuint lp = a.shaders.line.get();
   glUseProgram(lp);
   glUniformMatrix4fv(glGetUniformLocation(lp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
   glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
-  glUniform1f(glGetUniformLocation(lp, "u_width"), 2.5f);
-  (flat ? a.lines2d : a.lines3d).draw();
+  glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth);
+  if (flat) a.lines2d.draw();
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f);
   (flat ? a.flagged2d : a.flagged3d).draw();
   GLuint pp = a.shaders.point.get();
@@ -1022,9 +1032,9 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
     error = "paperfold: " + e + "\n";
     return false;
   }
-  for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3});
+  for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3, 4, 4, 4});
   for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
-  for (auto* s : {&a.lines3d, &a.lines2d, &a.flagged3d, &a.flagged2d}) s->init();
+  for (auto* s : {&a.lines2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
   return true;
 }
@@ -1162,6 +1172,8 @@ int run_view(const ViewArgs& args) {
     return 2;
   }
   const Camera3D chosen = a.cam3;
+  a.show_error = args.show_error;
+  a.wireframe = args.wireframe;
   if (!open_window(a, w, h, true, error)) {
     std::cerr << error;
     return 2;

@@ -11,8 +11,10 @@ struct ViewArgs {
   std::string size = "1280x720";
   std::string camera = "iso";
   int scale = 1;
-  int bench_drag = 0;
-  bool full_folds = false;  // --bench-drag with every fold option (not the studio's drag drafts)  // > 0: time this many simulated drag frames (fold + upload + draw) and print the median
+  int bench_drag = 0;       // > 0: time this many simulated drag frames (fold + upload + draw) and print the median
+  bool full_folds = false;  // --bench-drag with every fold option (not the studio's drag drafts)
+  bool show_error = false;  // the per-edge length error colour map instead of paper, creases and folds
+  bool wireframe = false;
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
   view->add_option("--scale", view_args.scale, "screenshot resolution factor (1, 2 or 4)");
   view->add_option("--bench-drag", view_args.bench_drag, "time N drag frames (fold + upload + draw), print the median");
   view->add_flag("--full-folds", view_args.full_folds, "with --bench-drag: fold with every option, not the drag draft");
+  view->add_flag("--error", view_args.show_error, "show the per-edge length error colour map");
+  view->add_flag("--wireframe", view_args.wireframe, "show every mesh edge");
 #endif
 
   try {

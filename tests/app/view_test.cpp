@@ -62,6 +62,18 @@ long count_in_sheet_view(const Image& img, Pred pred) {
 bool paper(const unsigned char* p) { return p[0] > 120 && p[0] >= p[2] + 8 && p[1] >= p[2] + 4 && p[0] - p[1] < 40; }
 bool red(const unsigned char* p) { return p[0] > 150 && p[1] < 110 && p[2] < 110; }
 bool blue(const unsigned char* p) { return p[2] > 150 && p[0] < 110 && p[1] < 150; }
+bool yellow(const unsigned char* p) { return p[0] > 200 && p[1] > 160 && p[2] < 80; }
+
+// Counts pixels in the pattern (2D) view, between the panel and the sheet view.
+template <class Pred>
+long count_in_pattern_view(const Image& img, Pred pred) {
+  long c = 0;
+  const int x1 = 340 + (img.w - 340) / 2 - 4;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 344; x < x1; ++x)
+      if (pred(img.at(x, y))) ++c;
+  return c;
+}
 
 }  // namespace
 
@@ -88,6 +100,28 @@ TEST(View, LevelStepThroughChangesTheImage) {
   long diff = 0;
   for (size_t i = 0; i < full.rgb.size(); ++i) diff += full.rgb[i] != l0.rgb[i];
   EXPECT_GT(diff, 1000) << "level 0 (no folds) must look different from the folded sheet";
+}
+
+TEST(View, ErrorColourMapReplacesThePaperInBothViews) {
+  Image plain = view("curved-fold.json", "--camera iso", "cf_plain.png");
+  Image err = view("curved-fold.json", "--camera iso --error", "cf_error.png");
+  ASSERT_GT(plain.w, 0);
+  ASSERT_GT(err.w, 0);
+  // Errors are small on this scene: the map's low end (blue) covers both sheets instead of paper.
+  EXPECT_GT(count_in_pattern_view(plain, paper), 20000);
+  EXPECT_LT(count_in_pattern_view(err, paper), count_in_pattern_view(plain, paper) / 20);
+  EXPECT_GT(count_in_pattern_view(err, blue), 20000) << "error colours in the pattern view";
+  EXPECT_GT(count_in_sheet_view(err, blue), 5000) << "error colours in the sheet view";
+}
+
+TEST(View, ALevelsNewFoldsAreYellowInTheSheetView) {
+  Image full = view("accordion.json", "--camera iso", "acc_full.png");
+  Image l2 = view("accordion.json", "--camera iso --level 2", "acc_l2.png");
+  ASSERT_GT(full.w, 0);
+  ASSERT_GT(l2.w, 0);
+  EXPECT_EQ(count_in_sheet_view(full, yellow), 0);
+  EXPECT_GT(count_in_sheet_view(l2, yellow), 50) << "the folds of level 2 highlighted on the sheet";
+  EXPECT_GT(count_in_pattern_view(l2, yellow), 50) << "and in the pattern";
 }
 
 TEST(View, BadSceneFailsWithAMessageNotACrash) {

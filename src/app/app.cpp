@@ -28,6 +28,7 @@
 
 #include "app/worker.h"
 #include "editor/editor.h"
+#include "io/image.h"
 #include "io/mesh_formats.h"
 #include "io/scene_json.h"
 #include "render/render.h"
@@ -101,6 +102,12 @@ struct App {
   std::string scene_path;      // where Save writes
   char path_buffer[512] = {0};
   char export_buffer[512] = "sheet.glb";
+  char image_buffer[512] = {0};
+  render::Texture image;     // the sheet's image, if one is loaded (else paper and the grid)
+  std::string image_path;    // its file, also the texture of a textured OBJ export
+  bool show_grid = true;
+  vec2 uv_offset{0.0f};      // uv = (pattern - uv_offset) / uv_scale, as in a textured OBJ export
+  float uv_scale = 1;
   bool export_textured = false;
   bool draft_while_dragging = true;  // straight folds only during a drag, the full fold on release
   FoldOptions options;
@@ -332,6 +339,10 @@ void upload_mesh(App& a) {
     auto it = edge_of.find((long long)u << 32 | v);
     return it == edge_of.end() ? -1 : it->second;
   };
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : M.pattern) box.extend(p);
+  a.uv_offset = vec2(float(box.min().x()), float(box.min().y()));
+  a.uv_scale = float(std::max(box.sizes().maxCoeff(), 1e-12));
   std::vector<float> s3, s2;
   s3.reserve(M.triangles.size() * 3 * 23);
   for (const Tri& t : M.triangles) {
@@ -433,6 +444,13 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform1f(glGetUniformLocation(sp, "u_error_mix"), a.show_error ? 0.85f : 0.0f);
   glUniform1i(glGetUniformLocation(sp, "u_flat"), flat ? 1 : 0);
   glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth);
+  glUniform1f(glGetUniformLocation(sp, "u_grid_strength"), a.show_grid ? 0.35f : 0.0f);
+  glUniform1i(glGetUniformLocation(sp, "u_use_image"), a.image.get() ? 1 : 0);
+  glUniform1i(glGetUniformLocation(sp, "u_image"), 0);
+  glUniform2f(glGetUniformLocation(sp, "u_uv_offset"), a.uv_offset.x, a.uv_offset.y);
+  glUniform1f(glGetUniformLocation(sp, "u_uv_scale"), a.uv_scale);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, a.image.get());
   (flat ? a.sheet2d : a.sheet3d).draw(GL_TRIANGLES);
   GLuint lp = a.shaders.line.get();
   glUseProgram(lp);
@@ -710,6 +728,15 @@ void take_screenshot(App& a) {
   a.last_shot = err.empty() ? "saved " + path : err;
 }
 
+// Loads an image onto the sheet; on failure the message, and the current image stays.
+std::string load_image(App& a, const std::string& path) {
+  io::Image img;
+  if (std::string e = io::read_image(path, img); !e.empty()) return e;
+  a.image = render::make_texture(img.width, img.height, img.rgba.data());
+  a.image_path = path;
+  return {};
+}
+
 // ---------- panel ----------
 
 void save_scene(App& a) {
@@ -855,6 +882,7 @@ void panel(App& a) {
     if (ImGui::Button("Export") && a.have_result) {
       io::ExportOptions o;
       o.obj_textured = a.export_textured;
+      o.texture_image = a.image_path;
       std::string err = io::write_mesh_file(a.export_buffer, shown_mesh(a), a.result.tree, a.scene.name, o);
       a.status = err.empty() ? std::string("exported ") + a.export_buffer : err;
     }
@@ -913,7 +941,24 @@ void panel(App& a) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.9f, 0.0f, 0.8f, 1), "stretched contour edge");
     ImGui::SliderFloat("flag contour edges off by", &a.flag_tolerance, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
-    ch |= ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::Checkbox("##grid", &a.show_grid);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("grid lines on the sheet");
+    ImGui::SameLine();
+    ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::InputText("##image", a.image_buffer, sizeof a.image_buffer);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("an image (PNG, JPEG, ...) over the pattern's bounding square");
+    ImGui::SameLine();
+    if (ImGui::Button("Image")) {
+      std::string err = load_image(a, a.image_buffer);
+      a.status = err.empty() ? "image " + a.image_path : err;
+    }
+    if (a.image.get()) {
+      ImGui::SameLine();
+      if (ImGui::Button("No image")) {
+        a.image.reset();
+        a.image_path.clear();
+      }
+    }
     if (ImGui::Button("Frame all")) frame_all(a);
     for (const char* v : {"front", "top", "right", "iso"}) {
       ImGui::SameLine();
@@ -1043,7 +1088,11 @@ void close_window(App& a) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  // Every GL object goes while its context is still current.
   a.shaders = {};
+  a.image.reset();
+  for (auto* v : {&a.sheet3d, &a.sheet2d, &a.points3d, &a.points2d}) *v = {};
+  for (auto* l : {&a.lines2d, &a.flagged3d, &a.flagged2d}) *l = {};
   glfwDestroyWindow(a.window);
   glfwTerminate();
 }
@@ -1177,6 +1226,13 @@ int run_view(const ViewArgs& args) {
   if (!open_window(a, w, h, true, error)) {
     std::cerr << error;
     return 2;
+  }
+  if (!args.texture.empty()) {
+    if (std::string e = load_image(a, args.texture); !e.empty()) {
+      std::cerr << "paperfold: error [bad_image]: " << e << "\n";
+      close_window(a);
+      return 2;
+    }
   }
   a.worker.wait_idle();
   collect(a);

@@ -15,6 +15,7 @@ struct ViewArgs {
   bool full_folds = false;  // --bench-drag with every fold option (not the studio's drag drafts)
   bool show_error = false;  // the per-edge length error colour map instead of paper, creases and folds
   bool wireframe = false;
+  std::string texture;      // image on the sheet (empty: the grid only)
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

@@ -8,6 +8,7 @@
 #include "core/examples.h"
 #include "core/fold.h"
 #include "io/files.h"
+#include "io/image.h"
 #include "io/mesh_formats.h"
 #include "io/report.h"
 #include "io/scene_json.h"
@@ -90,8 +91,17 @@ int run_fold(const FoldArgs& a) {
       return 2;
     }
   }
+  io::ExportOptions export_options = a.export_options;
+  if (!export_options.texture_image.empty()) {
+    io::Image image;
+    if (std::string e = io::read_image(export_options.texture_image, image); !e.empty()) {
+      std::cerr << "paperfold: error [bad_image]: " << e << "\n";
+      return 2;
+    }
+    export_options.obj_textured = true;
+  }
   for (const auto& out : a.outputs) {
-    if (std::string e = io::write_mesh_file(out, mesh, R.tree, scene.name, a.export_options); !e.empty()) {
+    if (std::string e = io::write_mesh_file(out, mesh, R.tree, scene.name, export_options); !e.empty()) {
       std::cerr << "paperfold: error [write_failed]: " << e << "\n";
       return 1;
     }

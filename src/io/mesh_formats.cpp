@@ -158,13 +158,8 @@ std::string mesh_to_svg(const FoldMesh& M, const SubdivisionTree& T, bool labels
   return o.str();
 }
 
-std::string write_textured_obj(const std::string& path, const FoldMesh& M, const std::string& name) {
-  const RenderMesh R = split_normals(M);
-  const std::filesystem::path p(path);
-  const std::string stem = p.stem().string();
-  const std::string mtl = (p.parent_path() / (stem + ".mtl")).string();
-  const std::string png = (p.parent_path() / (stem + ".png")).string();
-  // A grid texture: 10 x 10 squares over the pattern's bounding square.
+// A grid texture: 10 x 10 squares over the pattern's bounding square.
+std::string write_grid_png(const std::string& png) {
   const int S = 512;
   std::vector<unsigned char> img(size_t(S) * S * 3);
   for (int y = 0; y < S; ++y)
@@ -178,9 +173,30 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
   std::string png_bytes;
   auto sink = [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size); };
   if (!stbi_write_png_to_func(sink, &png_bytes, S, S, 3, img.data(), S * 3)) return "cannot encode " + png;
-  if (std::string e = write_file_atomic(png, png_bytes); !e.empty()) return e;
+  return write_file_atomic(png, png_bytes);
+}
+
+std::string write_textured_obj(const std::string& path, const FoldMesh& M, const std::string& name,
+                               const std::string& image) {
+  const RenderMesh R = split_normals(M);
+  const std::filesystem::path p(path);
+  const std::string stem = p.stem().string();
+  const std::string mtl = (p.parent_path() / (stem + ".mtl")).string();
+  std::string texture_file = stem + ".png";
+  if (!image.empty()) {  // the user's image, copied byte for byte next to the OBJ
+    std::string ext = std::filesystem::path(image).extension().string();
+    texture_file = stem + (ext.empty() ? ".img" : ext);
+    std::ifstream in(image, std::ios::binary);
+    std::stringstream bytes;
+    if (!(in && bytes << in.rdbuf())) return "cannot read texture image '" + image + "'";
+    const std::string target = (p.parent_path() / texture_file).string();
+    if (std::filesystem::absolute(target) != std::filesystem::absolute(image))
+      if (std::string e = write_file_atomic(target, bytes.str()); !e.empty()) return e;
+  } else if (std::string e = write_grid_png((p.parent_path() / texture_file).string()); !e.empty()) {
+    return e;
+  }
   std::ostringstream m;
-  m << "# paperfold material\nnewmtl paper\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd " << stem << ".png\n";
+  m << "# paperfold material\nnewmtl paper\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd " << texture_file << "\n";
   if (std::string e = write_file_atomic(mtl, m.str()); !e.empty()) return e;
   std::ostringstream o;
   o.precision(12);
@@ -292,7 +308,8 @@ bool can_write_mesh(const std::string& path) {
 std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const SubdivisionTree& tree,
                             const std::string& name, const ExportOptions& options) {
   const std::string ext = extension(path);
-  if (ext == "obj") return options.obj_textured ? write_textured_obj(path, mesh, name) : write_obj(path, mesh, name);
+  if (ext == "obj")
+    return options.obj_textured ? write_textured_obj(path, mesh, name, options.texture_image) : write_obj(path, mesh, name);
   if (ext == "glb") return write_glb(path, mesh, name);
   if (ext == "ply") return write_file_atomic(path, mesh_to_ply(mesh, name));
   if (ext == "fold") return write_file_atomic(path, mesh_to_fold(mesh, tree, name, options.fold));

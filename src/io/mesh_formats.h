@@ -11,6 +11,7 @@ namespace paperfold::io {
 
 struct ExportOptions {
   bool obj_textured = false;     // OBJ: write name.mtl and name.png, vt normalised to [0,1]
+  std::string texture_image;     // textured OBJ: this image (copied as name.<ext>) instead of the grid
   bool svg_labels = false;       // SVG: fold angle and subdivision level next to each crease
   FoldExportOptions fold;
 };

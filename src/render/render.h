@@ -31,9 +31,14 @@ class Handle {
 void delete_buffer(GLuint id);
 void delete_vertex_array(GLuint id);
 void delete_program(GLuint id);
+void delete_texture(GLuint id);
 using Buffer = Handle<delete_buffer>;
 using VertexArray = Handle<delete_vertex_array>;
 using Program = Handle<delete_program>;
+using Texture = Handle<delete_texture>;
+
+// An RGBA8 2D texture (rows bottom first), mipmapped, repeating.
+Texture make_texture(int width, int height, const unsigned char* rgba);
 
 // Compiles and links; on failure `error` holds the compiler/linker log naming the stage.
 Program build_program(const std::string& vert, const std::string& geom, const std::string& frag, std::string& error);

@@ -1,6 +1,7 @@
 // Runs `paperfold view` in a real window under Xvfb and asserts on the pixels of the screenshot.
 #include <gtest/gtest.h>
 #include <stb_image.h>
+#include <stb_image_write.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -122,6 +123,29 @@ TEST(View, ALevelsNewFoldsAreYellowInTheSheetView) {
   EXPECT_EQ(count_in_sheet_view(full, yellow), 0);
   EXPECT_GT(count_in_sheet_view(l2, yellow), 50) << "the folds of level 2 highlighted on the sheet";
   EXPECT_GT(count_in_pattern_view(l2, yellow), 50) << "and in the pattern";
+}
+
+TEST(View, AnImageOnTheSheetReplacesThePaperAndABadOneIsRefused) {
+  const std::string png = tmp("green.png");
+  std::vector<unsigned char> rgb(16 * 16 * 3);
+  for (size_t i = 0; i < rgb.size(); i += 3) rgb[i] = 30, rgb[i + 1] = 200, rgb[i + 2] = 60;
+  ASSERT_TRUE(stbi_write_png(png.c_str(), 16, 16, 3, rgb.data(), 16 * 3));
+  auto green = [](const unsigned char* p) { return p[1] > 120 && p[1] > p[0] + 60 && p[1] > p[2] + 60; };
+  Image img = view("curved-fold.json", "--camera iso --texture " + png, "textured.png");
+  ASSERT_GT(img.w, 0);
+  EXPECT_GT(count_in_pattern_view(img, green), 20000) << "the image in the pattern view";
+  EXPECT_GT(count_in_sheet_view(img, green), 5000) << "and on the folded sheet";
+  EXPECT_LT(count_in_pattern_view(img, paper), count_in_pattern_view(img, green) / 5) << "little paper left";
+  const std::string fake = tmp("fake.png");
+  std::ofstream(fake) << "not an image";
+  const std::string cmd = std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " view --texture " + fake +
+                          " --screenshot " + tmp("never2.png") + " 2>" + tmp("fake.err");
+  EXPECT_EQ(shell(cmd), 2);
+  std::ifstream in(tmp("fake.err"));
+  std::stringstream err;
+  err << in.rdbuf();
+  EXPECT_NE(err.str().find("[bad_image]"), std::string::npos) << err.str();
+  EXPECT_FALSE(std::filesystem::exists(tmp("never2.png")));
 }
 
 TEST(View, BadSceneFailsWithAMessageNotACrash) {

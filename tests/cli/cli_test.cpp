@@ -116,6 +116,27 @@ TEST(Cli, OutputsByExtensionSeveralAtOnce) {
   EXPECT_FALSE(std::filesystem::exists(base + "2.obj")) << "nothing written when one output is bad";
 }
 
+TEST(Cli, TextureImageGoesWithTheTexturedObjAndABadOneWritesNothing) {
+  const std::string dir = tmp("texture");
+  std::filesystem::create_directories(dir);
+  // A real 1x1 PNG (the smallest valid file), and a file that only claims to be one.
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 0x0d, 'I', 'H', 'D', 'R', 0, 0, 0, 1, 0, 0,
+                               0, 1, 8, 2, 0, 0, 0, 0x90, 0x77, 0x53, 0xde, 0, 0, 0, 0x0c, 'I', 'D', 'A', 'T', 0x08, 0xd7,
+                               0x63, 0xf8, 0xcf, 0xc0, 0, 0, 0x03, 0x01, 0x01, 0, 0x18, 0xdd, 0x8d, 0xb0, 0, 0, 0, 0,
+                               'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ofstream(dir + "/photo.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+  std::ofstream(dir + "/fake.png") << "not a picture";
+  CliRun ok = run("fold " + asset("accordion.json") + " -o " + dir + "/sheet.obj --texture " + dir + "/photo.png");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/sheet.mtl")) << "--texture implies the textured OBJ";
+  EXPECT_EQ(std::filesystem::file_size(dir + "/sheet.png"), sizeof png) << "the image itself, not the grid";
+  CliRun bad = run("fold " + asset("accordion.json") + " -o " + dir + "/bad.obj --texture " + dir + "/fake.png");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("[bad_image]"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("fake.png"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.obj"));
+}
+
 TEST(Cli, ConvertFoldToScene) {
   // Our own FOLD export converts back into a scene that folds.
   const std::string f = tmp("conv.fold"), s = tmp("conv.json");

@@ -234,6 +234,24 @@ TEST(MeshFiles, ObjReadBackGivesPositionsAndUvs) {
   EXPECT_EQ(vt, R.mesh.pattern.size());
 }
 
+TEST(MeshFiles, TexturedObjCarriesTheUsersImage) {
+  FoldResult R = folded("accordion", 60);
+  const std::string image = tmp("photo.jpg");
+  std::ofstream(image, std::ios::binary) << "JPEG bytes, copied as they are";
+  const std::string path = tmp("photo_sheet.obj");
+  io::ExportOptions o;
+  o.obj_textured = true;
+  o.texture_image = image;
+  ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "tex", o), "");
+  const auto copy = std::filesystem::path(path).replace_extension(".jpg");
+  EXPECT_EQ(slurp(copy.string()), slurp(image));
+  EXPECT_NE(slurp(std::filesystem::path(path).replace_extension(".mtl").string()).find("map_Kd " + copy.filename().string()),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".png"))) << "no grid written";
+  o.texture_image = tmp("no-such-image.png");
+  EXPECT_NE(io::write_mesh_file(tmp("other.obj"), R.mesh, R.tree, "tex", o).find("no-such-image.png"), std::string::npos);
+}
+
 TEST(MeshFiles, TexturedObjHasMaterialTextureSplitNormalsAndRecoverableUvs) {
   FoldResult R = folded("accordion", 60);
   const std::string path = tmp("tex.obj");

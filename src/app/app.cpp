@@ -734,6 +734,7 @@ std::string load_image(App& a, const std::string& path) {
   if (std::string e = io::read_image(path, img); !e.empty()) return e;
   a.image = render::make_texture(img.width, img.height, img.rgba.data());
   a.image_path = path;
+  if (path != a.image_buffer) std::snprintf(a.image_buffer, sizeof a.image_buffer, "%s", path.c_str());
   return {};
 }
 
@@ -945,10 +946,11 @@ void panel(App& a) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("grid lines on the sheet");
     ImGui::SameLine();
     ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SetNextItemWidth(a.image.get() ? 150.0f : 230.0f);
     ImGui::InputText("##image", a.image_buffer, sizeof a.image_buffer);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("an image (PNG, JPEG, ...) over the pattern's bounding square");
     ImGui::SameLine();
-    if (ImGui::Button("Image")) {
+    if (ImGui::Button("Load image")) {
       std::string err = load_image(a, a.image_buffer);
       a.status = err.empty() ? "image " + a.image_path : err;
     }

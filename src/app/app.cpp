@@ -423,7 +423,8 @@ void upload_points(App& a) {
   a.flagged2d.upload(f2);
 }
 
-void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph) {
+// `scale`: pixels per window pixel (screenshots at 2x and 4x keep lines and points their look).
+void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph, float scale = 1) {
   glViewport(px, py, pw, ph);
   glEnable(GL_SCISSOR_TEST);
   glScissor(px, py, pw, ph);
@@ -443,7 +444,7 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform1f(glGetUniformLocation(sp, "u_grid_spacing"), a.grid_spacing);
   glUniform1f(glGetUniformLocation(sp, "u_error_mix"), a.show_error ? 0.85f : 0.0f);
   glUniform1i(glGetUniformLocation(sp, "u_flat"), flat ? 1 : 0);
-  glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth);
+  glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth * scale);
   glUniform1f(glGetUniformLocation(sp, "u_grid_strength"), a.show_grid ? 0.35f : 0.0f);
   glUniform1i(glGetUniformLocation(sp, "u_use_image"), a.image.get() ? 1 : 0);
   glUniform1i(glGetUniformLocation(sp, "u_image"), 0);
@@ -456,14 +457,14 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUseProgram(lp);
   glUniformMatrix4fv(glGetUniformLocation(lp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
   glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
-  glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth);
+  glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth * scale);
   if (flat) a.lines2d.draw();
-  glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f);
+  glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f * scale);
   (flat ? a.flagged2d : a.flagged3d).draw();
   GLuint pp = a.shaders.point.get();
   glUseProgram(pp);
   glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
-  glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f);
+  glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f * scale);
   glEnable(GL_PROGRAM_POINT_SIZE);
   (flat ? a.points2d : a.points3d).draw(GL_POINTS);
   glDisable(GL_DEPTH_TEST);
@@ -703,18 +704,21 @@ std::string screenshot(App& a, const std::string& path, int target, int scale) {
     return save_png(path, a.width, a.height, render::read_pixels(0, 0, a.width, a.height));
   }
   render::OffscreenTarget fb;
-  const Rect r = target == 1 ? a.rect2 : target == 2 ? a.rect3 : Rect{0, 0, float(a.width), float(a.height)};
+  // At 2x and 4x "window" is both views side by side (the panel is not drawn at other scales).
+  const Rect both{a.rect2.x, 0, a.rect2.w + a.rect3.w, float(a.height)};
+  const Rect r = target == 1 ? a.rect2 : target == 2 ? a.rect3 : both;
   const int w = int(r.w * scale), h = int(r.h * scale);
   if (!fb.create(w, h)) return "could not create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer";
   fb.bind();
   glClearColor(0.2f, 0.2f, 0.2f, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (target == 1) draw_view(a, true, view_proj2(a, r.w / r.h), vec3(a.cam2.center, 5.0f), 0, 0, w, h);
-  else if (target == 2) draw_view(a, false, view_proj3(a, r.w / r.h), eye3(a), 0, 0, w, h);
-  else {  // both views without the panel
-    Rect r2 = a.rect2, r3 = a.rect3;
-    draw_view(a, true, view_proj2(a, r2.w / r2.h), vec3(a.cam2.center, 5.0f), int(r2.x * scale), 0, int(r2.w * scale), h);
-    draw_view(a, false, view_proj3(a, r3.w / r3.h), eye3(a), int(r3.x * scale), 0, int(r3.w * scale), h);
+  if (target == 1) draw_view(a, true, view_proj2(a, r.w / r.h), vec3(a.cam2.center, 5.0f), 0, 0, w, h, float(scale));
+  else if (target == 2) draw_view(a, false, view_proj3(a, r.w / r.h), eye3(a), 0, 0, w, h, float(scale));
+  else {
+    const Rect r2 = a.rect2, r3 = a.rect3;
+    const int x2 = int((r2.x - both.x) * scale), x3 = int((r3.x - both.x) * scale);
+    draw_view(a, true, view_proj2(a, r2.w / r2.h), vec3(a.cam2.center, 5.0f), x2, 0, x3 - x2, h, float(scale));
+    draw_view(a, false, view_proj3(a, r3.w / r3.h), eye3(a), x3, 0, w - x3, h, float(scale));
   }
   auto px = fb.read_rgba();
   return save_png(path, w, h, px);
@@ -1202,6 +1206,93 @@ int run_studio(const std::string& scene_path) {
   return 0;
 }
 
+// `view --bench-drag N`: a drag as the studio does it. Each frame moves contour point 0 a little
+// (length-preserving), refolds, uploads the new mesh, draws both views and the panel and swaps; timed
+// to glFinish. Three passes over the same N edits: waiting for each fold (the sum), waiting for each
+// draw stage (where the time goes), and the studio's own loop (the fold in the background).
+void bench_drag(App& a, int n) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point t0, Clock::time_point t1) { return std::chrono::duration<double, std::milli>(t1 - t0).count(); };
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  glfwSwapInterval(0);  // the work, not the display's refresh
+  std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+              a.width, a.height);
+  const editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
+  const double diag = bounds3(a).diagonal().norm();
+  auto edit = [&](int i) {  // the drag's i-th mouse move, folded as a drag does (a draft)
+    a.scene.contour = drag.moved(Vec3(0, 0, 0.05 * diag * std::sin(0.2 * (i + 1)))).contour;
+    return request_fold(a, true);
+  };
+  auto present = [&] {
+    glfwSwapBuffers(a.window);
+    glFinish();
+  };
+
+  std::vector<double> frame_ms, fold_ms, wait_ms;
+  for (int i = 0; i < n; ++i) {
+    const auto t0 = Clock::now();
+    edit(i);
+    a.worker.wait_idle();
+    collect(a);
+    const auto t1 = Clock::now();
+    frame(a);
+    present();
+    frame_ms.push_back(ms(t0, Clock::now()));
+    wait_ms.push_back(ms(t0, t1));
+    fold_ms.push_back(a.result.time_ms);
+  }
+  std::printf("paperfold: %s, %zu contour points, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
+              "folding %.2f ms; upload + draw + swap %.2f ms) over %d frames\n",
+              a.scene.name.c_str(), a.scene.contour.size(), a.draft_while_dragging ? "draft folds" : "full folds",
+              median(frame_ms), median(wait_ms), median(fold_ms), median(frame_ms) - median(wait_ms), n);
+
+  std::array<double, 4> stages{};
+  double swap_ms = 0;
+  a.stage_ms = &stages;
+  for (int i = 0; i < n; ++i) {
+    edit(i);
+    a.worker.wait_idle();
+    collect(a);
+    frame(a);
+    const auto t0 = Clock::now();
+    present();
+    swap_ms += ms(t0, Clock::now());
+  }
+  a.stage_ms = nullptr;
+  std::printf("paperfold: stages (means, each waited for): panel + upload %.2f ms, pattern view %.2f ms, "
+              "sheet view %.2f ms, panel draw %.2f ms, swap %.2f ms\n",
+              stages[0] / n, stages[1] / n, stages[2] / n, stages[3] / n, swap_ms / n);
+
+  std::vector<double> loop_ms, latency_ms;
+  std::unordered_map<std::uint64_t, Clock::time_point> submitted;
+  std::uint64_t last_shown = a.shown_job;
+  auto prev = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    submitted[edit(i)] = Clock::now();
+    frame(a);
+    present();
+    const auto now = Clock::now();
+    loop_ms.push_back(ms(prev, now));
+    prev = now;
+    if (a.shown_job != last_shown && submitted.count(a.shown_job)) {
+      latency_ms.push_back(ms(submitted[a.shown_job], now));
+      last_shown = a.shown_job;
+    }
+  }
+  std::printf("paperfold: studio loop (fold in the background): frame median %.2f ms, edit to screen median "
+              "%.2f ms, %zu of %d frames showed a new mesh\n",
+              median(loop_ms), median(latency_ms), latency_ms.size(), n);
+  // The drag ends: the release folds with every option, as in the studio (the screenshot shows it).
+  request_fold(a);
+  a.worker.wait_idle();
+  collect(a);
+  frame(a);
+}
+
 int run_view(const ViewArgs& args) {
   App a;
   std::string error;
@@ -1259,90 +1350,7 @@ int run_view(const ViewArgs& args) {
     if (i < 2) glfwSwapBuffers(a.window);
   }
   a.draft_while_dragging = !args.full_folds;
-  if (args.bench_drag > 0) {
-    // A drag as the studio does it: each frame moves contour point 0 a little (length-preserving),
-    // refolds, uploads the new mesh, draws both views and the panel and swaps; timed to glFinish.
-    glfwSwapInterval(0);  // the work, not the display's refresh
-    std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
-                a.width, a.height);
-    editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
-    const double diag = bounds3(a).diagonal().norm();
-    std::vector<double> frame_ms, fold_ms, wait_ms;
-    for (int i = 0; i < args.bench_drag; ++i) {
-      auto t0 = std::chrono::steady_clock::now();
-      const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
-      a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
-      request_fold(a, true);  // as a drag does
-      a.worker.wait_idle();
-      collect(a);
-      auto t1 = std::chrono::steady_clock::now();
-      frame(a);
-      glfwSwapBuffers(a.window);
-      glFinish();
-      auto t2 = std::chrono::steady_clock::now();
-      frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
-      wait_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      fold_ms.push_back(a.result.time_ms);
-    }
-    auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
-    std::printf("paperfold: %s, %zu contour points, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
-                "folding %.2f ms; upload + draw + swap %.2f ms) over %d frames\n",
-                a.scene.name.c_str(), a.scene.contour.size(), a.draft_while_dragging ? "draft folds" : "full folds",
-                median(frame_ms), median(wait_ms), median(fold_ms), median(frame_ms) - median(wait_ms), args.bench_drag);
-    // The same frames again, waiting for the GL work after each stage: where the draw time goes.
-    std::array<double, 4> stages{};
-    double swap_ms = 0;
-    a.stage_ms = &stages;
-    for (int i = 0; i < args.bench_drag; ++i) {
-      const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
-      a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
-      request_fold(a, true);
-      a.worker.wait_idle();
-      collect(a);
-      frame(a);
-      auto t0 = std::chrono::steady_clock::now();
-      glfwSwapBuffers(a.window);
-      glFinish();
-      swap_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    }
-    a.stage_ms = nullptr;
-    for (double& v : stages) v /= args.bench_drag;
-    std::printf("paperfold: stages (means, each waited for): panel + upload %.2f ms, pattern view %.2f ms, "
-                "sheet view %.2f ms, panel draw %.2f ms, swap %.2f ms\n", stages[0], stages[1], stages[2], stages[3],
-                swap_ms / args.bench_drag);
-    // The studio's own loop: the fold runs on the worker while the frame draws the newest mesh it has.
-    // Frame time, and latency from an edit to the frame that shows its mesh.
-    std::vector<double> loop_ms, latency_ms;
-    std::unordered_map<std::uint64_t, std::chrono::steady_clock::time_point> submitted;
-    std::uint64_t last_shown = a.shown_job;
-    auto prev = std::chrono::steady_clock::now();
-    for (int i = 0; i < args.bench_drag; ++i) {
-      const double s = 0.05 * diag * std::sin(0.2 * (i + 1));
-      a.scene.contour = drag.moved(Vec3(0, 0, s)).contour;
-      submitted[request_fold(a, true)] = std::chrono::steady_clock::now();
-      frame(a);
-      glfwSwapBuffers(a.window);
-      glFinish();
-      auto now = std::chrono::steady_clock::now();
-      loop_ms.push_back(std::chrono::duration<double, std::milli>(now - prev).count());
-      prev = now;
-      if (a.shown_job != last_shown && submitted.count(a.shown_job)) {
-        latency_ms.push_back(std::chrono::duration<double, std::milli>(now - submitted[a.shown_job]).count());
-        last_shown = a.shown_job;
-      }
-    }
-    std::printf("paperfold: studio loop (fold in the background): frame median %.2f ms, edit to screen median "
-                "%.2f ms, %zu of %d frames showed a new mesh\n",
-                median(loop_ms), latency_ms.empty() ? 0.0 : median(latency_ms), latency_ms.size(), args.bench_drag);
-    // The drag ends: the release folds with every option, as in the studio (the screenshot shows it).
-    request_fold(a);
-    a.worker.wait_idle();
-    collect(a);
-    frame(a);
-  }
+  if (args.bench_drag > 0) bench_drag(a, args.bench_drag);
   std::string err = screenshot(a, args.screenshot, 0, args.scale);
   close_window(a);
   if (!err.empty()) {

@@ -148,6 +148,20 @@ TEST(View, AnImageOnTheSheetReplacesThePaperAndABadOneIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(tmp("never2.png")));
 }
 
+TEST(View, DoubleScaleScreenshotHasBothViewsAtTwiceTheirPixels) {
+  Image img = view("accordion.json", "--camera iso --scale 2", "accordion_2x.png");
+  ASSERT_EQ(img.w, (1200 - 340) * 2) << "both views, without the panel";
+  ASSERT_EQ(img.h, 700 * 2);
+  long paper_px = 0, crease_px = 0;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = img.w / 2; x < img.w; ++x) {
+      paper_px += paper(img.at(x, y));
+      crease_px += red(img.at(x, y)) || blue(img.at(x, y));
+    }
+  EXPECT_GT(paper_px, 40000) << "the sheet in the right half";
+  EXPECT_GT(crease_px, 200) << "creases drawn at the doubled width";
+}
+
 TEST(View, BadSceneFailsWithAMessageNotACrash) {
   std::string bad = tmp("bad.json");
   std::ofstream(bad) << "{\"pattern\": [[0,0],[1,0]]";

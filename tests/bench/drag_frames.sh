@@ -40,8 +40,12 @@ for ((r = 0; r < runs; ++r)); do
     for mode in draft full; do
       extra=()
       [ "$mode" = full ] && extra=(--full-folds)
-      out=$(xvfb-run -a -s "-screen 0 1920x1080x24" "$bin" view "$work/$s.json" --size "$size" \
-              --screenshot "$work/shot.png" --bench-drag "$frames" "${extra[@]}")
+      if ! out=$(xvfb-run -a -s "-screen 0 1920x1080x24" "$bin" view "$work/$s.json" --size "$size" \
+                   --screenshot "$work/shot.png" --bench-drag "$frames" "${extra[@]}" 2>&1); then
+        echo "drag_frames: the studio failed on $s ($mode):" >&2
+        echo "$out" >&2
+        exit 1
+      fi
       line=$(grep "drag frame median" <<<"$out")
       renderer=$(grep -m1 "renderer" <<<"$out" | sed 's/paperfold: renderer //')
       if [ "$mode" = draft ]; then

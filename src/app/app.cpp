@@ -48,7 +48,8 @@ using glm::vec3;
 using glm::vec4;
 
 constexpr float kPanelWidth = 340;
-constexpr float kLineWidth = 2.5f;  // pixels: mesh edges and fold lines in both views
+constexpr float kLineWidth = 2.5f;
+constexpr std::chrono::microseconds kFoldWait{4000};  // how long a frame waits for a fold it asked for  // pixels: mesh edges and fold lines in both views
 
 struct Camera3D {
   float yaw = 0.8f, pitch = 0.55f, distance = 5.0f;
@@ -99,6 +100,7 @@ struct App {
 
   Scene scene;                 // what the user edits
   std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
+  bool fold_requested = false;  // a fold was asked for since the last frame was drawn
   std::string scene_path;      // where Save writes
   char path_buffer[512] = {0};
   char export_buffer[512] = "sheet.glb";
@@ -249,6 +251,7 @@ std::uint64_t request_fold(App& a, bool draft = false) {
   FoldOptions o = a.options;
   if (draft && a.draft_while_dragging) o.curved_folds = o.kinked_folds = false;
   FoldJob job{a.scene, o, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
+  a.fold_requested = true;
   return a.worker.submit(std::move(job));
 }
 
@@ -1120,6 +1123,14 @@ void frame(App& a) {
   keys(a);
   handle_mouse(a);
   if (a.stepper.level != level_before) request_fold(a);  // reuses the tree; cuts at the new level
+  // A fold asked for in this frame that is done within a few milliseconds (a drag's draft, usually)
+  // is shown in this frame: an edit reaches the screen one frame later instead of two. A longer fold
+  // keeps running on the worker and the frame goes on with the mesh it has.
+  if (a.fold_requested) {
+    a.worker.wait_idle_for(kFoldWait);
+    collect(a);
+    a.fold_requested = false;
+  }
   if (a.mesh_dirty && a.have_result) upload_mesh(a);
   upload_points(a);
   ImGui::Render();

@@ -43,6 +43,11 @@ void FoldWorker::wait_idle() {
   cv_.wait(lock, [this] { return !working_ && !pending_; });
 }
 
+bool FoldWorker::wait_idle_for(std::chrono::microseconds limit) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, limit, [this] { return !working_ && !pending_; });
+}
+
 void FoldWorker::loop() {
   // The tree of the last scene is kept, so stepping through levels does not refold.
   std::optional<FoldJob> last;

@@ -1,5 +1,6 @@
 // Folding off the UI thread: the newest request wins, the window never waits on the engine.
 #pragma once
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -33,6 +34,8 @@ class FoldWorker {
   bool busy() const;
   // Blocks until the last submitted job is done (for headless screenshots).
   void wait_idle();
+  // Waits at most `limit` for that; true when the worker is idle.
+  bool wait_idle_for(std::chrono::microseconds limit);
 
  private:
   void loop();

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   fold->add_option("-o,--output", fold_args.outputs, "mesh file to write, by extension: .obj .glb .ply .fold .svg; may be repeated");
   fold->add_flag("--textured", fold_args.export_options.obj_textured, "OBJ: also write .mtl and a grid .png, vt normalised");
   fold->add_option("--texture", fold_args.export_options.texture_image,
-                   "OBJ: the image for the textured OBJ (implies --textured; copied next to it) instead of the grid");
+                   "image for the textured OBJ (implies --textured; copied next to it, instead of the grid) and the glb's base colour texture");
   fold->add_flag("--svg-labels", fold_args.export_options.svg_labels, "SVG: label creases with fold angle and level");
   fold->add_flag("--fold-join-edges", fold_args.export_options.fold.join_flat_edges, "FOLD: flat triangulation edges as J, not F");
   fold->add_option("--report", fold_args.report, "report JSON path ('-' for stdout; stdout when no -o)");

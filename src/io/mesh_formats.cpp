@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "io/files.h"
+#include "io/image.h"
 #include "io/obj.h"
 
 #include <tiny_gltf.h>
@@ -158,6 +159,7 @@ std::string mesh_to_svg(const FoldMesh& M, const SubdivisionTree& T, bool labels
   return o.str();
 }
 
+namespace {
 // A grid texture: 10 x 10 squares over the pattern's bounding square.
 std::string write_grid_png(const std::string& png) {
   const int S = 512;
@@ -175,9 +177,9 @@ std::string write_grid_png(const std::string& png) {
   if (!stbi_write_png_to_func(sink, &png_bytes, S, S, 3, img.data(), S * 3)) return "cannot encode " + png;
   return write_file_atomic(png, png_bytes);
 }
+}  // namespace
 
-std::string write_textured_obj(const std::string& path, const FoldMesh& M, const std::string& name,
-                               const std::string& image) {
+std::string write_textured_obj(const std::string& path, const FoldMesh& M, const std::string& name, const std::string& image) {
   const RenderMesh R = split_normals(M);
   const std::filesystem::path p(path);
   const std::string stem = p.stem().string();
@@ -214,7 +216,39 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
   return write_file_atomic(path, o.str());
 }
 
-std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name) {
+namespace {
+// The user's image as glTF takes it: PNG or JPEG bytes as they are, any other format decoded and
+// re-encoded as PNG (glTF 2.0 knows no others).
+std::string gltf_image(const std::string& image, std::string& mime, std::string& bytes) {
+  std::ifstream in(image, std::ios::binary);
+  std::stringstream raw;
+  if (!(in && raw << in.rdbuf())) return "cannot read texture image '" + image + "'";
+  bytes = raw.str();
+  auto starts = [&](std::initializer_list<unsigned char> magic) {
+    return bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin(),
+                                                      [](unsigned char m, char b) { return m == static_cast<unsigned char>(b); });
+  };
+  if (starts({0x89, 'P', 'N', 'G'})) { mime = "image/png"; return {}; }
+  if (starts({0xff, 0xd8, 0xff})) { mime = "image/jpeg"; return {}; }
+  Image img;
+  if (std::string e = read_image(image, img); !e.empty()) return e;
+  std::vector<unsigned char> top_first(img.rgba.size());
+  const size_t row = size_t(img.width) * 4;
+  for (int y = 0; y < img.height; ++y)
+    std::copy_n(&img.rgba[size_t(img.height - 1 - y) * row], row, &top_first[size_t(y) * row]);
+  bytes.clear();
+  auto sink = [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size); };
+  if (!stbi_write_png_to_func(sink, &bytes, img.width, img.height, 4, top_first.data(), int(row)))
+    return "cannot encode texture image '" + image + "' as PNG";
+  mime = "image/png";
+  return {};
+}
+}  // namespace
+
+std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name, const std::string& image) {
+  std::string image_mime, image_bytes;
+  if (!image.empty())
+    if (std::string e = gltf_image(image, image_mime, image_bytes); !e.empty()) return e;
   const RenderMesh R = split_normals(M);
   tinygltf::Model model;
   tinygltf::Buffer buffer;
@@ -241,6 +275,7 @@ std::string write_glb(const std::string& path, const FoldMesh& M, const std::str
                          {append(nrm.data(), nrm.size() * 4), nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER},
                          {append(uv.data(), uv.size() * 4), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER},
                          {append(idx.data(), idx.size() * 4), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER}};
+  const size_t image_offset = image_bytes.empty() ? 0 : append(image_bytes.data(), image_bytes.size());
   model.buffers.push_back(buffer);
   const int types[4] = {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC2, TINYGLTF_TYPE_SCALAR};
   const size_t counts[4] = {R.position.size(), R.position.size(), R.position.size(), idx.size()};
@@ -266,6 +301,28 @@ std::string write_glb(const std::string& path, const FoldMesh& M, const std::str
   mat.name = "paper";
   mat.doubleSided = true;
   mat.pbrMetallicRoughness.baseColorFactor = {0.96, 0.94, 0.88, 1.0};
+  if (!image_bytes.empty()) {  // the image, in the binary chunk, as the paper's colour
+    tinygltf::BufferView bv;
+    bv.buffer = 0;
+    bv.byteOffset = image_offset;
+    bv.byteLength = image_bytes.size();
+    model.bufferViews.push_back(bv);
+    tinygltf::Image img;
+    img.name = "paper";
+    img.mimeType = image_mime;
+    img.bufferView = int(model.bufferViews.size()) - 1;
+    model.images.push_back(img);
+    tinygltf::Sampler sampler;
+    sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+    sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+    model.samplers.push_back(sampler);
+    tinygltf::Texture tex;
+    tex.source = 0;
+    tex.sampler = 0;
+    model.textures.push_back(tex);
+    mat.pbrMetallicRoughness.baseColorTexture.index = 0;
+    mat.pbrMetallicRoughness.baseColorFactor = {1, 1, 1, 1};
+  }
   mat.pbrMetallicRoughness.metallicFactor = 0.0;
   mat.pbrMetallicRoughness.roughnessFactor = 0.9;
   model.materials.push_back(mat);
@@ -310,7 +367,7 @@ std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const
   const std::string ext = extension(path);
   if (ext == "obj")
     return options.obj_textured ? write_textured_obj(path, mesh, name, options.texture_image) : write_obj(path, mesh, name);
-  if (ext == "glb") return write_glb(path, mesh, name);
+  if (ext == "glb") return write_glb(path, mesh, name, options.texture_image);
   if (ext == "ply") return write_file_atomic(path, mesh_to_ply(mesh, name));
   if (ext == "fold") return write_file_atomic(path, mesh_to_fold(mesh, tree, name, options.fold));
   if (ext == "svg") return write_file_atomic(path, mesh_to_svg(mesh, tree, options.svg_labels));

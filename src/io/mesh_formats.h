@@ -11,7 +11,8 @@ namespace paperfold::io {
 
 struct ExportOptions {
   bool obj_textured = false;     // OBJ: write name.mtl and name.png, vt normalised to [0,1]
-  std::string texture_image;     // textured OBJ: this image (copied as name.<ext>) instead of the grid
+  std::string texture_image;     // textured OBJ: this image (copied as name.<ext>) instead of the grid;
+                                 // glb: this image as the paper's base colour texture
   bool svg_labels = false;       // SVG: fold angle and subdivision level next to each crease
   FoldExportOptions fold;
 };
@@ -30,9 +31,12 @@ RenderMesh split_normals(const FoldMesh& mesh);
 
 std::string mesh_to_ply(const FoldMesh& mesh, const std::string& name);
 std::string mesh_to_svg(const FoldMesh& mesh, const SubdivisionTree& tree, bool labels);
-// Writes path (.obj) plus, when textured, the .mtl and a grid .png next to it.
-std::string write_textured_obj(const std::string& path, const FoldMesh& mesh, const std::string& name);
-std::string write_glb(const std::string& path, const FoldMesh& mesh, const std::string& name);
+// Writes path (.obj) plus the .mtl and the texture next to it: `image` copied, or a grid .png.
+std::string write_textured_obj(const std::string& path, const FoldMesh& mesh, const std::string& name,
+                               const std::string& image = {});
+// glTF 2.0 binary; `image` (PNG or JPEG kept, others re-encoded as PNG) as the base colour texture.
+std::string write_glb(const std::string& path, const FoldMesh& mesh, const std::string& name,
+                      const std::string& image = {});
 
 // By extension: .obj .glb .ply .fold .svg. Returns an empty string on success, otherwise the reason.
 std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const SubdivisionTree& tree,

@@ -1,6 +1,7 @@
 // FOLD, OBJ (+MTL), glTF binary, PLY and SVG: round trips, independent readers, the shared FOLD samples
 // and every rejection with its message.
 #include <gtest/gtest.h>
+#include <stb_image_write.h>
 #include <tiny_gltf.h>
 
 #include <nlohmann/json.hpp>
@@ -317,6 +318,35 @@ TEST(MeshFiles, GlbReadBackWithTinyGltf) {
     EXPECT_LT(best, 1e-5);
   }
   EXPECT_EQ(model.accessors[prim.indices].count, R.mesh.triangles.size() * 3);
+}
+
+TEST(MeshFiles, GlbCarriesTheUsersImageAsTheBaseColourTexture) {
+  FoldResult R = folded("oblique-fold");
+  // A PNG is embedded as it is; a BMP is re-encoded as PNG (glTF knows only PNG and JPEG).
+  std::vector<unsigned char> rgb(4 * 2 * 3, 200);
+  const std::string png = tmp("tex.png"), bmp = tmp("tex.bmp");
+  ASSERT_TRUE(stbi_write_png(png.c_str(), 4, 2, 3, rgb.data(), 4 * 3));
+  ASSERT_TRUE(stbi_write_bmp(bmp.c_str(), 4, 2, 3, rgb.data()));
+  for (const std::string& image : {png, bmp}) {
+    const std::string path = tmp("textured.glb");
+    io::ExportOptions o;
+    o.texture_image = image;
+    ASSERT_EQ(io::write_mesh_file(path, R.mesh, R.tree, "t", o), "");
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+    ASSERT_EQ(model.images.size(), 1u) << image;
+    EXPECT_EQ(model.images[0].mimeType, "image/png");
+    EXPECT_EQ(model.images[0].width, 4);
+    EXPECT_EQ(model.images[0].height, 2);
+    ASSERT_EQ(model.textures.size(), 1u);
+    EXPECT_EQ(model.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
+  }
+  io::ExportOptions missing;
+  missing.texture_image = tmp("no-such.png");
+  EXPECT_NE(io::write_mesh_file(tmp("never.glb"), R.mesh, R.tree, "t", missing).find("no-such.png"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(tmp("never.glb")));
 }
 
 TEST(MeshFiles, PlyCarriesPatternCoordinatesAndErrors) {

@@ -985,6 +985,14 @@ void panel(App& a) {
     ImGui::Text("area ratio %.4f   fold %.2f ms", s.area_ratio, a.result.time_ms);
   }
   if (a.worker.busy()) ImGui::TextColored(ImVec4(0.2f, 0.5f, 0.9f, 1), "folding... %c", "|/-\\"[int(ImGui::GetTime() * 8) % 4]);
+  // Warnings, errors and the last action's result, under the statistics they are about.
+  for (const auto& m : a.messages) {  // wrapped: they name the element and can be long
+    ImGui::PushStyleColor(ImGuiCol_Text, m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1)
+                                                                                : ImVec4(0.75f, 0.5f, 0, 1));
+    ImGui::TextWrapped("%s", m.text.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (!a.status.empty()) ImGui::TextWrapped("%s", a.status.c_str());
   if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Combo("of", &a.shot_target, "window\0pattern view\0sheet view\0");
     ImGui::Combo("scale", &a.shot_scale, "1x\0" "1x\0" "2x\0" "2x\0" "4x\0");
@@ -992,10 +1000,6 @@ void panel(App& a) {
     if (ImGui::Button("Save PNG (F12)")) take_screenshot(a);
     if (!a.last_shot.empty()) ImGui::TextWrapped("%s", a.last_shot.c_str());
   }
-  for (const auto& m : a.messages)
-    ImGui::TextColored(m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1) : ImVec4(0.75f, 0.5f, 0, 1),
-                       "%s", m.text.c_str());
-  if (!a.status.empty()) ImGui::TextWrapped("%s", a.status.c_str());
   ImGui::End();
   // Box selection rectangle.
   if (a.drag.boxing) {

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <sstream>
 #include <unordered_map>
 
 #include "core/geometry.h"
@@ -203,6 +205,49 @@ MeshStats compute_stats(const FoldMesh& M) {
   return S;
 }
 
+namespace {
+// Where the mesh is furthest from isometric: the worst edge, named by its contour points (or the
+// nearest one), how far off, and how many edges are beyond the threshold.
+Message distortion_message(const FoldMesh& M, int contour_points, double threshold) {
+  size_t worst = 0;
+  int over = 0;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    if (M.edge_rel_error[e] > M.edge_rel_error[worst]) worst = e;
+    over += M.edge_rel_error[e] > threshold;
+  }
+  const auto [u, v] = M.edges[worst];
+  const Vec2 mid = 0.5 * (M.pattern[u] + M.pattern[v]);
+  int near = 0;
+  for (int k = 1; k < contour_points; ++k)
+    if ((M.pattern[k] - mid).squaredNorm() < (M.pattern[near] - mid).squaredNorm()) near = k;
+  std::ostringstream s;
+  s.precision(3);
+  int index = u < contour_points ? u : near;
+  if (M.edge_class[worst] == EdgeClass::Boundary) {  // on the outline: the contour edge it lies on
+    int k = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < contour_points; ++i) {
+      const Vec2 a = M.pattern[i], b = M.pattern[(i + 1) % contour_points];
+      const double t = std::clamp((mid - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+      const double d = (a + t * (b - a) - mid).squaredNorm();
+      if (d < best) best = d, k = i;
+    }
+    const bool whole = (u == k && v == (k + 1) % contour_points) || (v == k && u == (k + 1) % contour_points);
+    s << (whole ? "contour edge " : "a piece of contour edge ") << k << "-" << (k + 1) % contour_points;
+    index = k;
+  } else if (u < contour_points && v < contour_points) {
+    s << "the mesh edge between contour points " << u << " and " << v;
+  } else {
+    s << "a mesh edge near contour point " << near;
+  }
+  s << " is " << 100 * M.edge_rel_error[worst] << "% "
+    << (M.edge_length[worst] > M.edge_pattern_length[worst] ? "longer" : "shorter") << " than in the pattern ("
+    << over << (over == 1 ? " edge" : " edges") << " off by more than " << 100 * threshold
+    << "%): this contour may have no isometric sheet; the error colours show where";
+  return {Message::Severity::Warning, "distorted", s.str(), index};
+}
+}  // namespace
+
 FoldResult fold(const Scene& scene, const FoldOptions& options) {
   FoldResult R;
   const auto t0 = std::chrono::steady_clock::now();
@@ -246,6 +291,8 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
+  if (options.distortion_warning > 0 && R.stats.max_rel_edge_error > options.distortion_warning)
+    R.warnings.push_back(distortion_message(R.mesh, int(scene.pattern.size()), options.distortion_warning));
   R.ok = true;
   return R;
 }

@@ -41,6 +41,8 @@ const OptionField kFields[] = {
      OptionField::Type::Double, 0, 1, PF_D(mesh_max_edge)},
     {"stretch_tolerance", "Contour edges stretched beyond this share of the pattern length are warned about.",
      OptionField::Type::Double, 0, 10, PF_D(stretch_tolerance)},
+    {"distortion_warning", "Mesh edges off their pattern length by more than this share are warned about (0: never).",
+     OptionField::Type::Double, 0, 10, PF_D(distortion_warning)},
     {"flat_angle_degrees", "Edges bent less than this (degrees) are classed flat.",
      OptionField::Type::Double, 0, 90, PF_D(flat_angle_degrees)},
 };

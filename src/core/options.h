@@ -52,6 +52,9 @@ struct FoldOptions {
   double mesh_max_edge = 0.0;
   // Contour edges longer in 3D than in the pattern by more than this share give a warning.
   double stretch_tolerance = 1e-3;
+  // Mesh edges whose 3D length is off their pattern length by more than this share give a warning
+  // (the contour may admit no isometric sheet); 0 turns it off.
+  double distortion_warning = 0.05;
   // Edges whose |dihedral angle| is below this (degrees) are classed flat; above it mountain/valley.
   double flat_angle_degrees = 1.0;
 

@@ -81,6 +81,7 @@ const std::vector<Row>& rows() {
       {"counter_clockwise", [] { return square(); }, ".json", 0, ""},
       {"clockwise", [] { return square(1, true); }, ".json", 0, ""},
       {"contour_stretched_far", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {5, 0, 0}, {5, 5, 0}, {0, 1, 0}}); }, ".json", 0, "stretched_edge"},
+      {"no_isometric_sheet", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0.2, 0, 0}, {0.8, 0, 0}, {1, 1, 0}, {0, 1, 0}}); }, ".json", 0, "distorted"},
       {"contour_touches_itself", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}}); }, ".json", 0, ""},
       {"points_100000", [] { return circle(100000); }, ".json", 2, "too_many_points"},
       {"deeply_nested", [] { return std::string(200000, '['); }, ".json", 2, "too_deep"},

@@ -165,6 +165,28 @@ TEST(Fold, StronglyCompressedContourEndsWithAUsableMesh) {
   }
 }
 
+TEST(Fold, AContourWithNoIsometricSheetIsWarnedAboutWithItsPlace) {
+  // The compressed square's bottom edge is 40 % short: no sheet keeps its lengths.
+  ExampleScene ex = make_example("compressed", 48);
+  FoldResult R = fold(ex.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  const Message* w = nullptr;
+  for (const auto& m : R.warnings)
+    if (m.code == "distorted") w = &m;
+  ASSERT_NE(w, nullptr);
+  EXPECT_NE(w->text.find("40% shorter"), std::string::npos) << w->text;
+  EXPECT_NE(w->text.find("contour edge"), std::string::npos) << "the short contour edge is named: " << w->text;
+  ASSERT_GE(w->index, 0);
+  ASSERT_LT(w->index, int(ex.scene.pattern.size()));
+  // Named near the short bottom edge (y = 0 in the pattern).
+  EXPECT_LT(ex.scene.pattern[w->index].y(), 0.25 * (ex.scene.pattern[0] - ex.scene.pattern[ex.scene.pattern.size() / 2]).norm());
+  FoldOptions off;
+  off.distortion_warning = 0;
+  for (const auto& m : fold(ex.scene, off).warnings) EXPECT_NE(m.code, "distorted");
+  // An isometric scene folds without it.
+  for (const auto& m : fold(make_example("curved-fold", 48).scene, FoldOptions{}).warnings) EXPECT_NE(m.code, "distorted");
+}
+
 TEST(Fold, SplitBudgetBoundsTheRecursionAndSaysSo) {
   ExampleScene ex = make_example("cylinder", 200);
   FoldOptions o;

@@ -1,6 +1,10 @@
 # Window tests: the real studio window under Xvfb (Mesa llvmpipe when there is no GPU), each test
 # with its own timeout so a hung GL context fails one test instead of stalling CI.
 find_program(XVFB_RUN xvfb-run REQUIRED)
+# The fold worker needs no window.
+add_executable(worker_tests app/worker_test.cpp)
+target_link_libraries(worker_tests PRIVATE paperfold_app GTest::gtest_main)
+gtest_discover_tests(worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 add_executable(view_tests app/view_test.cpp)
 target_link_libraries(view_tests PRIVATE pf_stb GTest::gtest_main)
 target_compile_definitions(view_tests PRIVATE

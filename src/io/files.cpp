@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace paperfold::io {
 
@@ -21,6 +22,16 @@ std::string write_file_atomic(const std::string& path, const std::string& bytes)
     return "cannot replace " + path + ": " + ec.message();
   }
   return {};
+}
+
+bool read_file(const std::string& path, std::string& bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) return false;
+  bytes = std::move(s).str();
+  return true;
 }
 
 }  // namespace paperfold::io

@@ -1,5 +1,7 @@
 #include "io/fold_format.h"
 
+#include "io/json_read.h"
+
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -9,10 +11,6 @@ namespace paperfold::io {
 namespace {
 
 using json = nlohmann::json;
-
-Message err(const std::string& source, const std::string& code, const std::string& text, int index = -1) {
-  return {Message::Severity::Error, code, source + ": " + text, index};
-}
 
 // Frame k: 0 is the key frame, k > 0 is file_frames[k-1]; frame_inherit pulls in the parent's fields.
 bool resolve_frame(const json& file, int k, json& out, std::string& problem, int depth = 0) {
@@ -84,22 +82,11 @@ bool read_coords(const json& frame, const std::string& where, std::vector<Vec3>&
 namespace {
 SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source) {
   SceneLoad L;
-  if (json_nesting_depth(text) > kMaxJsonNesting) {
-    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
-    return L;
-  }
-  json file;
-  try {
-    file = json::parse(text);
-  } catch (const json::out_of_range& e) {
-    L.errors.push_back(err(source, "non_finite", std::string("a number is beyond the range of doubles: ") + e.what()));
-    return L;
-  } catch (const json::exception& e) {
-    L.errors.push_back(err(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
-    return L;
-  }
+  std::optional<json> parsed = parse_json(text, source, L.errors);
+  if (!parsed) return L;
+  json file = std::move(*parsed);
   if (!file.is_object()) {
-    L.errors.push_back(err(source, "wrong_type", "a FOLD file is a JSON object"));
+    L.errors.push_back(file_error(source, "wrong_type", "a FOLD file is a JSON object"));
     return L;
   }
   const int frames = 1 + (file.contains("file_frames") && file["file_frames"].is_array() ? int(file["file_frames"].size()) : 0);
@@ -112,7 +99,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   for (int k = 0; k < frames && flat < 0; ++k) {
     json f;
     if (!resolve_frame(file, k, f, problem)) {
-      L.errors.push_back(err(source, "bad_frame", problem));
+      L.errors.push_back(file_error(source, "bad_frame", problem));
       return L;
     }
     std::vector<Vec3> c;
@@ -120,7 +107,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
     if (!f.contains("vertices_coords")) continue;
     if (!read_coords(f, where, c, planar, problem)) {
-      L.errors.push_back(err(source, "wrong_type", problem));
+      L.errors.push_back(file_error(source, "wrong_type", problem));
       return L;
     }
     if (planar && f.contains("edges_vertices")) {
@@ -130,7 +117,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     }
   }
   if (flat < 0) {
-    L.errors.push_back(err(source, "no_flat_frame",
+    L.errors.push_back(file_error(source, "no_flat_frame",
                            "no flat crease-pattern frame (2D vertices_coords with edges); folded-only files are "
                            "not supported yet"));
     return L;
@@ -148,7 +135,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     bool planar = false;
     const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
     if (!read_coords(f, where, c, planar, problem)) {
-      L.errors.push_back(err(source, "wrong_type", problem));
+      L.errors.push_back(file_error(source, "wrong_type", problem));
       return L;
     }
     if (c.size() != flat_coords.size()) {
@@ -164,7 +151,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     }
   }
   if (folded < 0 && mismatched >= 0) {
-    L.errors.push_back(err(source, "count_mismatch",
+    L.errors.push_back(file_error(source, "count_mismatch",
                            (mismatched == 0 ? std::string("key frame") : "file_frames[" + std::to_string(mismatched - 1) + "]") +
                                " has " + std::to_string(mismatched_count) + " vertices_coords but the flat frame has " +
                                std::to_string(flat_coords.size()) + "; no frame folds the flat one"));
@@ -173,27 +160,27 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   const json& F = flat_frame;
   const int nv = int(flat_coords.size());
   if (!F["edges_vertices"].is_array()) {
-    L.errors.push_back(err(source, "wrong_type", "edges_vertices must be an array"));
+    L.errors.push_back(file_error(source, "wrong_type", "edges_vertices must be an array"));
     return L;
   }
   const json& E = F["edges_vertices"];
   if (!F.contains("edges_assignment") || !F["edges_assignment"].is_array()) {
-    L.errors.push_back(err(source, "missing_field", "edges_assignment is missing: the border edges (B) cannot be found"));
+    L.errors.push_back(file_error(source, "missing_field", "edges_assignment is missing: the border edges (B) cannot be found"));
     return L;
   }
   const json& A = F["edges_assignment"];
   if (A.size() != E.size()) {
-    L.errors.push_back(err(source, "count_mismatch", "edges_assignment has " + std::to_string(A.size()) +
+    L.errors.push_back(file_error(source, "count_mismatch", "edges_assignment has " + std::to_string(A.size()) +
                                                         " entries but edges_vertices has " + std::to_string(E.size())));
     return L;
   }
   if (F.contains("edges_foldAngle") && F["edges_foldAngle"].is_array() && F["edges_foldAngle"].size() != E.size()) {
-    L.errors.push_back(err(source, "count_mismatch", "edges_foldAngle has " + std::to_string(F["edges_foldAngle"].size()) +
+    L.errors.push_back(file_error(source, "count_mismatch", "edges_foldAngle has " + std::to_string(F["edges_foldAngle"].size()) +
                                                         " entries but edges_vertices has " + std::to_string(E.size())));
     return L;
   }
   if (!F.contains("faces_vertices") || !F["faces_vertices"].is_array() || F["faces_vertices"].empty()) {
-    L.errors.push_back(err(source, "missing_field", "faces_vertices is missing or empty"));
+    L.errors.push_back(file_error(source, "missing_field", "faces_vertices is missing or empty"));
     return L;
   }
   static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
@@ -202,17 +189,17 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   for (size_t e = 0; e < E.size(); ++e) {
     const json& ev = E[e];
     if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_integer() || !ev[1].is_number_integer()) {
-      L.errors.push_back(err(source, "wrong_type", "edges_vertices[" + std::to_string(e) + "] must be two vertex indices", int(e)));
+      L.errors.push_back(file_error(source, "wrong_type", "edges_vertices[" + std::to_string(e) + "] must be two vertex indices", int(e)));
       return L;
     }
     const int u = ev[0].get<int>(), v = ev[1].get<int>();
     if (u < 0 || v < 0 || u >= nv || v >= nv || u == v) {
-      L.errors.push_back(err(source, "bad_index", "edges_vertices[" + std::to_string(e) + "] names vertex " +
+      L.errors.push_back(file_error(source, "bad_index", "edges_vertices[" + std::to_string(e) + "] names vertex " +
                                                       std::to_string(u < 0 || u >= nv ? u : v) + " of " + std::to_string(nv), int(e)));
       return L;
     }
     if (!A[e].is_string() || !known.count(A[e].get<std::string>())) {
-      L.errors.push_back(err(source, "unknown_assignment", "edges_assignment[" + std::to_string(e) + "] = " + A[e].dump() +
+      L.errors.push_back(file_error(source, "unknown_assignment", "edges_assignment[" + std::to_string(e) + "] = " + A[e].dump() +
                                                               " is not one of B, M, V, F, U, C, J", int(e)));
       return L;
     }
@@ -223,12 +210,12 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     }
   }
   if (border_edges == 0) {
-    L.errors.push_back(err(source, "no_border", "no border edges (edges_assignment \"B\")"));
+    L.errors.push_back(file_error(source, "no_border", "no border edges (edges_assignment \"B\")"));
     return L;
   }
   for (const auto& [v, nb] : border) {
     if (nb.size() != 2) {
-      L.errors.push_back(err(source, "bad_border", "border vertex " + std::to_string(v) + " has " +
+      L.errors.push_back(file_error(source, "bad_border", "border vertex " + std::to_string(v) + " has " +
                                                       std::to_string(nb.size()) + " border edges, not 2", v));
       return L;
     }
@@ -253,7 +240,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     loops.push_back(std::move(loop));
   }
   if (loops.size() > 1) {
-    L.errors.push_back(err(source, "several_borders", "the border has " + std::to_string(loops.size()) +
+    L.errors.push_back(file_error(source, "several_borders", "the border has " + std::to_string(loops.size()) +
                                                          " loops; only a sheet with one outline (no holes, one piece) is supported"));
     return L;
   }
@@ -279,7 +266,7 @@ SceneLoad parse_fold(const std::string& text, const std::string& source) {
   } catch (const nlohmann::json::exception& e) {
     // A field of an unexpected type that no check above names (found by fuzzing): still a message.
     SceneLoad L;
-    L.errors.push_back(err(source, "wrong_type", std::string("a field has an unexpected type: ") + e.what()));
+    L.errors.push_back(file_error(source, "wrong_type", std::string("a field has an unexpected type: ") + e.what()));
     return L;
   }
 }

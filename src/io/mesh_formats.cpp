@@ -188,12 +188,11 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
   if (!image.empty()) {  // the user's image, copied byte for byte next to the OBJ
     std::string ext = std::filesystem::path(image).extension().string();
     texture_file = stem + (ext.empty() ? ".img" : ext);
-    std::ifstream in(image, std::ios::binary);
-    std::stringstream bytes;
-    if (!(in && bytes << in.rdbuf())) return "cannot read texture image '" + image + "'";
+    std::string bytes;
+    if (!read_file(image, bytes)) return "cannot read texture image '" + image + "'";
     const std::string target = (p.parent_path() / texture_file).string();
     if (std::filesystem::absolute(target) != std::filesystem::absolute(image))
-      if (std::string e = write_file_atomic(target, bytes.str()); !e.empty()) return e;
+      if (std::string e = write_file_atomic(target, bytes); !e.empty()) return e;
   } else if (std::string e = write_grid_png((p.parent_path() / texture_file).string()); !e.empty()) {
     return e;
   }
@@ -220,10 +219,7 @@ namespace {
 // The user's image as glTF takes it: PNG or JPEG bytes as they are, any other format decoded and
 // re-encoded as PNG (glTF 2.0 knows no others).
 std::string gltf_image(const std::string& image, std::string& mime, std::string& bytes) {
-  std::ifstream in(image, std::ios::binary);
-  std::stringstream raw;
-  if (!(in && raw << in.rdbuf())) return "cannot read texture image '" + image + "'";
-  bytes = raw.str();
+  if (!read_file(image, bytes)) return "cannot read texture image '" + image + "'";
   auto starts = [&](std::initializer_list<unsigned char> magic) {
     return bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin(),
                                                       [](unsigned char m, char b) { return m == static_cast<unsigned char>(b); });
@@ -483,15 +479,13 @@ SceneLoad parse_svg_outline(const std::string& text, const std::string& source) 
 SceneLoad load_any_scene(const std::string& path) {
   const std::string ext = extension(path);
   if (ext != "fold" && ext != "svg") return load_scene_file(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!read_file(path, text)) {
     SceneLoad L;
     L.errors.push_back({Message::Severity::Error, "cannot_open", path + ": cannot open the file", -1});
     return L;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  SceneLoad L = ext == "fold" ? parse_fold(ss.str(), path) : parse_svg_outline(ss.str(), path);
+  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_outline(text, path);
   if (L.scene && (L.scene->name.empty() || L.scene->name == path))
     L.scene->name = std::filesystem::path(path).stem().string();
   return L;

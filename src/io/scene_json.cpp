@@ -1,6 +1,7 @@
 #include "io/scene_json.h"
 
 #include "io/files.h"
+#include "io/json_read.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -16,10 +17,6 @@ namespace paperfold::io {
 namespace {
 
 using json = nlohmann::json;
-
-Message err(const std::string& source, const std::string& code, const std::string& text, int index = -1) {
-  return {Message::Severity::Error, code, source + ": " + text, index};
-}
 
 }  // namespace
 
@@ -52,6 +49,37 @@ void line_column(const std::string& text, size_t byte, int& line, int& column) {
   }
 }
 
+}  // namespace
+
+Message file_error(const std::string& source, const std::string& code, const std::string& text, int index) {
+  return {Message::Severity::Error, code, source + ": " + text, index};
+}
+
+std::optional<json> parse_json(const std::string& text, const std::string& source, std::vector<Message>& errors) {
+  if (json_nesting_depth(text) > kMaxJsonNesting) {
+    errors.push_back(file_error(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
+    return std::nullopt;
+  }
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    int line, col;
+    line_column(text, e.byte > 0 ? e.byte - 1 : 0, line, col);
+    std::string what = e.what();
+    auto pos = what.find("syntax error");
+    errors.push_back(file_error(source, "malformed_json",
+                                "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                                    ": " + (pos != std::string::npos ? what.substr(pos) : what)));
+  } catch (const json::out_of_range& e) {  // e.g. 1e999: a number beyond double
+    errors.push_back(file_error(source, "non_finite", std::string("a number is beyond the range of doubles: ") + e.what()));
+  } catch (const json::exception& e) {
+    errors.push_back(file_error(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
+  }
+  return std::nullopt;
+}
+
+namespace {
+
 bool read_point(const json& j, int dim, double* out) {
   if (!j.is_array() || int(j.size()) != dim) return false;
   for (int k = 0; k < dim; ++k) {
@@ -66,52 +94,32 @@ bool read_point(const json& j, int dim, double* out) {
 SceneLoad parse_scene_json(const std::string& text, const std::string& source, const FoldOptions& defaults) {
   SceneLoad L;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    L.errors.push_back(err(source, "empty_file", "the file is empty"));
+    L.errors.push_back(file_error(source, "empty_file", "the file is empty"));
     return L;
   }
-  if (json_nesting_depth(text) > kMaxJsonNesting) {
-    L.errors.push_back(err(source, "too_deep", "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels"));
-    return L;
-  }
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line, col;
-    line_column(text, e.byte > 0 ? e.byte - 1 : 0, line, col);
-    std::string what = e.what();
-    auto pos = what.find("syntax error");
-    L.errors.push_back(err(source, "malformed_json",
-                           "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
-                               ": " + (pos != std::string::npos ? what.substr(pos) : what)));
-    return L;
-  } catch (const json::out_of_range& e) {  // e.g. 1e999: a number beyond double
-    L.errors.push_back(err(source, "non_finite", std::string("a number is beyond the range of doubles: ") + e.what()));
-    return L;
-  } catch (const json::exception& e) {
-    L.errors.push_back(err(source, "malformed_json", std::string("malformed JSON: ") + e.what()));
-    return L;
-  }
+  std::optional<json> parsed = parse_json(text, source, L.errors);
+  if (!parsed) return L;
+  json j = std::move(*parsed);
   if (!j.is_object()) {
-    L.errors.push_back(err(source, "wrong_type", "the top level must be an object with \"pattern\" and \"contour\""));
+    L.errors.push_back(file_error(source, "wrong_type", "the top level must be an object with \"pattern\" and \"contour\""));
     return L;
   }
   Scene s;
   s.settings = defaults;
   if (j.contains("name")) {
     if (!j["name"].is_string()) {
-      L.errors.push_back(err(source, "wrong_type", "\"name\" must be a string"));
+      L.errors.push_back(file_error(source, "wrong_type", "\"name\" must be a string"));
       return L;
     }
     s.name = j["name"].get<std::string>();
   }
   for (const char* key : {"pattern", "contour"}) {
     if (!j.contains(key)) {
-      L.errors.push_back(err(source, "missing_field", std::string("missing \"") + key + "\""));
+      L.errors.push_back(file_error(source, "missing_field", std::string("missing \"") + key + "\""));
       return L;
     }
     if (!j[key].is_array()) {
-      L.errors.push_back(err(source, "wrong_type", std::string("\"") + key + "\" must be an array of points"));
+      L.errors.push_back(file_error(source, "wrong_type", std::string("\"") + key + "\" must be an array of points"));
       return L;
     }
   }
@@ -120,7 +128,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
   for (size_t i = 0; i < P.size(); ++i) {
     double v[2];
     if (!read_point(P[i], 2, v)) {
-      L.errors.push_back(err(source, "wrong_type", "pattern[" + std::to_string(i) + "] must be [x, y] numbers", int(i)));
+      L.errors.push_back(file_error(source, "wrong_type", "pattern[" + std::to_string(i) + "] must be [x, y] numbers", int(i)));
       return L;
     }
     s.pattern.emplace_back(v[0], v[1]);
@@ -128,7 +136,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
   for (size_t i = 0; i < C.size(); ++i) {
     double v[3];
     if (!read_point(C[i], 3, v)) {
-      L.errors.push_back(err(source, "wrong_type", "contour[" + std::to_string(i) + "] must be [x, y, z] numbers", int(i)));
+      L.errors.push_back(file_error(source, "wrong_type", "contour[" + std::to_string(i) + "] must be [x, y, z] numbers", int(i)));
       return L;
     }
     s.contour.emplace_back(v[0], v[1], v[2]);
@@ -136,7 +144,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
   if (j.contains("settings")) {
     const json& S = j["settings"];
     if (!S.is_object()) {
-      L.errors.push_back(err(source, "wrong_type", "\"settings\" must be an object"));
+      L.errors.push_back(file_error(source, "wrong_type", "\"settings\" must be an object"));
       return L;
     }
     for (auto it = S.begin(); it != S.end(); ++it) {
@@ -153,7 +161,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
       if (!good) {
         const char* want = f->type == OptionField::Type::Bool ? "true or false"
                            : f->type == OptionField::Type::Int ? "an integer" : "a number";
-        L.errors.push_back(err(source, "wrong_type", "settings." + it.key() + " must be " + want));
+        L.errors.push_back(file_error(source, "wrong_type", "settings." + it.key() + " must be " + want));
         return L;
       }
       if (f->type != OptionField::Type::Bool) {
@@ -161,7 +169,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
         if (!(d >= f->min_value && d <= f->max_value)) {
           std::ostringstream m;
           m << "settings." << it.key() << " = " << v.dump() << " is outside [" << f->min_value << ", " << f->max_value << "]";
-          L.errors.push_back(err(source, "bad_option", m.str()));
+          L.errors.push_back(file_error(source, "bad_option", m.str()));
           return L;
         }
       }
@@ -170,7 +178,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
       else *f->as_bool(s.settings) = v.get<bool>();
     }
     if (std::string bad = validate_options(s.settings); !bad.empty()) {
-      L.errors.push_back(err(source, "bad_option", "settings: " + bad));
+      L.errors.push_back(file_error(source, "bad_option", "settings: " + bad));
       return L;
     }
   }
@@ -179,15 +187,13 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
 }
 
 SceneLoad load_scene_file(const std::string& path, const FoldOptions& defaults) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!read_file(path, text)) {
     SceneLoad L;
-    L.errors.push_back(err(path, "cannot_open", "cannot open the file"));
+    L.errors.push_back(file_error(path, "cannot_open", "cannot open the file"));
     return L;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  SceneLoad L = parse_scene_json(ss.str(), path, defaults);
+  SceneLoad L = parse_scene_json(text, path, defaults);
   if (L.scene && L.scene->name.empty()) L.scene->name = std::filesystem::path(path).stem().string();
   return L;
 }

@@ -29,6 +29,22 @@ int shell(const std::string& cmd) {
   return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
 }
 
+// Runs the binary with `args` (under Xvfb unless `xvfb` is false): exit code and stderr.
+struct BinaryRun {
+  int code;
+  std::string err;
+};
+BinaryRun run_binary(const std::string& args, const std::string& tag, bool xvfb = true) {
+  const std::string err = tmp(tag + ".err");
+  const std::string cmd = xvfb ? std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " " + args
+                               : std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PAPERFOLD_BIN + " " + args;
+  const int code = shell(cmd + " 2>" + err);
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {code, text.str()};
+}
+
 // Renders `scene` (asset name) with extra args; fails the test if the window could not be used.
 Image view(const std::string& scene, const std::string& extra, const std::string& png) {
   std::string out = tmp(png);
@@ -138,13 +154,9 @@ TEST(View, AnImageOnTheSheetReplacesThePaperAndABadOneIsRefused) {
   EXPECT_LT(count_in_pattern_view(img, paper), count_in_pattern_view(img, green) / 5) << "little paper left";
   const std::string fake = tmp("fake.png");
   std::ofstream(fake) << "not an image";
-  const std::string cmd = std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " view --texture " + fake +
-                          " --screenshot " + tmp("never2.png") + " 2>" + tmp("fake.err");
-  EXPECT_EQ(shell(cmd), 2);
-  std::ifstream in(tmp("fake.err"));
-  std::stringstream err;
-  err << in.rdbuf();
-  EXPECT_NE(err.str().find("[bad_image]"), std::string::npos) << err.str();
+  BinaryRun r = run_binary("view --texture " + fake + " --screenshot " + tmp("never2.png"), "fake");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("[bad_image]"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp("never2.png")));
 }
 
@@ -165,24 +177,17 @@ TEST(View, DoubleScaleScreenshotHasBothViewsAtTwiceTheirPixels) {
 TEST(View, BadSceneFailsWithAMessageNotACrash) {
   std::string bad = tmp("bad.json");
   std::ofstream(bad) << "{\"pattern\": [[0,0],[1,0]]";
-  std::string cmd = std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " view " + bad +
-                    " --screenshot " + tmp("never.png") + " 2>" + tmp("bad.err");
-  EXPECT_EQ(shell(cmd), 2);
-  std::ifstream in(tmp("bad.err"));
-  std::stringstream s;
-  s << in.rdbuf();
-  EXPECT_NE(s.str().find("malformed JSON"), std::string::npos) << s.str();
+  BinaryRun r = run_binary("view " + bad + " --screenshot " + tmp("never.png"), "bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("malformed JSON"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp("never.png")));
 }
 
 TEST(View, WithoutADisplayTheStudioPointsToXvfbAndTheCli) {
-  std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PAPERFOLD_BIN + " 2>" + tmp("nodisplay.err");
-  EXPECT_EQ(shell(cmd), 2);
-  std::ifstream in(tmp("nodisplay.err"));
-  std::stringstream s;
-  s << in.rdbuf();
-  EXPECT_NE(s.str().find("xvfb-run"), std::string::npos) << s.str();
-  EXPECT_NE(s.str().find("paperfold fold"), std::string::npos) << s.str();
+  BinaryRun r = run_binary("", "nodisplay", false);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("paperfold fold"), std::string::npos) << r.err;
 }
 
 // The real studio driven by xdotool (tests/app/drag_e2e.sh): press on contour point 0 in the 3D view,

@@ -25,6 +25,8 @@ std::string write_file_atomic(const std::string& path, const std::string& bytes)
 }
 
 bool read_file(const std::string& path, std::string& bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return false;  // opens, but reads nothing
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::ostringstream s;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/mesh_formats.h"
 #include "io/scene_json.h"
 
 using namespace paperfold;
@@ -84,6 +85,16 @@ TEST(SceneJson, MissingFileIsNamed) {
   auto L = io::load_scene_file("/nonexistent/scene.json");
   ASSERT_FALSE(L.ok());
   EXPECT_NE(first(L).find("/nonexistent/scene.json: cannot open"), std::string::npos);
+}
+
+TEST(SceneJson, ADirectoryIsNotAnEmptyFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "paperfold_io_test_dir.json";
+  std::filesystem::create_directories(dir);
+  for (const io::SceneLoad& L : {io::load_scene_file(dir.string()), io::load_any_scene(dir.string())}) {
+    ASSERT_FALSE(L.ok());
+    EXPECT_EQ(L.errors[0].code, "cannot_open") << L.errors[0].text;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SceneJson, SaveReplacesAtomically) {

@@ -1,0 +1,167 @@
+// GPU buffers of the studio: the shown mesh (rebuilt only when a new mesh arrives) and the contour
+// points (rebuilt when points, selection, pins or hover change).
+#include "app/studio.h"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace paperfold::app {
+
+using glm::mat4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+
+vec3 colormap(float t) {  // blue -> cyan -> yellow -> red
+  t = std::clamp(t, 0.0f, 1.0f);
+  const vec3 c[4] = {{0.15f, 0.3f, 0.9f}, {0.1f, 0.85f, 0.9f}, {0.95f, 0.9f, 0.15f}, {0.9f, 0.15f, 0.1f}};
+  float s = t * 3;
+  int i = std::min(2, int(s));
+  return glm::mix(c[i], c[i + 1], s - i);
+}
+
+vec3 level_color(int level) {
+  float h = std::fmod(level * 0.61803f, 1.0f) * 6;
+  int i = int(h);
+  float f = h - i;
+  vec3 rgb[6] = {{1, f, 0}, {1 - f, 1, 0}, {0, 1, f}, {0, 1 - f, 1}, {f, 0, 1}, {1, 0, 1 - f}};
+  return rgb[i % 6] * 0.85f;
+}
+
+void push_line(std::vector<float>& v, const vec3& p, const vec3& q, const vec4& c) {
+  for (const vec3& x : {p, q}) v.insert(v.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
+}
+
+// Rebuilds the sheet and line buffers from the shown mesh (only when a new mesh arrived). In the 3D
+// view the mesh's edge lines (creases, boundary, the level's new folds, error colours, wireframe) are
+// drawn by the sheet shader itself, from three edge colours per triangle: no separate line geometry,
+// which a software rasteriser pays for by the length of every thin quad.
+void upload_mesh(App& a) {
+  const FoldMesh& M = shown_mesh(a);
+  const int level = a.stepper.level;
+  const auto& splits = a.result.tree.splits;
+  // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
+  std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
+  std::vector<float> l2;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    const auto [u, v] = M.edges[e];
+    vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
+    const int s = M.edge_split[e];
+    const EdgeClass c = M.edge_class[e];
+    const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth;
+    vec4& col = edge_color[e];
+    if (new_fold) {
+      col = vec4(1.0f, 0.85f, 0.0f, 1);
+      push_line(l2, pu, pv, col);
+      continue;
+    }
+    if (a.show_error) {
+      col = vec4(colormap(float(M.edge_rel_error[e] / std::max(1e-9f, a.error_max))), 1);
+      push_line(l2, pu, pv, col);
+      continue;
+    }
+    if (a.show_creases && (c == EdgeClass::Mountain || c == EdgeClass::Valley)) {
+      float k = std::clamp(float(std::abs(M.edge_dihedral[e]) / 3.1416f) * 1.5f + 0.35f, 0.35f, 1.0f);
+      vec3 mv = c == EdgeClass::Mountain ? vec3(0.9f, 0.1f, 0.1f) : vec3(0.1f, 0.25f, 0.95f);
+      col = vec4(glm::mix(vec3(0.95f), mv, k), 1);
+    } else if (c == EdgeClass::Boundary) {
+      col = vec4(0.25f, 0.22f, 0.2f, 1);
+      push_line(l2, pu, pv, col);
+    } else if (a.wireframe) {
+      col = vec4(0.55f, 0.55f, 0.6f, 1);
+      push_line(l2, pu, pv, col);
+    }
+    if (a.show_folds2d && s >= 0 && s < int(splits.size())) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
+  }
+  std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
+  for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
+  auto eid = [&](int u, int v) {
+    if (u > v) std::swap(u, v);
+    auto it = edge_of.find((long long)u << 32 | v);
+    return it == edge_of.end() ? -1 : it->second;
+  };
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : M.pattern) box.extend(p);
+  a.uv_offset = vec2(float(box.min().x()), float(box.min().y()));
+  a.uv_scale = float(std::max(box.sizes().maxCoeff(), 1e-12));
+  std::vector<float> s3, s2;
+  s3.reserve(M.triangles.size() * 3 * 23);
+  for (const Tri& t : M.triangles) {
+    // Edge k is the one opposite corner k; the triangle's error colour is the worst of its edges.
+    int te[3];
+    double err = 0;
+    for (int k = 0; k < 3; ++k) {
+      te[k] = eid(t[(k + 1) % 3], t[(k + 2) % 3]);
+      if (te[k] >= 0) err = std::max(err, M.edge_rel_error[te[k]]);
+    }
+    vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
+    const Vec3 n3 = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]);
+    const vec3 n = n3.norm() > 0 ? to_glm(n3.normalized()) : vec3(0.0f);
+    for (int k : t) {
+      vec3 p = to_glm(M.position[k]);
+      vec2 u(float(M.pattern[k].x()), float(M.pattern[k].y()));
+      s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b, n.x, n.y, n.z});
+      for (int j = 0; j < 3; ++j) {
+        vec4 ec = te[j] >= 0 ? edge_color[te[j]] : vec4(0.0f);
+        // An outline edge has the sheet on one side only: drawn at full width there.
+        if (te[j] >= 0 && M.edge_class[te[j]] == EdgeClass::Boundary && ec.a > 0) ec.a = 2;
+        s3.insert(s3.end(), {ec.r, ec.g, ec.b, ec.a});
+      }
+      if (a.show_error) s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, c.r, c.g, c.b, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    }
+  }
+  // Without error colours the pattern view is plain paper: the outline as a few large triangles
+  // (collinear outline points dropped, then a fan; patterns are convex) instead of the mesh, whose
+  // long thin triangles are what a software rasteriser is slowest at.
+  if (!a.show_error) {
+    const auto& T = a.result.tree;
+    const int n = T.contour_points;
+    std::vector<vec2> corner;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 d0 = T.pattern[i] - T.pattern[(i + n - 1) % n], d1 = T.pattern[(i + 1) % n] - T.pattern[i];
+      const double c = d0.x() * d1.y() - d0.y() * d1.x();
+      if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(vec2(float(T.pattern[i].x()), float(T.pattern[i].y())));
+    }
+    for (size_t i = 1; i + 1 < corner.size(); ++i) {
+      for (const vec2& u : {corner[0], corner[i], corner[i + 1]})
+        s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    }
+  }
+  a.sheet3d.upload(s3);
+  a.sheet2d.upload(s2);
+  a.lines2d.upload(l2);
+  a.shown_stats = compute_stats(M);
+  a.mesh_dirty = false;
+}
+
+// Contour points and mismatched contour edges change every drag frame: a small buffer of their own.
+void upload_points(App& a) {
+  PointsKey key{a.scene.pattern, a.scene.contour, a.selection.points, a.pinned, a.hovered, a.flag_tolerance};
+  if (key == a.points_key) return;
+  a.points_key = std::move(key);
+  std::vector<float> p3, p2;
+  for (size_t i = 0; i < a.scene.contour.size(); ++i) {
+    vec4 c(0.95f, 0.55f, 0.1f, 1);
+    if (a.pinned.count(int(i))) c = vec4(0.8f, 0.1f, 0.1f, 1);
+    if (a.selection.contains(int(i))) c = vec4(0.15f, 0.8f, 0.25f, 1);
+    if (int(i) == a.hovered) c = vec4(1.0f, 1.0f, 0.3f, 1);
+    vec3 x = to_glm(a.scene.contour[i]);
+    p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
+    p2.insert(p2.end(), {float(a.scene.pattern[i].x()), float(a.scene.pattern[i].y()), 0.0f, c.r, c.g, c.b, c.a});
+  }
+  a.points3d.upload(p3);
+  a.points2d.upload(p2);
+  // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
+  std::vector<float> f3, f2;
+  const vec4 magenta(0.9f, 0.0f, 0.8f, 1);
+  for (int e : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
+    size_t j = (e + 1) % a.scene.contour.size();
+    push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
+    push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),
+              vec3(float(a.scene.pattern[j].x()), float(a.scene.pattern[j].y()), 0), magenta);
+  }
+  a.flagged3d.upload(f3);
+  a.flagged2d.upload(f2);
+}
+
+}  // namespace paperfold::app

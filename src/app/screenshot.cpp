@@ -1,0 +1,56 @@
+// Screenshots: the window at 1x from the back buffer, or views at 1x/2x/4x through an offscreen
+// framebuffer.
+#include "app/studio.h"
+
+#include <stb_image_write.h>
+#include <cstdio>
+
+namespace paperfold::app {
+
+using glm::mat4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+
+std::string save_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba) {
+  if (!stbi_write_png(path.c_str(), w, h, 4, rgba.data(), w * 4)) return "cannot write " + path;
+  return {};
+}
+
+// Whole window (at 1x, from the back buffer) or one view at `scale` through an offscreen framebuffer.
+std::string screenshot(App& a, const std::string& path, int target, int scale) {
+  if (target == 0 && scale == 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    return save_png(path, a.width, a.height, render::read_pixels(0, 0, a.width, a.height));
+  }
+  render::OffscreenTarget fb;
+  // At 2x and 4x "window" is both views side by side (the panel is not drawn at other scales).
+  const Rect both{a.rect2.x, 0, a.rect2.w + a.rect3.w, float(a.height)};
+  const Rect r = target == 1 ? a.rect2 : target == 2 ? a.rect3 : both;
+  const int w = int(r.w * scale), h = int(r.h * scale);
+  if (!fb.create(w, h)) return "could not create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer";
+  fb.bind();
+  glClearColor(0.2f, 0.2f, 0.2f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (target == 1) draw_view(a, true, view_proj2(a, r.w / r.h), vec3(a.cam2.center, 5.0f), 0, 0, w, h, float(scale));
+  else if (target == 2) draw_view(a, false, view_proj3(a, r.w / r.h), eye3(a), 0, 0, w, h, float(scale));
+  else {
+    const Rect r2 = a.rect2, r3 = a.rect3;
+    const int x2 = int((r2.x - both.x) * scale), x3 = int((r3.x - both.x) * scale);
+    draw_view(a, true, view_proj2(a, r2.w / r2.h), vec3(a.cam2.center, 5.0f), x2, 0, x3 - x2, h, float(scale));
+    draw_view(a, false, view_proj3(a, r3.w / r3.h), eye3(a), x3, 0, w - x3, h, float(scale));
+  }
+  auto px = fb.read_rgba();
+  return save_png(path, w, h, px);
+}
+
+void take_screenshot(App& a) {
+  char name[64];
+  std::snprintf(name, sizeof name, "paperfold-%03d.png", ++a.shot_counter);
+  std::string path = a.shot_dir + "/" + name;
+  std::string err = screenshot(a, path, a.shot_target, a.shot_scale);
+  a.last_shot = err.empty() ? "saved " + path : err;
+}
+
+}  // namespace paperfold::app

@@ -1,0 +1,150 @@
+// The studio's session: the scene being edited, folds asked of the worker and collected, open, save,
+// undo entries and the unsaved-changes flow.
+#include "app/studio.h"
+
+
+#include "io/image.h"
+#include "io/mesh_formats.h"
+#include "io/scene_json.h"
+
+namespace paperfold::app {
+
+using glm::mat4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+
+const FoldMesh& shown_mesh(const App& a) {
+  return (a.stepper.level < a.stepper.depth && !a.level_mesh.triangles.empty()) ? a.level_mesh : a.result.mesh;
+}
+
+// Imported files (.fold, .svg) are saved as a scene next to them, never over the original.
+std::string save_path_for(const std::string& opened) {
+  const bool scene = opened.size() >= 5 && opened.compare(opened.size() - 5, 5, ".json") == 0;
+  return scene ? opened : opened + ".json";
+}
+
+// Folds the current scene off the UI thread. A draft (while a drag is in progress, when the panel's
+// "draft while dragging" is on) uses straight folds only, which is several times cheaper on bent
+// sheets; releasing the drag asks for the full fold.
+std::uint64_t request_fold(App& a, bool draft) {
+  FoldOptions o = a.options;
+  if (draft && a.draft_while_dragging) o.curved_folds = o.kinked_folds = false;
+  FoldJob job{a.scene, o, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
+  a.fold_requested = true;
+  return a.worker.submit(std::move(job));
+}
+
+void set_scene(App& a, const Scene& s, const std::string& path) {
+  a.scene = s;
+  a.options = s.settings;
+  a.scene_path = path;
+  std::snprintf(a.path_buffer, sizeof a.path_buffer, "%s", path.c_str());
+  a.history = {};
+  a.selection.clear();
+  a.pinned.clear();
+  a.have_result = false;
+  a.stepper = {};
+  a.unsaved = false;
+  request_fold(a);
+}
+
+// Moves the result of the worker onto the screen; a failed fold keeps the last good mesh.
+void collect(App& a) {
+  auto out = a.worker.take();
+  if (!out) return;
+  if (!out->result.ok) {
+    a.messages = out->result.errors;
+    a.status = "kept the last good mesh";
+    return;
+  }
+  a.messages = out->result.warnings;
+  a.status.clear();
+  a.result = std::move(out->result);
+  a.level_mesh = std::move(out->level_mesh);
+  a.have_result = true;
+  a.shown_job = out->id;
+  a.stepper.set_depth(a.result.depth);
+  a.mesh_dirty = true;  // a new mesh arrived: the sheet buffers are rebuilt once, here only
+}
+
+void commit_edit(App& a, const Scene& before, const std::string& label) {
+  auto cmd = editor::diff_command(label, before, a.scene);
+  if (cmd.ids.empty()) return;
+  a.history.push(std::move(cmd));
+  a.unsaved = true;
+}
+
+// Loads an image onto the sheet; on failure the message, and the current image stays.
+std::string load_image(App& a, const std::string& path) {
+  io::Image img;
+  if (std::string e = io::read_image(path, img); !e.empty()) return e;
+  a.image = render::make_texture(img.width, img.height, img.rgba.data());
+  a.image_path = path;
+  if (path != a.image_buffer) std::snprintf(a.image_buffer, sizeof a.image_buffer, "%s", path.c_str());
+  return {};
+}
+
+void save_scene(App& a) {
+  std::string err = io::save_scene_file(a.path_buffer, a.scene);
+  a.status = err.empty() ? std::string("saved ") + a.path_buffer : err;
+  if (err.empty()) {
+    a.scene_path = a.path_buffer;
+    a.unsaved = false;
+  }
+}
+
+void open_scene(App& a, const std::string& path) {
+  io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold crease pattern, .svg outline
+  if (!L.ok()) {
+    a.messages = L.errors;  // the current scene stays
+    return;
+  }
+  set_scene(a, *L.scene, save_path_for(path));
+  a.messages = L.warnings;
+  frame_all(a);
+}
+
+void open_example(App& a, const std::string& name) {
+  io::SceneLoad L = io::parse_scene_json(std::string(assets::find(name)), name);
+  if (!L.ok()) {
+    a.messages = L.errors;
+    return;
+  }
+  set_scene(a, *L.scene, name);
+  frame_all(a);
+}
+
+void do_pending(App& a) {
+  switch (a.pending) {
+    case App::Pending::Quit: a.quit = true; break;
+    case App::Pending::OpenFile: open_scene(a, a.pending_target); break;
+    case App::Pending::OpenExample: open_example(a, a.pending_target); break;
+    case App::Pending::None: break;
+  }
+  a.pending = App::Pending::None;
+}
+
+// Runs the action now, or first asks about unsaved changes (the modal in unsaved_prompt).
+void ask_or_do(App& a, App::Pending action, const std::string& target) {
+  a.pending = action;
+  a.pending_target = target;
+  if (!a.unsaved) do_pending(a);
+}
+
+bool load_initial(App& a, const std::string& path, std::string& error) {
+  if (path.empty()) {
+    set_scene(a, io::default_scene(), "scene.json");
+    return true;
+  }
+  io::SceneLoad L = io::load_any_scene(path);
+  if (!L.ok()) {
+    error = L.errors[0].text;
+    return false;
+  }
+  set_scene(a, *L.scene, save_path_for(path));
+  a.messages = L.warnings;
+  return true;
+}
+
+}  // namespace paperfold::app

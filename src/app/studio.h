@@ -1,0 +1,208 @@
+// The studio's state: one App struct (as in Dear ImGui's example_glfw_opengl3), the small types it is
+// made of, and the functions the studio's files share. Each .cpp in src/app is one seam of the studio:
+// session (scene and fold lifecycle), views (cameras, layout, drawing), buffers (GPU upload), input
+// (mouse and keys), panel, screenshot, window (lifetime and loop) and view_command (`paperfold view`).
+#pragma once
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <glm/glm.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/worker.h"
+#include "editor/editor.h"
+#include "render/render.h"
+
+namespace paperfold::assets {
+std::size_t count();
+const char* name_at(std::size_t i);
+std::string_view find(std::string_view name);
+}  // namespace paperfold::assets
+
+namespace paperfold::app {
+
+constexpr float kPanelWidth = 340;
+constexpr float kLineWidth = 2.5f;  // pixels: mesh edges and fold lines in both views
+constexpr std::chrono::microseconds kFoldWait{4000};  // how long a frame waits for a fold it asked for
+
+struct Camera3D {
+  float yaw = 0.8f, pitch = 0.55f, distance = 5.0f;
+  glm::vec3 target{0.0f};
+};
+struct Camera2D {
+  glm::vec2 center{0.0f};
+  float half_height = 1.5f;  // pattern units from centre to top edge
+};
+enum class ViewId { None, Pattern, Sheet };
+
+struct Rect {
+  float x = 0, y = 0, w = 1, h = 1;  // window pixels, y down
+  bool contains(glm::vec2 p) const { return p.x >= x && p.x < x + w && p.y >= y && p.y < y + h; }
+};
+
+struct DragState {
+  ViewId view = ViewId::None;
+  std::optional<editor::ContourDrag> contour;
+  Scene pattern_start;
+  std::vector<int> grabbed;
+  glm::vec3 plane_point{0}, plane_normal{0, 0, 1}, start_hit{0};
+  glm::vec2 start_pattern{0};
+  bool boxing = false;
+  glm::vec2 box_start{0}, box_end{0};
+  bool orbit = false, pan = false;
+  glm::vec2 last_mouse{0};
+  bool was_left = false, was_right = false, was_middle = false;  // button states of the last frame
+};
+
+// What the point buffers were last built from; they are rebuilt only when it changes.
+struct PointsKey {
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> contour;
+  std::set<int> selected, pinned;
+  int hovered = -1;
+  float flag_tolerance = 0;
+  bool operator==(const PointsKey&) const = default;
+};
+
+struct App {
+  GLFWwindow* window = nullptr;
+  render::Shaders shaders;
+  render::VertexStream sheet3d, sheet2d, points3d, points2d;
+  render::LineStream lines2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader
+  MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
+  PointsKey points_key;         // inputs of the point buffers last uploaded
+
+  Scene scene;                 // what the user edits
+  std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
+  bool fold_requested = false;  // a fold was asked for since the last frame was drawn
+  std::string scene_path;      // where Save writes
+  char path_buffer[512] = {0};
+  char export_buffer[512] = "sheet.glb";
+  char image_buffer[512] = {0};
+  render::Texture image;     // the sheet's image, if one is loaded (else paper and the grid)
+  std::string image_path;    // its file, also the texture of a textured OBJ export
+  bool show_grid = true;
+  glm::vec2 uv_offset{0.0f};      // uv = (pattern - uv_offset) / uv_scale, as in a textured OBJ export
+  float uv_scale = 1;
+  bool export_textured = false;
+  bool draft_while_dragging = true;  // straight folds only during a drag, the full fold on release
+  FoldOptions options;
+  FoldWorker worker;
+  FoldResult result;           // last good result (full depth)
+  FoldMesh level_mesh;         // mesh of stepper.level when below depth
+  bool have_result = false;
+  bool mesh_dirty = true;      // GPU buffers of the sheet need a rebuild
+  std::vector<Message> messages;
+  std::string status;
+  bool unsaved = false;
+
+  editor::Selection selection;
+  editor::History history;
+  editor::LevelStepper stepper;
+  editor::DragMode drag_mode = editor::DragMode::LengthPreserving;
+  std::set<int> pinned;
+  int hovered = -1;
+  DragState drag;
+
+  Camera3D cam3;
+  Camera2D cam2;
+  float split = 0.5f;  // share of the view area given to the pattern view
+  bool splitter_drag = false;
+  Rect rect2, rect3;
+
+  bool wireframe = false, show_creases = true, show_error = false, show_folds2d = true;
+  float error_max = 0.02f;
+  float flag_tolerance = 0.01f;  // contour edges whose 3D length is off their pattern length by more are flagged
+  float grid_spacing = 0.1f;
+  int shot_scale = 1, shot_target = 0;  // 0 window, 1 pattern view, 2 sheet view
+  std::string last_shot;
+  int shot_counter = 0;
+  int width = 1400, height = 800;
+  double last_time = 0;
+  std::string shot_dir = ".";
+  std::vector<std::pair<int, int>> key_presses;  // (key, mods) since the last frame
+  // What waits for an answer to "unsaved changes": quitting, or opening a file or an example.
+  enum class Pending { None, Quit, OpenFile, OpenExample } pending = Pending::None;
+  std::string pending_target;
+  bool quit = false;
+  // --bench-drag's stage breakdown: when set, frame() waits for the GL work of each stage and adds
+  // its milliseconds here (CPU panel + upload, pattern view, sheet view, ImGui draw).
+  std::array<double, 4>* stage_ms = nullptr;
+};
+
+inline glm::vec3 to_glm(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
+
+// session.cpp: the scene, the fold worker and what is on screen.
+const FoldMesh& shown_mesh(const App& a);
+std::string save_path_for(const std::string& opened);
+std::uint64_t request_fold(App& a, bool draft = false);
+void set_scene(App& a, const Scene& s, const std::string& path);
+void collect(App& a);
+void commit_edit(App& a, const Scene& before, const std::string& label);
+std::string load_image(App& a, const std::string& path);
+void save_scene(App& a);
+void open_scene(App& a, const std::string& path);
+void open_example(App& a, const std::string& name);
+void do_pending(App& a);
+void ask_or_do(App& a, App::Pending action, const std::string& target);
+bool load_initial(App& a, const std::string& path, std::string& error);
+
+// views.cpp: cameras, layout, projection between window pixels and the views, drawing.
+Eigen::AlignedBox3d bounds3(const App& a);
+glm::mat4 view_proj3(const App& a, float aspect);
+glm::vec3 eye3(const App& a);
+glm::mat4 view_proj2(const App& a, float aspect);
+void frame_all(App& a);
+bool set_camera(App& a, const std::string& name);
+void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale = 1);
+void layout_views(App& a);
+void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {});
+glm::vec2 project(const glm::mat4& vp, const Rect& r, const glm::vec3& p);
+std::vector<Vec2> screen_points(const App& a, ViewId v);
+void ray3(const App& a, glm::vec2 m, glm::vec3& origin, glm::vec3& dir);
+glm::vec2 to_pattern(const App& a, glm::vec2 m);
+
+// buffers.cpp: GPU buffers of the shown mesh and of the contour points.
+glm::vec3 colormap(float t);
+glm::vec3 level_color(int level);
+void push_line(std::vector<float>& v, const glm::vec3& p, const glm::vec3& q, const glm::vec4& c);
+void upload_mesh(App& a);
+void upload_points(App& a);
+
+// input.cpp: mouse and keys.
+void handle_mouse(App& a);
+void on_scroll(GLFWwindow* w, double dx, double dy);
+void keys(App& a);
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+
+// panel.cpp: the ImGui panel and the unsaved-changes prompt.
+void option_widgets(App& a);
+void unsaved_prompt(App& a);
+void panel(App& a);
+
+// screenshot.cpp
+std::string save_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba);
+std::string screenshot(App& a, const std::string& path, int target, int scale);
+void take_screenshot(App& a);
+
+// window.cpp: the window's lifetime and one frame of the loop.
+std::string no_display_message();
+bool open_window(App& a, int w, int h, bool visible, std::string& error);
+void close_window(App& a);
+void frame(App& a);
+void write_layout(const App& a, const std::string& path);
+
+// view_command.cpp: `view --bench-drag`.
+void bench_drag(App& a, int n);
+
+}  // namespace paperfold::app

@@ -1,0 +1,178 @@
+// The studio's two views: cameras, layout, projection between window pixels and the views, drawing.
+#include "app/studio.h"
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace paperfold::app {
+
+using glm::mat4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+
+Eigen::AlignedBox3d bounds3(const App& a) {
+  Eigen::AlignedBox3d b;
+  for (const auto& p : a.scene.contour) b.extend(p);
+  if (a.have_result)
+    for (const auto& p : a.result.mesh.position) b.extend(p);
+  return b;
+}
+
+mat4 view_proj3(const App& a, float aspect) {
+  vec3 dir(std::cos(a.cam3.pitch) * std::cos(a.cam3.yaw), std::cos(a.cam3.pitch) * std::sin(a.cam3.yaw),
+           std::sin(a.cam3.pitch));
+  vec3 eye = a.cam3.target + dir * a.cam3.distance;
+  mat4 V = glm::lookAt(eye, a.cam3.target, vec3(0, 0, 1));
+  mat4 P = glm::perspective(glm::radians(40.0f), aspect, 0.01f * a.cam3.distance, 100.0f * a.cam3.distance);
+  return P * V;
+}
+
+vec3 eye3(const App& a) {
+  vec3 dir(std::cos(a.cam3.pitch) * std::cos(a.cam3.yaw), std::cos(a.cam3.pitch) * std::sin(a.cam3.yaw),
+           std::sin(a.cam3.pitch));
+  return a.cam3.target + dir * a.cam3.distance;
+}
+
+mat4 view_proj2(const App& a, float aspect) {
+  float h = a.cam2.half_height, w = h * aspect;
+  return glm::ortho(a.cam2.center.x - w, a.cam2.center.x + w, a.cam2.center.y - h, a.cam2.center.y + h, -10.0f, 10.0f);
+}
+
+void frame_all(App& a) {
+  auto b = bounds3(a);
+  if (!b.isEmpty()) {
+    a.cam3.target = to_glm(b.center());
+    a.cam3.distance = std::max(0.1f, float(b.diagonal().norm()) * 2.4f);
+  }
+  Eigen::AlignedBox2d p;
+  for (const auto& q : a.scene.pattern) p.extend(q);
+  if (!p.isEmpty()) {
+    a.cam2.center = vec2(float(p.center().x()), float(p.center().y()));
+    float aspect = a.rect2.w / std::max(1.0f, a.rect2.h);
+    a.cam2.half_height = 0.6f * std::max(float(p.sizes().y()), float(p.sizes().x()) / std::max(0.2f, aspect));
+    a.grid_spacing = std::pow(10.0f, std::floor(std::log10(std::max(1e-6f, float(p.diagonal().norm()))))) / 10.0f;
+  }
+}
+
+bool set_camera(App& a, const std::string& name) {
+  if (name == "front") { a.cam3.yaw = -1.5708f; a.cam3.pitch = 0.0f; }
+  else if (name == "back") { a.cam3.yaw = 1.5708f; a.cam3.pitch = 0.0f; }
+  else if (name == "left") { a.cam3.yaw = 3.1416f; a.cam3.pitch = 0.0f; }
+  else if (name == "right") { a.cam3.yaw = 0.0f; a.cam3.pitch = 0.0f; }
+  else if (name == "top") { a.cam3.yaw = -1.5708f; a.cam3.pitch = 1.55f; }
+  else if (name == "iso") { a.cam3.yaw = -0.9f; a.cam3.pitch = 0.6f; }
+  else {
+    float y, p;
+    if (std::sscanf(name.c_str(), "%f,%f", &y, &p) != 2) return false;
+    a.cam3.yaw = glm::radians(y);
+    a.cam3.pitch = glm::radians(std::clamp(p, -89.0f, 89.0f));
+  }
+  return true;
+}
+
+// `scale`: pixels per window pixel (screenshots at 2x and 4x keep lines and points their look).
+void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph, float scale) {
+  glViewport(px, py, pw, ph);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(px, py, pw, ph);
+  glClearColor(flat ? 0.93f : 0.78f, flat ? 0.93f : 0.8f, flat ? 0.92f : 0.84f, 1);
+  // The pattern is flat: drawn in order (sheet, lines, points) without a depth buffer. On a software
+  // renderer every pass over the pixels counts.
+  glClear(flat ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  if (flat) glDisable(GL_DEPTH_TEST);
+  else glEnable(GL_DEPTH_TEST);
+  glUseProgram(a.shaders.sheet.get());
+  GLuint sp = a.shaders.sheet.get();
+  glUniformMatrix4fv(glGetUniformLocation(sp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform3f(glGetUniformLocation(sp, "u_eye"), eye.x, eye.y, eye.z);
+  vec3 light = glm::normalize(eye - a.cam3.target + vec3(0.3f, 0.2f, 1.0f) * a.cam3.distance);
+  glUniform3f(glGetUniformLocation(sp, "u_light_dir"), light.x, light.y, light.z);
+  glUniform1f(glGetUniformLocation(sp, "u_grid_spacing"), a.grid_spacing);
+  glUniform1f(glGetUniformLocation(sp, "u_error_mix"), a.show_error ? 0.85f : 0.0f);
+  glUniform1i(glGetUniformLocation(sp, "u_flat"), flat ? 1 : 0);
+  glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth * scale);
+  glUniform1f(glGetUniformLocation(sp, "u_grid_strength"), a.show_grid ? 0.35f : 0.0f);
+  glUniform1i(glGetUniformLocation(sp, "u_use_image"), a.image.get() ? 1 : 0);
+  glUniform1i(glGetUniformLocation(sp, "u_image"), 0);
+  glUniform2f(glGetUniformLocation(sp, "u_uv_offset"), a.uv_offset.x, a.uv_offset.y);
+  glUniform1f(glGetUniformLocation(sp, "u_uv_scale"), a.uv_scale);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, a.image.get());
+  (flat ? a.sheet2d : a.sheet3d).draw(GL_TRIANGLES);
+  GLuint lp = a.shaders.line.get();
+  glUseProgram(lp);
+  glUniformMatrix4fv(glGetUniformLocation(lp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
+  glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth * scale);
+  if (flat) a.lines2d.draw();
+  glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f * scale);
+  (flat ? a.flagged2d : a.flagged3d).draw();
+  GLuint pp = a.shaders.point.get();
+  glUseProgram(pp);
+  glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f * scale);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  (flat ? a.points2d : a.points3d).draw(GL_POINTS);
+  glDisable(GL_DEPTH_TEST);
+}
+
+void layout_views(App& a) {
+  glfwGetFramebufferSize(a.window, &a.width, &a.height);
+  float x0 = kPanelWidth, w = std::max(100.0f, a.width - kPanelWidth);
+  a.rect2 = {x0, 0, w * a.split, float(a.height)};
+  a.rect3 = {x0 + w * a.split, 0, w * (1 - a.split), float(a.height)};
+}
+
+void draw_views(App& a, int scale, const std::function<void(int)>& after_view) {
+  auto gl_rect = [&](const Rect& r) { return std::array<int, 4>{int(r.x * scale), int((a.height - r.y - r.h) * scale), int(r.w * scale), int(r.h * scale)}; };
+  auto r2 = gl_rect(a.rect2), r3 = gl_rect(a.rect3);
+  draw_view(a, true, view_proj2(a, a.rect2.w / a.rect2.h), vec3(a.cam2.center, 5.0f), r2[0], r2[1], r2[2], r2[3]);
+  if (after_view) after_view(0);
+  draw_view(a, false, view_proj3(a, a.rect3.w / a.rect3.h), eye3(a), r3[0], r3[1], r3[2], r3[3]);
+  if (after_view) after_view(1);
+}
+
+vec2 project(const mat4& vp, const Rect& r, const vec3& p) {
+  vec4 c = vp * vec4(p, 1);
+  if (c.w <= 0) return vec2(-1e9f);
+  vec2 ndc = vec2(c) / c.w;
+  return vec2(r.x + (ndc.x * 0.5f + 0.5f) * r.w, r.y + (0.5f - ndc.y * 0.5f) * r.h);
+}
+
+std::vector<Vec2> screen_points(const App& a, ViewId v) {
+  std::vector<Vec2> s;
+  if (v == ViewId::Pattern) {
+    mat4 vp = view_proj2(a, a.rect2.w / a.rect2.h);
+    for (const auto& p : a.scene.pattern) {
+      vec2 q = project(vp, a.rect2, vec3(float(p.x()), float(p.y()), 0));
+      s.emplace_back(q.x, q.y);
+    }
+  } else {
+    mat4 vp = view_proj3(a, a.rect3.w / a.rect3.h);
+    for (const auto& p : a.scene.contour) {
+      vec2 q = project(vp, a.rect3, to_glm(p));
+      s.emplace_back(q.x, q.y);
+    }
+  }
+  return s;
+}
+
+// Ray through a window pixel of the 3D view.
+void ray3(const App& a, vec2 m, vec3& origin, vec3& dir) {
+  mat4 inv = glm::inverse(view_proj3(a, a.rect3.w / a.rect3.h));
+  vec2 ndc((m.x - a.rect3.x) / a.rect3.w * 2 - 1, 1 - (m.y - a.rect3.y) / a.rect3.h * 2);
+  vec4 n = inv * vec4(ndc, -1, 1), f = inv * vec4(ndc, 1, 1);
+  origin = vec3(n) / n.w;
+  dir = glm::normalize(vec3(f) / f.w - origin);
+}
+
+vec2 to_pattern(const App& a, vec2 m) {
+  mat4 inv = glm::inverse(view_proj2(a, a.rect2.w / a.rect2.h));
+  vec2 ndc((m.x - a.rect2.x) / a.rect2.w * 2 - 1, 1 - (m.y - a.rect2.y) / a.rect2.h * 2);
+  return vec2(inv * vec4(ndc, 0, 1));
+}
+
+}  // namespace paperfold::app

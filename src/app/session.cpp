@@ -70,7 +70,7 @@ void collect(App& a) {
 
 void commit_edit(App& a, const Scene& before, const std::string& label) {
   auto cmd = editor::diff_command(label, before, a.scene);
-  if (cmd.ids.empty()) return;
+  if (cmd.empty()) return;
   a.history.push(std::move(cmd));
   a.unsaved = true;
 }

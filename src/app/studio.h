@@ -109,7 +109,7 @@ struct App {
   editor::Selection selection;
   editor::History history;
   editor::LevelStepper stepper;
-  editor::DragMode drag_mode = editor::DragMode::LengthPreserving;
+  editor::DragMode drag_mode = editor::DragMode::Chain;
   std::set<int> pinned;
   int hovered = -1;
   DragState drag;

@@ -30,7 +30,7 @@ void bench_drag(App& a, int n) {
   glfwSwapInterval(0);  // the work, not the display's refresh
   std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
               a.width, a.height);
-  const editor::ContourDrag drag(a.scene, {0}, editor::DragMode::LengthPreserving, {});
+  const editor::ContourDrag drag(a.scene, {0}, editor::DragMode::Chain, {});
   const double diag = bounds3(a).diagonal().norm();
   auto edit = [&](int i) {  // the drag's i-th mouse move, folded as a drag does (a draft)
     a.scene.contour = drag.moved(Vec3(0, 0, 0.05 * diag * std::sin(0.2 * (i + 1)))).contour;

@@ -93,9 +93,26 @@ std::vector<int> mismatched_edges(const Scene& s, double tolerance) {
   return out;
 }
 
+const char* to_string(DragMode m) {
+  switch (m) {
+    case DragMode::Paper: return "paper";
+    case DragMode::Chain: return "chain";
+    case DragMode::Free: return "free";
+  }
+  return "?";
+}
+
 EditCommand diff_command(const std::string& label, const Scene& before, const Scene& after) {
   EditCommand c;
   c.label = label;
+  if (before.pattern.size() != after.pattern.size() || before.contour.size() != after.contour.size()) {
+    c.whole = true;
+    c.pattern_before = before.pattern;
+    c.pattern_after = after.pattern;
+    c.contour_before = before.contour;
+    c.contour_after = after.contour;
+    return c;
+  }
   const size_t n = std::min(before.pattern.size(), after.pattern.size());
   for (size_t i = 0; i < n; ++i) {
     if (before.pattern[i] != after.pattern[i] || before.contour[i] != after.contour[i]) {
@@ -110,7 +127,7 @@ EditCommand diff_command(const std::string& label, const Scene& before, const Sc
 }
 
 void History::push(EditCommand c) {
-  if (c.ids.empty()) return;
+  if (c.empty()) return;
   commands_.resize(cursor_);
   commands_.push_back(std::move(c));
   cursor_ = commands_.size();
@@ -119,6 +136,11 @@ void History::push(EditCommand c) {
 bool History::undo(Scene& s) {
   if (!can_undo()) return false;
   const EditCommand& c = commands_[--cursor_];
+  if (c.whole) {
+    s.pattern = c.pattern_before;
+    s.contour = c.contour_before;
+    return true;
+  }
   for (size_t k = 0; k < c.ids.size(); ++k) {
     s.pattern[c.ids[k]] = c.pattern_before[k];
     s.contour[c.ids[k]] = c.contour_before[k];
@@ -129,6 +151,11 @@ bool History::undo(Scene& s) {
 bool History::redo(Scene& s) {
   if (!can_redo()) return false;
   const EditCommand& c = commands_[cursor_++];
+  if (c.whole) {
+    s.pattern = c.pattern_after;
+    s.contour = c.contour_after;
+    return true;
+  }
   for (size_t k = 0; k < c.ids.size(); ++k) {
     s.pattern[c.ids[k]] = c.pattern_after[k];
     s.contour[c.ids[k]] = c.contour_after[k];
@@ -147,7 +174,7 @@ Scene ContourDrag::moved(const Vec3& offset) const {
     s.contour[g] += offset;
     fixed[g] = 1;
   }
-  if (mode_ == DragMode::LengthPreserving) {
+  if (mode_ == DragMode::Chain) {
     for (int p : pinned_)
       if (p >= 0 && p < int(fixed.size())) fixed[p] = 1;
     solve_inextensible(s.contour, rest_, fixed);

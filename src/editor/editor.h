@@ -21,7 +21,10 @@ struct Selection {
   bool contains(int p) const { return points.count(p) > 0; }
 };
 
-enum class DragMode { LengthPreserving = 0, Free = 1 };
+// Paper: hinged isometric moves of the sheet (editor/paper_drag.h). Chain: the contour as an
+// inextensible closed chain (neighbours follow, chords may stretch). Free: only the grabbed points move.
+enum class DragMode { Paper = 0, Chain = 1, Free = 2 };
+const char* to_string(DragMode m);
 
 // Projection solver for the inextensible closed chain (the contour keeps every edge at its pattern
 // length): grabbed points go to their targets, pinned points stay, the others move as little as the
@@ -37,15 +40,19 @@ std::vector<double> pattern_edge_lengths(const Scene& scene);
 // Contour edges whose 3D length differs from the pattern length by more than `tolerance` (relative).
 std::vector<int> mismatched_edges(const Scene& scene, double tolerance);
 
-// Undo as commands: each edit stores the points it changed, before and after.
+// Undo as commands: each edit stores the points it changed, before and after; an edit that changes the
+// number of points (a paper drag inserts crease ends) stores both point lists whole.
 struct EditCommand {
   std::string label;
+  bool whole = false;  // pattern_* and contour_* are the whole lists, ids is empty
   std::vector<int> ids;
   std::vector<Vec2> pattern_before, pattern_after;
   std::vector<Vec3> contour_before, contour_after;
+  bool empty() const { return !whole && ids.empty(); }
 };
 
-// Builds the command that turns `before` into `after` (points that differ only). Empty ids if equal.
+// Builds the command that turns `before` into `after` (points that differ only, or whole lists when the
+// counts differ). empty() when they are equal.
 EditCommand diff_command(const std::string& label, const Scene& before, const Scene& after);
 
 class History {

@@ -61,7 +61,7 @@ BENCHMARK(BM_StronglyCompressed)->Unit(benchmark::kMillisecond);
 // The length-preserving drag solver on a 256-point contour (issue 3: well under a millisecond).
 static void BM_DragSolver(benchmark::State& st) {
   ExampleScene ex = make_example("cylinder", int(st.range(0)));
-  editor::ContourDrag drag(ex.scene, {10}, editor::DragMode::LengthPreserving, {});
+  editor::ContourDrag drag(ex.scene, {10}, editor::DragMode::Chain, {});
   double z = 0;
   for (auto _ : st) {
     z += 1e-3;

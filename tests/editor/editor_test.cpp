@@ -28,7 +28,7 @@ TEST(Selection, ShiftTogglesPlainReplaces) {
 
 TEST(DragSolver, LengthPreservingKeepsEveryEdgeAndMovesTheGrabbedPoint) {
   ExampleScene ex = make_example("cylinder", 256);
-  ContourDrag drag(ex.scene, {10}, DragMode::LengthPreserving, {100, 200});
+  ContourDrag drag(ex.scene, {10}, DragMode::Chain, {100, 200});
   Scene s = drag.moved(Vec3(0, 0, 0.3));
   EXPECT_EQ(s.contour[10], ex.scene.contour[10] + Vec3(0, 0, 0.3));
   EXPECT_EQ(s.contour[100], ex.scene.contour[100]) << "pinned";
@@ -58,7 +58,7 @@ TEST(History, OneStepPerDragUndoRedo) {
   ExampleScene ex = make_example("flat-rigid", 24);
   Scene scene = ex.scene;
   History h;
-  ContourDrag drag(scene, {0}, DragMode::LengthPreserving, {});
+  ContourDrag drag(scene, {0}, DragMode::Chain, {});
   Scene after = drag.moved(Vec3(0.1, 0, 0));
   h.push(diff_command("drag", scene, after));
   Scene cur = after;

@@ -1,0 +1,72 @@
+#include "editor/gesture.h"
+
+#include <cmath>
+
+namespace paperfold::editor {
+
+DragGesture DragGesture::press_sheet(const Scene& scene, const SubdivisionTree* tree, std::vector<int> grabbed, int hit,
+                                     std::set<int> pinned, DragMode mode, const Ray& ray, const Vec3& plane_normal) {
+  DragGesture g;
+  g.view_ = View::Sheet;
+  g.mode_ = mode;
+  g.start_ = g.scene_ = scene;
+  g.grabbed_ = std::move(grabbed);
+  for (size_t i = 0; i < scene.pattern.size(); ++i) g.index_.push_back(int(i));
+  const int n = int(scene.contour.size());
+  g.plane_point_ = hit >= 0 && hit < n ? scene.contour[hit] : Vec3::Zero();
+  g.plane_normal_ = plane_normal.norm() > 0 ? plane_normal.normalized() : Vec3::UnitZ();
+  const double den = ray.direction.dot(g.plane_normal_);
+  g.start_hit_ = std::abs(den) > 1e-12
+                     ? Vec3(ray.origin + ray.direction * ((g.plane_point_ - ray.origin).dot(g.plane_normal_) / den))
+                     : g.plane_point_;
+  if (mode == DragMode::Paper) g.paper_ = std::make_shared<PaperDrag>(scene, tree, g.grabbed_, pinned);
+  else g.chain_ = std::make_shared<ContourDrag>(scene, g.grabbed_, mode, pinned);
+  return g;
+}
+
+DragGesture DragGesture::press_pattern(const Scene& scene, std::vector<int> grabbed, const Vec2& at) {
+  DragGesture g;
+  g.view_ = View::Pattern;
+  g.start_ = g.scene_ = scene;
+  g.grabbed_ = std::move(grabbed);
+  for (size_t i = 0; i < scene.pattern.size(); ++i) g.index_.push_back(int(i));
+  g.start_at_ = at;
+  return g;
+}
+
+bool DragGesture::move(const Ray& ray, int axis) {
+  const double den = ray.direction.dot(plane_normal_);
+  if (std::abs(den) < 1e-6) return false;  // the ray runs along the drag plane
+  const Vec3 hit = ray.origin + ray.direction * ((plane_point_ - ray.origin).dot(plane_normal_) / den);
+  Vec3 off = hit - start_hit_;
+  if (axis >= 0 && axis < 3) off = Vec3::Unit(axis) * off[axis];
+  return move_by(off);
+}
+
+bool DragGesture::move_by(const Vec3& offset) {
+  if (view_ != View::Sheet || !offset.allFinite()) return false;
+  offset_ = offset;
+  Scene next;
+  if (paper_) {
+    PaperFrame f = paper_->solve(offset);
+    next = std::move(f.scene);
+    index_ = std::move(f.index_of_start);
+    inserted_after_ = std::move(f.inserted_after);
+    reach_error_ = f.reach_error;
+  } else {
+    next = chain_->moved(offset);
+  }
+  if (next.pattern == scene_.pattern && next.contour == scene_.contour) return false;
+  scene_ = std::move(next);
+  return true;
+}
+
+bool DragGesture::move_to(const Vec2& at) {
+  if (view_ != View::Pattern || !at.allFinite()) return false;
+  Scene next = move_pattern(start_, grabbed_, at - start_at_);
+  if (next.pattern == scene_.pattern) return false;
+  scene_ = std::move(next);
+  return true;
+}
+
+}  // namespace paperfold::editor

@@ -1,0 +1,69 @@
+// One drag gesture, GL-free: press (what was hit, in which view, on which drag plane), move (the new
+// target, with an axis constraint if one is held), release (the edit command to push). The studio turns
+// window events into rays and calls it once per frame; `paperfold drag` and the tests call it directly.
+#pragma once
+#include <memory>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "core/scene.h"
+#include "core/subdivision.h"
+#include "editor/editor.h"
+#include "editor/paper_drag.h"
+
+namespace paperfold::editor {
+
+struct Ray {
+  Vec3 origin = Vec3::Zero();
+  Vec3 direction = Vec3::UnitZ();
+};
+
+class DragGesture {
+ public:
+  enum class View { Pattern, Sheet };
+
+  // Press on contour point `hit` of the 3D view; `grabbed` (the selection, holding `hit`) moves. The
+  // drag plane passes through the hit point with normal `plane_normal` (the view direction); `ray` is
+  // the mouse ray at press. `tree` is the fold of `scene` (the sheet a paper drag moves); null folds it.
+  static DragGesture press_sheet(const Scene& scene, const SubdivisionTree* tree, std::vector<int> grabbed, int hit,
+                                 std::set<int> pinned, DragMode mode, const Ray& ray = {},
+                                 const Vec3& plane_normal = Vec3::UnitZ());
+  // Press on pattern point `hit` of the 2D view at pattern position `at`.
+  static DragGesture press_pattern(const Scene& scene, std::vector<int> grabbed, const Vec2& at);
+
+  // Sheet view: the mouse ray; `axis` 0, 1 or 2 keeps the move along x, y or z. True when the scene changed.
+  bool move(const Ray& ray, int axis = -1);
+  // Sheet view: the grabbed points' offset from where they were at press.
+  bool move_by(const Vec3& offset);
+  // Pattern view: the mouse's pattern position.
+  bool move_to(const Vec2& at);
+
+  View view() const { return view_; }
+  DragMode mode() const { return mode_; }
+  const Scene& start() const { return start_; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<int>& grabbed() const { return grabbed_; }
+  // Start point i is point index_of_start()[i] of scene(): a paper drag inserts the points where turned
+  // hinges meet the border, between their neighbours.
+  const std::vector<int>& index_of_start() const { return index_; }
+  const std::vector<int>& inserted_after() const { return inserted_after_; }
+  const Vec3& offset() const { return offset_; }
+  double reach_error() const { return reach_error_; }  // first grabbed point from its target (paper mode)
+  // The command that turns start() into scene(); empty() when nothing changed.
+  EditCommand release(const std::string& label) const { return diff_command(label, start_, scene_); }
+
+ private:
+  DragGesture() = default;
+  View view_ = View::Sheet;
+  DragMode mode_ = DragMode::Paper;
+  Scene start_, scene_;
+  std::vector<int> grabbed_, index_, inserted_after_;
+  Vec3 plane_point_ = Vec3::Zero(), plane_normal_ = Vec3::UnitZ(), start_hit_ = Vec3::Zero(), offset_ = Vec3::Zero();
+  Vec2 start_at_ = Vec2::Zero();
+  double reach_error_ = 0;
+  std::shared_ptr<ContourDrag> chain_;  // chain and free modes
+  std::shared_ptr<PaperDrag> paper_;    // paper mode
+};
+
+}  // namespace paperfold::editor

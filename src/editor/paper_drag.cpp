@@ -1,0 +1,519 @@
+#include "editor/paper_drag.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/fold.h"
+#include "core/geometry.h"
+
+namespace paperfold::editor {
+namespace {
+
+constexpr double kKeyEps = 1e-9;  // border keys (edge + t) closer than this are one point
+
+Eigen::Matrix3d rotation(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
+
+double diagonal(const std::vector<Vec2>& P) {
+  Eigen::AlignedBox2d b;
+  for (const Vec2& p : P) b.extend(p);
+  return std::max(b.diagonal().norm(), 1e-300);
+}
+
+// Distance of p from segment [a, b] and the parameter of its foot.
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double& t) {
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+// True when the open arc (lo, hi) of the cycle separates key a from key b (the chords cross).
+bool crosses(double lo, double hi, double a, double b) {
+  auto inside = [&](double k) { return k > lo + kKeyEps && k < hi - kKeyEps; };
+  auto on = [&](double k) { return std::abs(k - lo) <= kKeyEps || std::abs(k - hi) <= kKeyEps; };
+  if (on(a) || on(b)) return false;
+  return inside(a) != inside(b);
+}
+
+}  // namespace
+
+PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vector<int> grabbed, std::set<int> pinned,
+                     PaperDragOptions options)
+    : start_(start), opt_(options), grabbed_(std::move(grabbed)), pinned_(std::move(pinned)) {
+  const int n = int(start_.pattern.size());
+  diag_ = diagonal(start_.pattern);
+  for (int g : grabbed_) pinned_.erase(g);
+  SubdivisionTree own;
+  if (!tree) {
+    FoldOptions o = start_.settings;
+    o.curved_folds = o.kinked_folds = false;
+    FoldResult r = fold(start_, o);
+    if (r.ok) own = std::move(r.tree);
+    tree = &own;
+  }
+  // The border key (edge + t) of a tree point, or -1 when it is inside the sheet.
+  auto key_of = [&](int id) -> double {
+    if (id < n) return id;
+    const Vec2& p = tree->pattern[id];
+    int best = -1;
+    double bd = std::numeric_limits<double>::infinity(), bt = 0;
+    for (int i = 0; i < n; ++i) {
+      double t;
+      const double d = segment_distance(p, start_.pattern[i], start_.pattern[(i + 1) % n], t);
+      if (d < bd) bd = d, best = i, bt = t;
+    }
+    if (best < 0 || bd > 1e-9 * diag_) return -1;
+    if (bt < kKeyEps) return best;
+    if (bt > 1 - kKeyEps) return (best + 1) % n;
+    return best + bt;
+  };
+  if (int(tree->pattern.size()) >= n && tree->contour_points == n) {
+    for (const Split& s : tree->splits) {
+      if (s.kind != SplitKind::Straight || s.polyline.size() < 2) continue;
+      const double ka = key_of(s.polyline.front()), kb = key_of(s.polyline.back());
+      if (ka < 0 || kb < 0) continue;
+      add_hinge(ka, kb, false);
+    }
+  }
+  rebuild();
+}
+
+void PaperDrag::add_hinge(double ka, double kb, bool added) {
+  const int n = int(start_.pattern.size());
+  if (ka > kb) std::swap(ka, kb);
+  if (kb - ka < kKeyEps) return;
+  auto at = [&](double k, Vec2& p2, Vec3& p3) {
+    const int e = int(std::floor(k)) % n;
+    const double t = k - std::floor(k);
+    p2 = (1 - t) * start_.pattern[e] + t * start_.pattern[(e + 1) % n];
+    p3 = (1 - t) * start_.contour[e] + t * start_.contour[(e + 1) % n];
+  };
+  Vec2 a2, b2;
+  Vec3 a3, b3;
+  at(ka, a2, a3);
+  at(kb, b2, b3);
+  if ((b3 - a3).norm() < 1e-12 * diag_) return;
+  // A chord along the border (both ends on one edge, or adjacent points of a straight run) is no hinge.
+  const Vec2 mid = 0.5 * (a2 + b2);
+  for (int i = 0; i < n; ++i) {
+    double t;
+    if (segment_distance(mid, start_.pattern[i], start_.pattern[(i + 1) % n], t) < 1e-9 * diag_) return;
+  }
+  for (const Hinge& h : hinges_)
+    if (std::abs(h.key[0] - ka) < kKeyEps && std::abs(h.key[1] - kb) < kKeyEps) return;
+  Hinge h;
+  h.key[0] = ka;
+  h.key[1] = kb;
+  h.q = a3;
+  h.w = (b3 - a3).normalized();
+  h.added = added;
+  hinges_.push_back(std::move(h));
+}
+
+int PaperDrag::border_position(double key) const {
+  auto it = std::lower_bound(border_.begin(), border_.end(), key - kKeyEps,
+                             [](const BorderPoint& b, double k) { return b.edge + b.t < k; });
+  return int(it - border_.begin());
+}
+
+void PaperDrag::rebuild() {
+  const int n = int(start_.pattern.size());
+  // Border points: the start points and every hinge end inside an edge, in cyclic order.
+  std::vector<double> keys;
+  for (int i = 0; i < n; ++i) keys.push_back(i);
+  for (const Hinge& h : hinges_)
+    for (double k : h.key)
+      if (k - std::floor(k) > kKeyEps) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  border_.clear();
+  for (double k : keys) {
+    if (!border_.empty() && k - (border_.back().edge + border_.back().t) < kKeyEps) continue;
+    BorderPoint b;
+    b.edge = int(std::floor(k)) % n;
+    b.t = k - std::floor(k);
+    b.pattern = (1 - b.t) * start_.pattern[b.edge] + b.t * start_.pattern[(b.edge + 1) % n];
+    b.position = (1 - b.t) * start_.contour[b.edge] + b.t * start_.contour[(b.edge + 1) % n];
+    border_.push_back(b);
+  }
+  const int N = int(border_.size());
+  border_of_start_.assign(n, 0);
+  for (int i = 0; i < n; ++i) border_of_start_[i] = border_position(i);
+  // The piece that stays: the first pin's, else the one holding the start point farthest from the grab.
+  int root_start = 0;
+  if (!pinned_.empty()) {
+    root_start = *pinned_.begin();
+  } else if (!grabbed_.empty()) {
+    double far = -1;
+    for (int i = 0; i < n; ++i) {
+      const double d = (start_.pattern[i] - start_.pattern[grabbed_[0]]).norm();
+      if (d > far) far = d, root_start = i;
+    }
+  }
+  root_ = border_of_start_[root_start];
+  for (Hinge& h : hinges_) {
+    h.end[0] = border_position(h.key[0]);
+    h.end[1] = border_position(h.key[1]);
+    const int a = h.end[0], b = h.end[1];
+    const bool root_inside = a <= root_ && root_ < b;  // the root's edge root_ -> root_ + 1
+    h.far.assign(N, 0);
+    h.far_size = 0;
+    for (int p = 0; p < N; ++p) {
+      const bool in = p >= a && p <= b;
+      const bool f = root_inside ? (p >= b || p <= a) : in;
+      h.far[p] = f;
+      h.far_size += f;
+    }
+  }
+  order_.resize(hinges_.size());
+  for (size_t i = 0; i < hinges_.size(); ++i) order_[i] = int(i);
+  std::stable_sort(order_.begin(), order_.end(), [&](int x, int y) { return hinges_[x].far_size > hinges_[y].far_size; });
+  for (size_t k = 0; k < order_.size(); ++k) {
+    Hinge& h = hinges_[order_[k]];
+    h.parent = -1;
+    for (size_t j = k; j-- > 0;) {
+      const Hinge& o = hinges_[order_[j]];
+      if (o.far_size > h.far_size && o.far[h.end[0]] && o.far[h.end[1]]) {
+        h.parent = order_[j];
+        break;
+      }
+    }
+  }
+  chain_.assign(N, {});
+  for (int hi : order_)
+    for (int p = 0; p < N; ++p)
+      if (hinges_[hi].far[p]) chain_[p].push_back(hi);
+  // Pins hold every hinge between them and the root piece.
+  for (Hinge& h : hinges_) h.frozen = false;
+  for (int pin : pinned_) {
+    if (pin < 0 || pin >= n) continue;
+    const int pp = border_of_start_[pin];
+    for (int hi : chain_[pp])
+      if (hinges_[hi].end[0] != pp && hinges_[hi].end[1] != pp) hinges_[hi].frozen = true;
+  }
+  for (Hinge& h : hinges_)
+    if (h.frozen) h.theta = 0;
+  // The solver turns the hinges between the root piece and the grabbed points: all of them when few,
+  // else the nearest half of the cap and the rest spread over the remaining chain.
+  std::vector<int> candidates;
+  for (Hinge& h : hinges_) h.active = false;
+  for (int g : grabbed_) {
+    if (g < 0 || g >= n) continue;
+    const auto& c = chain_[border_of_start_[g]];
+    for (auto it = c.rbegin(); it != c.rend(); ++it)
+      if (!hinges_[*it].frozen && std::find(candidates.begin(), candidates.end(), *it) == candidates.end())
+        candidates.push_back(*it);
+  }
+  const int cap = std::max(1, opt_.max_active_hinges);
+  if (int(candidates.size()) <= cap) {
+    for (int h : candidates) hinges_[h].active = true;
+  } else {
+    const int near = cap / 2, spread = cap - near;
+    for (int k = 0; k < near; ++k) hinges_[candidates[k]].active = true;
+    const int rest = int(candidates.size()) - near;
+    for (int k = 0; k < spread; ++k) hinges_[candidates[near + (k * rest) / spread]].active = true;
+  }
+  motion_points_.clear();
+  const int mcap = std::max(3, opt_.max_motion_points);
+  for (int k = 0; k < std::min(n, mcap); ++k) {
+    const int i = n <= mcap ? k : int((long long)k * n / mcap);
+    if (std::find(grabbed_.begin(), grabbed_.end(), i) == grabbed_.end()) motion_points_.push_back(i);
+  }
+  rigid_dofs_ = pinned_.empty() ? 6 : pinned_.size() == 1 ? 3 : 0;
+  rigid_center_ = Vec3::Zero();
+  if (pinned_.empty()) {
+    for (const Vec3& c : start_.contour) rigid_center_ += c;
+    rigid_center_ /= std::max<size_t>(1, start_.contour.size());
+  } else if (pinned_.size() == 1) {
+    rigid_center_ = start_.contour[*pinned_.begin()];
+  }
+}
+
+// New creases across the grabbed piece: lines of the sheet perpendicular to the drag's in-plane
+// direction (where "fold p toward t" puts its crease), or, for a drag off the piece's plane, lines
+// facing the grabbed point from the piece's middle. Only lines that keep their length in 3D (the
+// piece is flat along them) and cross no hinge are kept.
+void PaperDrag::add_crease_family(const Vec3& offset) {
+  const int n = int(start_.pattern.size());
+  const int g = grabbed_[0], pg = border_of_start_[g];
+  const int piece = chain_[pg].empty() ? -1 : chain_[pg].back();
+  std::vector<Vec2> p2;
+  std::vector<Vec3> p3;
+  for (int p = 0; p < int(border_.size()); ++p) {
+    if ((chain_[p].empty() ? -1 : chain_[p].back()) != piece) continue;
+    p2.push_back(border_[p].pattern);
+    p3.push_back(border_[p].position);
+  }
+  if (piece >= 0)
+    for (int e : hinges_[piece].end) p2.push_back(border_[e].pattern), p3.push_back(border_[e].position);
+  if (p2.size() < 3) return;
+  const RigidFit fit = fit_rigid(p2, p3);
+  Vec2 centroid = Vec2::Zero();
+  for (const Vec2& q : p2) centroid += q;
+  centroid /= double(p2.size());
+  const Vec2 P = start_.pattern[g];
+  const Vec3 in3 = fit.rotation.transpose() * offset;
+  Vec2 u(in3.x(), in3.y());
+  if (u.norm() < 0.3 * offset.norm()) u = centroid - P;
+  if (u.norm() < 1e-12) return;
+  u.normalize();
+  if (u.dot(centroid - P) < 0) u = -u;
+  double ext = 0;
+  for (const Vec2& q : start_.pattern) ext = std::max(ext, (q - P).dot(u));
+  const int K = opt_.new_creases;
+  for (int k = 1; k <= K; ++k) {
+    const double s = ext * k / (K + 1);
+    std::vector<double> cut;
+    for (int i = 0; i < n; ++i) {
+      const double f0 = (start_.pattern[i] - P).dot(u) - s, f1 = (start_.pattern[(i + 1) % n] - P).dot(u) - s;
+      if (f0 == 0) cut.push_back(i);
+      else if ((f0 < 0) != (f1 < 0) && f1 != 0) {
+        const double t = f0 / (f0 - f1);
+        cut.push_back(t < kKeyEps ? i : t > 1 - kKeyEps ? (i + 1) % n : i + t);
+      }
+    }
+    if (cut.size() != 2) continue;
+    auto at3 = [&](double key) {
+      const int e = int(std::floor(key)) % n;
+      const double t = key - std::floor(key);
+      return Vec3((1 - t) * start_.contour[e] + t * start_.contour[(e + 1) % n]);
+    };
+    auto at2 = [&](double key) {
+      const int e = int(std::floor(key)) % n;
+      const double t = key - std::floor(key);
+      return Vec2((1 - t) * start_.pattern[e] + t * start_.pattern[(e + 1) % n]);
+    };
+    const double l2 = (at2(cut[0]) - at2(cut[1])).norm(), l3 = (at3(cut[0]) - at3(cut[1])).norm();
+    if (l2 <= 0 || std::abs(l3 - l2) > opt_.straight_tolerance * l2) continue;
+    const double lo = std::min(cut[0], cut[1]), hi = std::max(cut[0], cut[1]);
+    bool ok = true;
+    for (const Hinge& h : hinges_) ok = ok && !crosses(h.key[0], h.key[1], lo, hi);
+    if (ok) add_hinge(lo, hi, true);
+  }
+  rebuild();
+}
+
+void PaperDrag::forward(const std::vector<double>& theta, const Eigen::Matrix3d& Rg, const Vec3& tg,
+                        std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww) const {
+  // Each hinge's transform: its parent's, then the turn about its own press-time axis.
+  const int H = int(hinges_.size());
+  std::vector<Eigen::Matrix3d> L(H);
+  std::vector<Vec3> o(H);
+  const Eigen::Matrix3d L0 = Rg;
+  const Vec3 o0 = rigid_center_ + tg - Rg * rigid_center_;
+  wq.resize(H);
+  ww.resize(H);
+  for (int hi : order_) {
+    const Hinge& h = hinges_[hi];
+    const Eigen::Matrix3d& Lp = h.parent >= 0 ? L[h.parent] : L0;
+    const Vec3& op = h.parent >= 0 ? o[h.parent] : o0;
+    const Eigen::Matrix3d R = rotation(h.w, theta[hi]);
+    L[hi] = Lp * R;
+    o[hi] = Lp * (h.q - R * h.q) + op;
+    wq[hi] = L[hi] * h.q + o[hi];
+    ww[hi] = L[hi] * h.w;
+  }
+  x.resize(border_.size());
+  for (size_t p = 0; p < border_.size(); ++p) {
+    const int hi = chain_[p].empty() ? -1 : chain_[p].back();
+    x[p] = hi >= 0 ? Vec3(L[hi] * border_[p].position + o[hi]) : Vec3(L0 * border_[p].position + o0);
+  }
+}
+
+double PaperDrag::run(std::vector<double>& theta, Eigen::Matrix3d& Rg, Vec3& tg, const std::vector<Vec3>& targets,
+                      const std::vector<double>& theta_prev, int& iterations) const {
+  const int H = int(hinges_.size());
+  std::vector<int> dof(H, -1);
+  int D = 0;
+  for (int h = 0; h < H; ++h)
+    if (hinges_[h].active) dof[h] = D++;
+  const int rigid0 = D;
+  D += rigid_dofs_;
+  const double inv = 1 / diag_, wm = 1 / std::sqrt(double(std::max<size_t>(1, motion_points_.size())));
+  const double wr = opt_.reach_weight, wd = opt_.damping;
+  std::vector<Vec3> x, wq, ww;
+  auto cost = [&](const std::vector<double>& th, const Eigen::Matrix3d& R, const Vec3& t) {
+    forward(th, R, t, x, wq, ww);
+    double c = 0;
+    for (size_t k = 0; k < grabbed_.size(); ++k)
+      c += (wr * inv) * (wr * inv) * (x[border_of_start_[grabbed_[k]]] - targets[k]).squaredNorm();
+    for (int i : motion_points_) c += (wm * inv) * (wm * inv) * (x[border_of_start_[i]] - start_.contour[i]).squaredNorm();
+    for (int h = 0; h < H; ++h)
+      if (dof[h] >= 0) c += wd * wd * (th[h] - theta_prev[h]) * (th[h] - theta_prev[h]);
+    return c;
+  };
+  double c = cost(theta, Rg, tg);
+  double mu = 1e-3;
+  Eigen::MatrixXd A(D, D);
+  Eigen::VectorXd b(D);
+  std::vector<int> idx;
+  std::vector<Vec3> col;
+  for (iterations = 0; iterations < opt_.max_iterations && D > 0; ++iterations) {
+    forward(theta, Rg, tg, x, wq, ww);
+    A.setZero();
+    b.setZero();
+    const Vec3 center = rigid_center_ + tg;
+    // One point's 3 residuals w (x_p - target): its Jacobian columns are the turns of the hinges on its
+    // chain and the rigid move; the normal equations gather their dot products (upper triangle).
+    auto accumulate = [&](int p, const Vec3& r, double w) {
+      idx.clear();
+      col.clear();
+      for (int h : chain_[p])
+        if (dof[h] >= 0) idx.push_back(dof[h]), col.push_back(w * ww[h].cross(x[p] - wq[h]));
+      for (int k = 0; k < 3 && rigid_dofs_ > 0; ++k) idx.push_back(rigid0 + k), col.push_back(w * Vec3::Unit(k).cross(x[p] - center));
+      for (int k = 0; k < 3 && rigid_dofs_ == 6; ++k) idx.push_back(rigid0 + 3 + k), col.push_back(w * Vec3::Unit(k));
+      const Vec3 wr3 = w * r;
+      for (size_t i = 0; i < idx.size(); ++i) {
+        b[idx[i]] += col[i].dot(wr3);
+        for (size_t j = i; j < idx.size(); ++j) A(std::min(idx[i], idx[j]), std::max(idx[i], idx[j])) += col[i].dot(col[j]);
+      }
+    };
+    for (size_t k = 0; k < grabbed_.size(); ++k) {
+      const int p = border_of_start_[grabbed_[k]];
+      accumulate(p, x[p] - targets[k], wr * inv);
+    }
+    for (int i : motion_points_) accumulate(border_of_start_[i], x[border_of_start_[i]] - start_.contour[i], wm * inv);
+    for (int h = 0; h < H; ++h)
+      if (dof[h] >= 0) {
+        A(dof[h], dof[h]) += wd * wd;
+        b[dof[h]] += wd * wd * (theta[h] - theta_prev[h]);
+      }
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < i; ++j) A(i, j) = A(j, i);  // gathered in the upper triangle
+    bool accepted = false;
+    for (int tries = 0; tries < 8 && !accepted; ++tries) {
+      Eigen::MatrixXd M = A;
+      for (int i = 0; i < D; ++i) M(i, i) += mu * (A(i, i) + 1e-9);
+      const Eigen::VectorXd step = -M.ldlt().solve(b);
+      if (!step.allFinite()) break;
+      std::vector<double> th = theta;
+      for (int h = 0; h < H; ++h)
+        if (dof[h] >= 0) th[h] += step[dof[h]];
+      Eigen::Matrix3d R = Rg;
+      Vec3 t = tg;
+      if (rigid_dofs_ > 0) {
+        const Vec3 dw = step.segment<3>(rigid0);
+        if (dw.norm() > 0) R = rotation(dw.normalized(), dw.norm()) * Rg;
+        if (rigid_dofs_ == 6) t += step.segment<3>(rigid0 + 3);
+      }
+      const double c2 = cost(th, R, t);
+      if (c2 < c) {
+        const bool tiny = step.lpNorm<Eigen::Infinity>() < 1e-8 || c - c2 < 1e-9 * c;
+        theta = std::move(th), Rg = R, tg = t, c = c2;
+        mu = std::max(mu / 3, 1e-9);
+        accepted = true;
+        if (tiny) return c;
+      } else {
+        mu *= 4;
+      }
+    }
+    if (!accepted) break;
+  }
+  return c;
+}
+
+PaperFrame PaperDrag::solve(const Vec3& offset) {
+  PaperFrame F;
+  const int n = int(start_.pattern.size());
+  if (grabbed_.empty() || n < 3) {
+    F.scene = start_;
+    for (int i = 0; i < n; ++i) F.index_of_start.push_back(i);
+    return F;
+  }
+  if (!family_added_ && offset.norm() > 1e-3 * diag_ && opt_.new_creases > 0) {
+    family_added_ = true;
+    add_crease_family(offset);
+  }
+  std::vector<Vec3> targets;
+  for (int g : grabbed_) targets.push_back(start_.contour[g] + offset);
+  const int H = int(hinges_.size());
+  std::vector<double> prev(H);
+  for (int h = 0; h < H; ++h) prev[h] = hinges_[h].theta;
+  auto reach = [&](const std::vector<double>& th, const Eigen::Matrix3d& R, const Vec3& t) {
+    std::vector<Vec3> x, wq, ww;
+    forward(th, R, t, x, wq, ww);
+    return (x[border_of_start_[grabbed_[0]]] - targets[0]).norm();
+  };
+  std::vector<double> best = prev;
+  Eigen::Matrix3d bestR = Rg_;
+  Vec3 bestT = tg_;
+  int it = 0;
+  double bestc = run(best, bestR, bestT, targets, prev, it);
+  F.iterations = it;
+  // A turn through a flat state starts with no gradient toward an in-plane target: when the warm
+  // start leaves the grabbed point off its target and every hinge on its chain is still flat, try
+  // kicked starts on the hinges nearest it (both ways) and keep the best.
+  const auto& chain = chain_[border_of_start_[grabbed_[0]]];
+  bool flat = true;
+  for (int h : chain) flat = flat && std::abs(prev[h]) < 1e-6;
+  if (!flat) kicked_ = false;
+  if (flat && !kicked_ && reach(best, bestR, bestT) > 1e-3 * diag_) {
+    kicked_ = true;  // once per flat state: a taut sheet held by a pin stays flat and need not pay again
+    int tried = 0;
+    for (auto h = chain.rbegin(); h != chain.rend() && tried < 4; ++h) {
+      if (!hinges_[*h].active) continue;
+      ++tried;
+      for (double kick : {0.5, -0.5}) {
+        std::vector<double> th = prev;
+        th[*h] += kick;
+        Eigen::Matrix3d R = Rg_;
+        Vec3 t = tg_;
+        const double c = run(th, R, t, targets, prev, it);
+        F.iterations += it;
+        if (c < bestc) bestc = c, best = th, bestR = R, bestT = t;
+      }
+    }
+  }
+  for (int h = 0; h < H; ++h) hinges_[h].theta = best[h];
+  Rg_ = bestR;
+  tg_ = bestT;
+  std::vector<Vec3> x, wq, ww;
+  forward(best, Rg_, tg_, x, wq, ww);
+  F.reach_error = (x[border_of_start_[grabbed_[0]]] - targets[0]).norm();
+  // The border of the new sheet: the start points and the ends of turned hinges inside edges.
+  std::vector<char> keep(border_.size(), 0);
+  for (int i = 0; i < n; ++i) keep[border_of_start_[i]] = 1;
+  for (const Hinge& h : hinges_) {
+    if (std::abs(h.theta) <= 1e-9) continue;
+    ++F.hinges_turned;
+    keep[h.end[0]] = keep[h.end[1]] = 1;
+  }
+  F.scene.name = start_.name;
+  F.scene.settings = start_.settings;
+  F.index_of_start.assign(n, -1);
+  for (size_t p = 0; p < border_.size(); ++p) {
+    if (!keep[p]) continue;
+    if (border_[p].t == 0) F.index_of_start[border_[p].edge] = int(F.scene.pattern.size());
+    else F.inserted_after.push_back(border_[p].edge);
+    F.scene.pattern.push_back(border_[p].pattern);
+    F.scene.contour.push_back(x[p]);
+  }
+  return F;
+}
+
+ContourValidity contour_validity(const Scene& s) {
+  ContourValidity v;
+  const int n = int(s.pattern.size());
+  if (int(s.contour.size()) != n) return v;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
+    if (l2 > 0) v.max_edge_error = std::max(v.max_edge_error, std::abs(l3 - l2) / l2);
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double l2 = (s.pattern[j] - s.pattern[i]).norm();
+      if (l2 <= 0) continue;
+      const double r = ((s.contour[j] - s.contour[i]).norm() - l2) / l2;
+      if (r > v.max_chord_stretch) {
+        v.max_chord_stretch = r;
+        v.worst_chord[0] = i;
+        v.worst_chord[1] = j;
+      }
+    }
+  return v;
+}
+
+}  // namespace paperfold::editor

@@ -42,7 +42,14 @@ void upload_mesh(App& a) {
   const auto& splits = a.result.tree.splits;
   // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
   std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
-  std::vector<float> l2;
+  std::vector<float> l2, flat2;
+  // A split is a crease when the sheet bends somewhere along it; the others (chords of flat pieces)
+  // are drawn thin and grey in the pattern view, so they do not read as folds.
+  std::vector<char> crease(splits.size(), 0);
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size()) &&
+        (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley))
+      crease[M.edge_split[e]] = 1;
   for (size_t e = 0; e < M.edges.size(); ++e) {
     const auto [u, v] = M.edges[e];
     vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
@@ -71,7 +78,10 @@ void upload_mesh(App& a) {
       col = vec4(0.55f, 0.55f, 0.6f, 1);
       push_line(l2, pu, pv, col);
     }
-    if (a.show_folds2d && s >= 0 && s < int(splits.size())) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
+    if (a.show_folds2d && s >= 0 && s < int(splits.size())) {
+      if (crease[s]) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
+      else push_line(flat2, pu, pv, vec4(0.55f, 0.55f, 0.55f, 1));
+    }
   }
   std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
   for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
@@ -130,6 +140,7 @@ void upload_mesh(App& a) {
   a.sheet3d.upload(s3);
   a.sheet2d.upload(s2);
   a.lines2d.upload(l2);
+  a.flat2d.upload(flat2);
   a.shown_stats = compute_stats(M);
   a.mesh_dirty = false;
 }

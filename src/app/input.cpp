@@ -1,5 +1,6 @@
 // Mouse and keys: picking, selection, drags of contour and pattern points, the camera, shortcuts.
 #include "app/studio.h"
+#include "editor/gesture.h"
 
 #include <imgui_impl_glfw.h>
 #include <cmath>
@@ -10,6 +11,13 @@ using glm::mat4;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;
+
+// The mouse ray of the 3D view, for the drag gesture.
+editor::Ray mouse_ray(const App& a, vec2 m) {
+  vec3 o, d;
+  ray3(a, m, o, d);
+  return {Vec3(o.x, o.y, o.z), Vec3(d.x, d.y, d.z)};
+}
 
 void handle_mouse(App& a) {
   ImGuiIO& io = ImGui::GetIO();
@@ -82,18 +90,20 @@ void handle_mouse(App& a) {
       std::vector<int> grabbed(a.selection.points.begin(), a.selection.points.end());
       if (grabbed.empty()) return;
       a.drag.view = over;
-      a.drag.grabbed = grabbed;
+      a.drag.start_selection = a.selection.points;
+      a.drag.start_pins = a.pinned;
       if (over == ViewId::Sheet) {
-        a.drag.contour.emplace(a.scene, grabbed, a.drag_mode, a.pinned);
-        a.drag.plane_point = to_glm(a.scene.contour[hit]);
-        a.drag.plane_normal = glm::normalize(eye3(a) - a.cam3.target);
-        vec3 o, d;
-        ray3(a, m, o, d);
-        float t = glm::dot(a.drag.plane_point - o, a.drag.plane_normal) / glm::dot(d, a.drag.plane_normal);
-        a.drag.start_hit = o + t * d;
+        // The sheet a paper drag moves: the fold on screen when it is this scene's, else folded anew.
+        const auto& T = a.result.tree;
+        const bool current = a.have_result && T.contour_points == int(a.scene.pattern.size()) &&
+                             std::equal(a.scene.pattern.begin(), a.scene.pattern.end(), T.pattern.begin()) &&
+                             std::equal(a.scene.contour.begin(), a.scene.contour.end(), T.position.begin());
+        const vec3 n = glm::normalize(eye3(a) - a.cam3.target);
+        a.drag.gesture.emplace(editor::DragGesture::press_sheet(a.scene, current ? &T : nullptr, grabbed, hit, a.pinned,
+                                                                a.drag_mode, mouse_ray(a, m), Vec3(n.x, n.y, n.z)));
       } else {
-        a.drag.pattern_start = a.scene;
-        a.drag.start_pattern = to_pattern(a, m);
+        const vec2 at = to_pattern(a, m);
+        a.drag.gesture.emplace(editor::DragGesture::press_pattern(a.scene, grabbed, Vec2(at.x, at.y)));
       }
     } else {
       a.drag.boxing = true;
@@ -113,45 +123,34 @@ void handle_mouse(App& a) {
     }
     return;
   }
-  if (a.drag.view == ViewId::Sheet && a.drag.contour) {
-    vec3 o, d;
-    ray3(a, m, o, d);
-    float den = glm::dot(d, a.drag.plane_normal);
-    if (std::abs(den) > 1e-6f) {
-      float t = glm::dot(a.drag.plane_point - o, a.drag.plane_normal) / den;
-      vec3 off = o + t * d - a.drag.start_hit;
-      // Hold X, Y or Z to move along that axis only.
-      for (int k = 0; k < 3; ++k) {
-        if (glfwGetKey(a.window, GLFW_KEY_X + k) == GLFW_PRESS) {
-          vec3 axis(0);
-          axis[k] = 1;
-          off = axis * glm::dot(off, axis);
-        }
-      }
-      Scene moved = a.drag.contour->moved(Vec3(off.x, off.y, off.z));
-      if (moved.contour != a.scene.contour) {
-        a.scene.contour = moved.contour;
-        request_fold(a, true);
-      }
-    }
-    if (release_left) {
-      commit_edit(a, a.drag.contour->start(), "drag contour");
-      a.drag.contour.reset();
-      a.drag.view = ViewId::None;
-      request_fold(a);  // full quality once the drag ends
-    }
-  } else if (a.drag.view == ViewId::Pattern) {
-    vec2 off = to_pattern(a, m) - a.drag.start_pattern;
-    Scene moved = editor::move_pattern(a.drag.pattern_start, a.drag.grabbed, Vec2(off.x, off.y));
-    if (moved.pattern != a.scene.pattern) {
-      a.scene.pattern = moved.pattern;
-      request_fold(a, true);
-    }
-    if (release_left) {
-      commit_edit(a, a.drag.pattern_start, "drag pattern");
-      a.drag.view = ViewId::None;
-      request_fold(a);
-    }
+  if (!a.drag.gesture) return;
+  editor::DragGesture& g = *a.drag.gesture;
+  bool changed = false;
+  if (g.view() == editor::DragGesture::View::Sheet) {
+    int axis = -1;  // hold X, Y or Z to move along that axis only
+    for (int k = 0; k < 3; ++k)
+      if (glfwGetKey(a.window, GLFW_KEY_X + k) == GLFW_PRESS) axis = k;
+    changed = g.move(mouse_ray(a, m), axis);
+  } else {
+    const vec2 at = to_pattern(a, m);
+    changed = g.move_to(Vec2(at.x, at.y));
+  }
+  if (changed) {
+    a.scene.pattern = g.scene().pattern;
+    a.scene.contour = g.scene().contour;
+    // A paper drag may insert points (where turned hinges meet the border): selection and pins follow.
+    const auto& idx = g.index_of_start();
+    a.selection.points.clear();
+    for (int i : a.drag.start_selection) a.selection.points.insert(idx[i]);
+    a.pinned.clear();
+    for (int i : a.drag.start_pins) a.pinned.insert(idx[i]);
+    request_fold(a, true);
+  }
+  if (release_left) {
+    commit_edit(a, g.start(), g.view() == editor::DragGesture::View::Sheet ? "drag contour" : "drag pattern");
+    a.drag.gesture.reset();
+    a.drag.view = ViewId::None;
+    request_fold(a);  // full quality once the drag ends
   }
 }
 
@@ -175,7 +174,7 @@ void keys(App& a) {
   for (auto [key, mods] : pressed) {
     const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
     if (key == GLFW_KEY_Z && ctrl) {
-      if (shift ? a.history.redo(a.scene) : a.history.undo(a.scene)) request_fold(a);
+      step_history(a, shift);
     } else if (key == GLFW_KEY_S && ctrl) {
       save_scene(a);
     } else if (key == GLFW_KEY_Q && ctrl) {

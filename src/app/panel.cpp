@@ -113,17 +113,23 @@ void panel(App& a) {
       a.status = err.empty() ? std::string("exported ") + a.export_buffer : err;
     }
     ImGui::Checkbox("OBJ with texture", &a.export_textured);
-    if (ImGui::Button("Undo")) { if (a.history.undo(a.scene)) request_fold(a); }
+    if (ImGui::Button("Undo")) step_history(a, false);
     ImGui::SameLine();
-    if (ImGui::Button("Redo")) { if (a.history.redo(a.scene)) request_fold(a); }
+    if (ImGui::Button("Redo")) step_history(a, true);
     ImGui::SameLine();
     ImGui::TextDisabled("%zu edits", a.history.size());
   }
   if (ImGui::CollapsingHeader("Edit", ImGuiTreeNodeFlags_DefaultOpen)) {
     int mode = int(a.drag_mode);
-    ImGui::RadioButton("length-preserving", &mode, 0);
+    ImGui::RadioButton("paper", &mode, 0);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The sheet moves as paper: its folds turn as hinges and new creases form;\nno chord stretches.");
     ImGui::SameLine();
-    ImGui::RadioButton("free", &mode, 1);
+    ImGui::RadioButton("chain", &mode, 1);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The contour as an inextensible chain: neighbours follow, chords may stretch.");
+    ImGui::SameLine();
+    ImGui::RadioButton("free", &mode, 2);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Only the grabbed points move.");
     a.drag_mode = editor::DragMode(mode);
     if (ImGui::Button("Pin selected")) for (int p : a.selection.points) a.pinned.insert(p);
     ImGui::SameLine();

@@ -147,4 +147,17 @@ bool load_initial(App& a, const std::string& path, std::string& error) {
   return true;
 }
 
+// Undo (or redo) one edit. An edit that changed the number of points (a paper drag's inserted crease
+// ends) leaves indices that no longer match: the selection is cleared and pins beyond the end dropped.
+void step_history(App& a, bool redo) {
+  const size_t before = a.scene.pattern.size();
+  if (!(redo ? a.history.redo(a.scene) : a.history.undo(a.scene))) return;
+  if (a.scene.pattern.size() != before) {
+    a.selection.clear();
+    for (auto it = a.pinned.begin(); it != a.pinned.end();) it = *it >= int(a.scene.pattern.size()) ? a.pinned.erase(it) : std::next(it);
+  }
+  a.unsaved = true;
+  request_fold(a);
+}
+
 }  // namespace paperfold::app

@@ -21,6 +21,7 @@
 
 #include "app/worker.h"
 #include "editor/editor.h"
+#include "editor/gesture.h"
 #include "render/render.h"
 
 namespace paperfold::assets {
@@ -52,11 +53,8 @@ struct Rect {
 
 struct DragState {
   ViewId view = ViewId::None;
-  std::optional<editor::ContourDrag> contour;
-  Scene pattern_start;
-  std::vector<int> grabbed;
-  glm::vec3 plane_point{0}, plane_normal{0, 0, 1}, start_hit{0};
-  glm::vec2 start_pattern{0};
+  std::optional<editor::DragGesture> gesture;  // press to release: what moves, on which plane
+  std::set<int> start_selection, start_pins;   // at press, in the start scene's indices
   bool boxing = false;
   glm::vec2 box_start{0}, box_end{0};
   bool orbit = false, pan = false;
@@ -78,7 +76,8 @@ struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
   render::VertexStream sheet3d, sheet2d, points3d, points2d;
-  render::LineStream lines2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader
+  render::LineStream lines2d, flat2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader;
+                                                        // flat2d: the pattern view's splits that are no crease (thin, grey)
   MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
@@ -109,7 +108,7 @@ struct App {
   editor::Selection selection;
   editor::History history;
   editor::LevelStepper stepper;
-  editor::DragMode drag_mode = editor::DragMode::Chain;
+  editor::DragMode drag_mode = editor::DragMode::Paper;
   std::set<int> pinned;
   int hovered = -1;
   DragState drag;
@@ -149,6 +148,7 @@ std::uint64_t request_fold(App& a, bool draft = false);
 void set_scene(App& a, const Scene& s, const std::string& path);
 void collect(App& a);
 void commit_edit(App& a, const Scene& before, const std::string& label);
+void step_history(App& a, bool redo);
 std::string load_image(App& a, const std::string& path);
 void save_scene(App& a);
 void open_scene(App& a, const std::string& path);

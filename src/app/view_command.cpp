@@ -1,6 +1,7 @@
 // `paperfold view`: the real window, one scene, a screenshot; `--bench-drag N` times a drag as the
 // studio does it.
 #include "app/studio.h"
+#include "editor/gesture.h"
 
 #include <cstdio>
 #include <iostream>
@@ -16,7 +17,7 @@ using glm::vec3;
 using glm::vec4;
 
 // `view --bench-drag N`: a drag as the studio does it. Each frame moves contour point 0 a little
-// (length-preserving), refolds, uploads the new mesh, draws both views and the panel and swaps; timed
+// (the studio's paper drag, its solver included), refolds, uploads the new mesh, draws both views and the panel and swaps; timed
 // to glFinish. Three passes over the same N edits: waiting for each fold (the sum), waiting for each
 // draw stage (where the time goes), and the studio's own loop (the fold in the background).
 void bench_drag(App& a, int n) {
@@ -30,10 +31,13 @@ void bench_drag(App& a, int n) {
   glfwSwapInterval(0);  // the work, not the display's refresh
   std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
               a.width, a.height);
-  const editor::ContourDrag drag(a.scene, {0}, editor::DragMode::Chain, {});
+  // The studio's own gesture in its default mode (paper): the solver's time is part of each frame.
+  editor::DragGesture drag = editor::DragGesture::press_sheet(a.scene, &a.result.tree, {0}, 0, {}, a.drag_mode);
   const double diag = bounds3(a).diagonal().norm();
   auto edit = [&](int i) {  // the drag's i-th mouse move, folded as a drag does (a draft)
-    a.scene.contour = drag.moved(Vec3(0, 0, 0.05 * diag * std::sin(0.2 * (i + 1)))).contour;
+    drag.move_by(Vec3(0, 0, 0.05 * diag * std::sin(0.2 * (i + 1))));
+    a.scene.pattern = drag.scene().pattern;
+    a.scene.contour = drag.scene().contour;
     return request_fold(a, true);
   };
   auto present = [&] {
@@ -54,9 +58,9 @@ void bench_drag(App& a, int n) {
     wait_ms.push_back(ms(t0, t1));
     fold_ms.push_back(a.result.time_ms);
   }
-  std::printf("paperfold: %s, %zu contour points, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
+  std::printf("paperfold: %s, %zu contour points, %s drag, %s: drag frame median %.2f ms (edit to mesh %.2f ms, of it "
               "folding %.2f ms; upload + draw + swap %.2f ms) over %d frames\n",
-              a.scene.name.c_str(), a.scene.contour.size(), a.draft_while_dragging ? "draft folds" : "full folds",
+              a.scene.name.c_str(), a.scene.contour.size(), editor::to_string(a.drag_mode), a.draft_while_dragging ? "draft folds" : "full folds",
               median(frame_ms), median(wait_ms), median(fold_ms), median(frame_ms) - median(wait_ms), n);
 
   std::array<double, 4> stages{};

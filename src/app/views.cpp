@@ -107,7 +107,12 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniformMatrix4fv(glGetUniformLocation(lp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
   glUniform2f(glGetUniformLocation(lp, "u_viewport"), float(pw), float(ph));
   glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth * scale);
-  if (flat) a.lines2d.draw();
+  if (flat) {
+    glUniform1f(glGetUniformLocation(lp, "u_width"), 1.2f * scale);
+    a.flat2d.draw();
+    glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth * scale);
+    a.lines2d.draw();
+  }
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f * scale);
   (flat ? a.flagged2d : a.flagged3d).draw();
   GLuint pp = a.shaders.point.get();

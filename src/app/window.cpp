@@ -67,7 +67,7 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   }
   for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3, 4, 4, 4});
   for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
-  for (auto* s : {&a.lines2d, &a.flagged3d, &a.flagged2d}) s->init();
+  for (auto* s : {&a.lines2d, &a.flat2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
   return true;
 }
@@ -80,7 +80,7 @@ void close_window(App& a) {
   a.shaders = {};
   a.image.reset();
   for (auto* v : {&a.sheet3d, &a.sheet2d, &a.points3d, &a.points2d}) *v = {};
-  for (auto* l : {&a.lines2d, &a.flagged3d, &a.flagged2d}) *l = {};
+  for (auto* l : {&a.lines2d, &a.flat2d, &a.flagged3d, &a.flagged2d}) *l = {};
   glfwDestroyWindow(a.window);
   glfwTerminate();
 }

@@ -30,3 +30,17 @@ int run_convert(const std::string& in, const std::string& out);
 int run_example(const std::string& name, int points, const std::string& out);
 
 }  // namespace paperfold::cli
+
+namespace paperfold::cli {
+
+// `paperfold drag`: the studio's drag gesture over `steps` frames, from press to release.
+struct DragArgs {
+  std::string scene, output, report;
+  std::vector<int> points, pins;
+  std::string to, by;            // "X,Y,Z"
+  std::string mode = "paper";    // paper, chain or free
+  int steps = 20;
+};
+int run_drag(const DragArgs& args);
+
+}  // namespace paperfold::cli

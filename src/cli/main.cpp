@@ -1,4 +1,4 @@
-// paperfold: the studio with no arguments, or a subcommand (fold, view, example).
+// paperfold: the studio with no arguments, or a subcommand (fold, drag, convert, view, example).
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
@@ -66,6 +66,18 @@ int main(int argc, char** argv) {
   example->add_option("-n,--points", ex_points, "approximate number of contour points")->check(CLI::Range(3, 200000));
   example->add_option("-o,--output", ex_out, "scene JSON to write (default: stdout)");
 
+  paperfold::cli::DragArgs drag_args;
+  auto* drag = app.add_subcommand("drag", "drag contour points as the studio does, write the dragged scene and a report");
+  drag->add_option("scene", drag_args.scene, "scene: .json, .fold or .svg")->required();
+  drag->add_option("--point", drag_args.points, "contour point to drag; may be repeated (the others keep their offsets)");
+  drag->add_option("--to", drag_args.to, "target X,Y,Z of the first --point");
+  drag->add_option("--by", drag_args.by, "move DX,DY,DZ of the grabbed points");
+  drag->add_option("--pin", drag_args.pins, "contour point that stays; may be repeated");
+  drag->add_option("--mode", drag_args.mode, "paper (default: hinged isometric moves), chain or free");
+  drag->add_option("--steps", drag_args.steps, "drag frames from press to release (default 20)");
+  drag->add_option("-o,--output", drag_args.output, "dragged scene .json to write")->required();
+  drag->add_option("--report", drag_args.report, "report JSON path (default: stdout)");
+
 #ifdef PAPERFOLD_HAS_STUDIO
   paperfold::app::ViewArgs view_args;
   auto* view = app.add_subcommand("view", "open the studio window on a scene, render, save a screenshot, exit");
@@ -90,6 +102,7 @@ int main(int argc, char** argv) {
   if (fold->parsed()) return paperfold::cli::run_fold(fold_args);
   if (convert->parsed()) return paperfold::cli::run_convert(conv_in, conv_out);
   if (example->parsed()) return paperfold::cli::run_example(ex_name, ex_points, ex_out);
+  if (drag->parsed()) return paperfold::cli::run_drag(drag_args);
 #ifdef PAPERFOLD_HAS_STUDIO
   if (view->parsed()) return paperfold::app::run_view(view_args);
   return paperfold::app::run_studio(studio_scene);

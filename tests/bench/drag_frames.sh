@@ -5,7 +5,7 @@
 #   tests/bench/drag_frames.sh [BUILD_DIR] [RUNS] [FRAMES] [SIZE]
 #
 # Each run opens the real window (`paperfold view --bench-drag FRAMES`), which moves contour point 0
-# frame by frame (length-preserving), refolds, uploads, draws both views and the panel and swaps, and
+# frame by frame (the studio's default paper drag, solver included), refolds, uploads, draws both views and the panel and swaps, and
 # prints the median frame. Runs of the scenes are interleaved, so a slow spell of the shared machine
 # touches all of them; the table gives the median over RUNS runs and the range. "draft" is what the
 # studio folds during a drag (straight folds only, the full fold on release); "full" folds every frame

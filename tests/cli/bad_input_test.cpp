@@ -130,4 +130,55 @@ TEST_P(BadInput, AnswersWithTheRightMessageAndWritesNothingElse) {
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::Range<size_t>(0, rows().size()),
                          [](const auto& info) { return std::string(rows()[info.param].name); });
 
+// `paperfold drag` rows: bad arguments exit 2 with a [code] and write nothing.
+struct DragRow {
+  const char* name;
+  const char* args;  // after `paperfold drag SCENE`
+  const char* code;
+};
+
+const std::vector<DragRow>& drag_rows() {
+  static const std::vector<DragRow> r = {
+      {"point_out_of_range", "--point 999 --by=0,0,1", "bad_index"},
+      {"negative_point", "--point -1 --by=0,0,1", "bad_index"},
+      {"pin_out_of_range", "--point 0 --pin 999 --by=0,0,1", "bad_index"},
+      {"pinned_and_grabbed", "--point 0 --pin 0 --by=0,0,1", "pinned_and_grabbed"},
+      {"non_finite_vector", "--point 0 --by=0,inf,1", "bad_vector"},
+      {"nan_vector", "--point 0 --to=nan,0,1", "bad_vector"},
+      {"two_numbers", "--point 0 --by=0,1", "bad_vector"},
+      {"missing_move", "--point 0", "missing_move"},
+      {"both_moves", "--point 0 --by=0,0,1 --to=0,0,1", "missing_move"},
+      {"missing_point", "--by=0,0,1", "missing_point"},
+      {"unknown_mode", "--point 0 --by=0,0,1 --mode rubber", "bad_mode"},
+      {"zero_steps", "--point 0 --by=0,0,1 --steps 0", "bad_steps"},
+  };
+  return r;
+}
+
+class DragBadInput : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(DragBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
+  const DragRow& row = drag_rows()[GetParam()];
+  const auto dir = std::filesystem::temp_directory_path() / ("pf_drag_bad_" + std::to_string(getpid()) + "_" + row.name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto in = dir / "input.json";
+  std::ofstream(in) << square();
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " drag " + in.string() + " " + row.args + " -o " +
+                          (dir / "out.json").string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
+  const int s = std::system(cmd.c_str());
+  std::ifstream e(err);
+  std::stringstream text;
+  text << e.rdbuf();
+  EXPECT_EQ(WIFEXITED(s) ? WEXITSTATUS(s) : -1, 2) << row.name << ": " << text.str();
+  EXPECT_NE(text.str().find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text.str();
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, DragBadInput, ::testing::Range<size_t>(0, drag_rows().size()),
+                         [](const auto& info) { return std::string(drag_rows()[info.param].name); });
+
 }  // namespace

@@ -151,3 +151,55 @@ TEST(Cli, ConvertFoldToScene) {
   EXPECT_EQ(b.code, 2);
   EXPECT_FALSE(b.err.empty());
 }
+
+TEST(Cli, DragWritesTheDraggedSceneAndItsReport) {
+  const std::string out = tmp("dragged.json"), report = tmp("drag_report.json");
+  CliRun r = run("drag " + asset("accordion.json") + " --point 0 --by=0,0,0.3 --steps 10 -o " + out + " --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(report);
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"steps", "solve_ms", "solve_ms_max", "reach_error", "max_edge_error", "max_chord_stretch",
+                          "max_move", "inserted"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"], 10);
+  EXPECT_LT(j["reach_error"].get<double>(), 1e-3);
+  EXPECT_LT(j["max_chord_stretch"].get<double>(), 1e-6);
+  // The dragged scene folds as paper, with the settings it had.
+  CliRun f = run("fold " + out);
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto fr = nlohmann::json::parse(f.out);
+  EXPECT_LT(fr["max_rel_edge_error"].get<double>(), 0.01);
+  // Chain mode on the same drag leaves a contour no simple sheet has.
+  CliRun c = run("drag " + asset("accordion.json") + " --point 0 --by=0,0,0.3 --mode chain -o " + out + " --report " + report);
+  ASSERT_EQ(c.code, 0) << c.err;
+  std::ifstream cin(report);
+  EXPECT_GT(nlohmann::json::parse(cin)["max_chord_stretch"].get<double>(), 0.01);
+  std::remove(out.c_str());
+  std::remove(report.c_str());
+}
+
+TEST(Cli, DragToATargetInsertsCreaseEndsBetweenNeighbours) {
+  const std::string scene = tmp("flat.json"), out = tmp("flat_dragged.json"), report = tmp("flat_report.json");
+  ASSERT_EQ(run("example flat-rigid -n 24 -o " + scene).code, 0);
+  std::ifstream sin(scene);
+  const auto s = nlohmann::json::parse(sin);
+  const auto p0 = s["contour"][0];
+  const std::string to = std::to_string(p0[0].get<double>()) + "," + std::to_string(p0[1].get<double>()) + "," +
+                         std::to_string(p0[2].get<double>() + 0.2);
+  CliRun r = run("drag " + scene + " --point 0 --pin 12 --to=" + to + " -o " + out + " --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream rin(report), oin(out);
+  const auto j = nlohmann::json::parse(rin);
+  const auto d = nlohmann::json::parse(oin);
+  ASSERT_GT(j["inserted"].size(), 0u);
+  EXPECT_EQ(d["pattern"].size(), s["pattern"].size() + j["inserted"].size());
+  EXPECT_EQ(d["settings"], s["settings"]);
+  // The start points keep their order and pattern positions: they are a subsequence of the new pattern.
+  size_t k = 0;
+  for (const auto& p : d["pattern"])
+    if (k < s["pattern"].size() && p == s["pattern"][k]) ++k;
+  EXPECT_EQ(k, s["pattern"].size());
+  std::remove(scene.c_str());
+  std::remove(out.c_str());
+  std::remove(report.c_str());
+}

@@ -1,0 +1,153 @@
+// The paper drag keeps the sheet paper: every frame's contour keeps its edges, stretches no chord, reaches
+// its target, holds its pins and folds back to a sheet with small edge error.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "editor/gesture.h"
+#include "editor/paper_drag.h"
+
+using namespace paperfold;
+using namespace paperfold::editor;
+
+namespace {
+
+double diagonal(const Scene& s) {
+  Eigen::AlignedBox2d b;
+  for (const Vec2& p : s.pattern) b.extend(p);
+  return b.diagonal().norm();
+}
+
+int farthest_from(const Scene& s, int i) {
+  int far = 0;
+  for (size_t k = 0; k < s.pattern.size(); ++k)
+    if ((s.pattern[k] - s.pattern[i]).norm() > (s.pattern[far] - s.pattern[i]).norm()) far = int(k);
+  return far;
+}
+
+struct Case {
+  const char* scene;
+  Vec3 direction;
+  double share;  // of the diagonal
+  bool pin;
+};
+
+class PaperDragBattery : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PaperDragBattery, EveryFrameIsPaperAndTheDraggedSceneFoldsBack) {
+  const Case c = GetParam();
+  const Scene scene = make_example(c.scene, 48).scene;
+  const double diag = diagonal(scene);
+  const FoldResult base = fold(scene, scene.settings);
+  ASSERT_TRUE(base.ok);
+  std::set<int> pins;
+  const int far = farthest_from(scene, 0);
+  if (c.pin) pins.insert(far);
+  const Vec3 offset = c.direction.normalized() * (c.share * diag);
+  DragGesture g = DragGesture::press_sheet(scene, &base.tree, {0}, 0, pins, DragMode::Paper);
+  Vec3 last = scene.contour[0];
+  for (int k = 1; k <= 10; ++k) {
+    g.move_by(offset * (k / 10.0));
+    const Scene& s = g.scene();
+    const auto& idx = g.index_of_start();
+    const ContourValidity v = contour_validity(s);
+    EXPECT_LT(v.max_chord_stretch, 0.005) << "frame " << k;
+    EXPECT_LT(v.max_edge_error, 0.003) << "frame " << k;  // the start contour's own (cone: 0.26 %)
+    if (c.pin) EXPECT_EQ(s.contour[idx[far]], scene.contour[far]) << "the pin stays exactly";
+    // Inserted points lie on the pattern's edges: existing points keep their order and pattern positions.
+    for (size_t i = 0; i < scene.pattern.size(); ++i) EXPECT_EQ(s.pattern[idx[i]], scene.pattern[i]);
+    for (size_t i = 1; i < idx.size(); ++i) EXPECT_LT(idx[i - 1], idx[i]);
+    // Nothing jumps: the grabbed point moves with the hand.
+    EXPECT_LT((s.contour[idx[0]] - last).norm(), 3 * offset.norm() / 10 + 1e-12) << "frame " << k;
+    last = s.contour[idx[0]];
+  }
+  if (!c.pin) {
+    EXPECT_LT(g.reach_error(), 0.005 * diag) << "a free sheet reaches any target";
+  }
+  const FoldResult F = fold(g.scene(), g.scene().settings);
+  ASSERT_TRUE(F.ok);
+  EXPECT_LT(F.stats.max_rel_edge_error, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Drags, PaperDragBattery,
+    ::testing::Values(Case{"flat-rigid", {0, 0, 1}, 0.2, false}, Case{"flat-rigid", {0, 0, 1}, 0.1, true},
+                      Case{"flat-rigid", {1, 1, 0}, 0.2, true}, Case{"oblique-fold", {0, 0, 1}, 0.2, false},
+                      Case{"accordion", {0, 0, 1}, 0.3, false}, Case{"accordion", {1, 0, 1}, 0.2, true},
+                      Case{"cylinder", {0, 1, 1}, 0.2, false}, Case{"cone", {1, 0, 0}, 0.1, true},
+                      Case{"curved-fold", {0, 0, 1}, 0.1, false}),
+    [](const auto& info) {
+      std::string n = std::string(info.param.scene) + "_" + std::to_string(info.index);
+      for (char& ch : n)
+        if (ch == '-') ch = '_';
+      return n;
+    });
+
+TEST(PaperDrag, PullAgainstAPinStopsTautInsteadOfStretching) {
+  const Scene scene = make_example("accordion", 48).scene;
+  const FoldResult base = fold(scene, scene.settings);
+  const int far = farthest_from(scene, 0);
+  const double dp = (scene.pattern[0] - scene.pattern[far]).norm();
+  // Straight away from the pin, to twice as far as the sheet allows.
+  const Vec3 away = (scene.contour[0] - scene.contour[far]).normalized();
+  const Vec3 target = scene.contour[far] + away * (2 * dp);
+  DragGesture g = DragGesture::press_sheet(scene, &base.tree, {0}, 0, {far}, DragMode::Paper);
+  for (int k = 1; k <= 20; ++k) g.move_by((target - scene.contour[0]) * (k / 20.0));
+  const Scene& s = g.scene();
+  const auto& idx = g.index_of_start();
+  EXPECT_LE((s.contour[idx[0]] - s.contour[idx[far]]).norm(), dp * (1 + 1e-9)) << "no longer than the pattern allows";
+  EXPECT_GT((s.contour[idx[0]] - s.contour[idx[far]]).norm(), 0.98 * dp) << "pulled taut";
+  EXPECT_LT(contour_validity(s).max_chord_stretch, 1e-9);
+}
+
+TEST(PaperDrag, ChainModeStretchesChordsWherePaperDoesNot) {
+  const Scene scene = make_example("accordion", 48).scene;
+  const FoldResult base = fold(scene, scene.settings);
+  const Vec3 by(0, 0, 0.3 * diagonal(scene));
+  DragGesture paper = DragGesture::press_sheet(scene, &base.tree, {0}, 0, {}, DragMode::Paper);
+  DragGesture chain = DragGesture::press_sheet(scene, &base.tree, {0}, 0, {}, DragMode::Chain);
+  for (int k = 1; k <= 10; ++k) paper.move_by(by * (k / 10.0)), chain.move_by(by * (k / 10.0));
+  EXPECT_LT(fold(paper.scene(), scene.settings).stats.max_rel_edge_error, 0.01);
+  EXPECT_GT(fold(chain.scene(), scene.settings).stats.max_rel_edge_error, 0.02);
+}
+
+TEST(PaperDrag, InsertedCreaseEndsUndoAsOneCommand) {
+  const Scene scene = make_example("flat-rigid", 48).scene;  // no folds: the drag must add a crease
+  const double diag = diagonal(scene);
+  DragGesture g = DragGesture::press_sheet(scene, nullptr, {0}, 0, {farthest_from(scene, 0)}, DragMode::Paper);
+  for (int k = 1; k <= 10; ++k) g.move_by(Vec3(0, 0, 0.1 * diag) * (k / 10.0));
+  ASSERT_GT(g.scene().pattern.size(), scene.pattern.size()) << "a new crease meets the border";
+  EXPECT_EQ(g.inserted_after().size(), g.scene().pattern.size() - scene.pattern.size());
+  EditCommand c = g.release("drag");
+  ASSERT_FALSE(c.empty());
+  History h;
+  h.push(c);
+  Scene s = g.scene();
+  ASSERT_TRUE(h.undo(s));
+  EXPECT_EQ(s.pattern, scene.pattern);
+  EXPECT_EQ(s.contour, scene.contour);
+  ASSERT_TRUE(h.redo(s));
+  EXPECT_EQ(s.contour, g.scene().contour);
+}
+
+TEST(DragGesture, RaysOnTheDragPlaneAndAxisLocks) {
+  const Scene scene = make_example("flat-rigid", 16).scene;
+  // Press on point 0 looking down z: the drag plane is z = z0.
+  const Vec3 p0 = scene.contour[0];
+  Ray press{p0 + Vec3(0, 0, 5), Vec3(0, 0, -1)};
+  DragGesture g = DragGesture::press_sheet(scene, nullptr, {0}, 0, {}, DragMode::Free, press, Vec3(0, 0, 1));
+  EXPECT_TRUE(g.move(Ray{p0 + Vec3(0.3, 0.2, 5), Vec3(0, 0, -1)}));
+  EXPECT_NEAR((g.scene().contour[0] - (p0 + Vec3(0.3, 0.2, 0))).norm(), 0, 1e-12);
+  EXPECT_TRUE(g.move(Ray{p0 + Vec3(0.3, 0.2, 5), Vec3(0, 0, -1)}, 0));  // X held
+  EXPECT_NEAR((g.scene().contour[0] - (p0 + Vec3(0.3, 0, 0))).norm(), 0, 1e-12);
+  EXPECT_FALSE(g.move(Ray{p0, Vec3(1, 0, 0)})) << "a ray along the plane moves nothing";
+  EXPECT_EQ(g.release("drag").ids, std::vector<int>{0});
+  // Pattern view: the pattern point follows the mouse.
+  DragGesture q = DragGesture::press_pattern(scene, {1}, scene.pattern[1]);
+  EXPECT_TRUE(q.move_to(scene.pattern[1] + Vec2(0.1, 0)));
+  EXPECT_NEAR((q.scene().pattern[1] - scene.pattern[1] - Vec2(0.1, 0)).norm(), 0, 1e-12);
+}
+
+}  // namespace

@@ -323,7 +323,7 @@ void PaperDrag::forward(const std::vector<double>& theta, const Eigen::Matrix3d&
 }
 
 double PaperDrag::run(std::vector<double>& theta, Eigen::Matrix3d& Rg, Vec3& tg, const std::vector<Vec3>& targets,
-                      const std::vector<double>& theta_prev, int& iterations) const {
+                      const std::vector<double>& theta_prev, int& iterations, int max_iterations) const {
   const int H = int(hinges_.size());
   std::vector<int> dof(H, -1);
   int D = 0;
@@ -350,7 +350,7 @@ double PaperDrag::run(std::vector<double>& theta, Eigen::Matrix3d& Rg, Vec3& tg,
   Eigen::VectorXd b(D);
   std::vector<int> idx;
   std::vector<Vec3> col;
-  for (iterations = 0; iterations < opt_.max_iterations && D > 0; ++iterations) {
+  for (iterations = 0; iterations < max_iterations && D > 0; ++iterations) {
     forward(theta, Rg, tg, x, wq, ww);
     A.setZero();
     b.setZero();
@@ -440,7 +440,7 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
   Eigen::Matrix3d bestR = Rg_;
   Vec3 bestT = tg_;
   int it = 0;
-  double bestc = run(best, bestR, bestT, targets, prev, it);
+  double bestc = run(best, bestR, bestT, targets, prev, it, opt_.max_iterations);
   F.iterations = it;
   // A turn through a flat state starts with no gradient toward an in-plane target: when the warm
   // start leaves the grabbed point off its target and every hinge on its chain is still flat, try
@@ -452,6 +452,7 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
   if (flat && !kicked_ && reach(best, bestR, bestT) > 1e-3 * diag_) {
     kicked_ = true;  // once per flat state: a taut sheet held by a pin stays flat and need not pay again
     int tried = 0;
+    bool improved = false;
     for (auto h = chain.rbegin(); h != chain.rend() && tried < 4; ++h) {
       if (!hinges_[*h].active) continue;
       ++tried;
@@ -460,10 +461,14 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
         th[*h] += kick;
         Eigen::Matrix3d R = Rg_;
         Vec3 t = tg_;
-        const double c = run(th, R, t, targets, prev, it);
+        const double c = run(th, R, t, targets, prev, it, opt_.max_iterations / 4);  // a basin, not its bottom
         F.iterations += it;
-        if (c < bestc) bestc = c, best = th, bestR = R, bestT = t;
+        if (c < bestc) bestc = c, best = th, bestR = R, bestT = t, improved = true;
       }
+    }
+    if (improved) {
+      bestc = run(best, bestR, bestT, targets, prev, it, opt_.max_iterations);
+      F.iterations += it;
     }
   }
   for (int h = 0; h < H; ++h) hinges_[h].theta = best[h];

@@ -75,7 +75,7 @@ class PaperDrag {
   void forward(const std::vector<double>& theta, const Eigen::Matrix3d& Rg, const Vec3& tg,
                std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww) const;
   double run(std::vector<double>& theta, Eigen::Matrix3d& Rg, Vec3& tg, const std::vector<Vec3>& targets,
-             const std::vector<double>& theta_prev, int& iterations) const;
+             const std::vector<double>& theta_prev, int& iterations, int max_iterations) const;
 
   Scene start_;
   PaperDragOptions opt_;

@@ -135,6 +135,7 @@ struct DragRow {
   const char* name;
   const char* args;  // after `paperfold drag SCENE`
   const char* code;
+  const char* output = "out.json";
 };
 
 const std::vector<DragRow>& drag_rows() {
@@ -151,6 +152,7 @@ const std::vector<DragRow>& drag_rows() {
       {"missing_point", "--by=0,0,1", "missing_point"},
       {"unknown_mode", "--point 0 --by=0,0,1 --mode rubber", "bad_mode"},
       {"zero_steps", "--point 0 --by=0,0,1 --steps 0", "bad_steps"},
+      {"not_a_scene_output", "--point 0 --by=0,0,1", "unknown_extension", "out.obj"},
   };
   return r;
 }
@@ -166,14 +168,14 @@ TEST_P(DragBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
   std::ofstream(in) << square();
   const auto err = dir / "stderr.txt";
   const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " drag " + in.string() + " " + row.args + " -o " +
-                          (dir / "out.json").string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
+                          (dir / row.output).string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
   const int s = std::system(cmd.c_str());
   std::ifstream e(err);
   std::stringstream text;
   text << e.rdbuf();
   EXPECT_EQ(WIFEXITED(s) ? WEXITSTATUS(s) : -1, 2) << row.name << ": " << text.str();
   EXPECT_NE(text.str().find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text.str();
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / row.output));
   EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));
   std::filesystem::remove_all(dir);
 }

@@ -70,8 +70,8 @@ class History {
   size_t cursor_ = 0;
 };
 
-// One drag gesture: starts from the scene at press time, moves the grabbed points by a 3D offset
-// (contour) or 2D offset (pattern) and, in length-preserving mode, solves for the rest.
+// The chain and free drags: start from the scene at press time, move the grabbed points by a 3D offset
+// (contour) or 2D offset (pattern) and, in chain mode, solves for the rest (the paper mode is PaperDrag).
 class ContourDrag {
  public:
   ContourDrag(const Scene& start, std::vector<int> grabbed, DragMode mode, std::set<int> pinned);

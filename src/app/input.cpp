@@ -12,6 +12,10 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 
+bool changed_any(const editor::DragGesture& g) {
+  return g.scene().pattern != g.start().pattern || g.scene().contour != g.start().contour;
+}
+
 // The mouse ray of the 3D view, for the drag gesture.
 editor::Ray mouse_ray(const App& a, vec2 m) {
   vec3 o, d;
@@ -147,6 +151,9 @@ void handle_mouse(App& a) {
     request_fold(a, true);
   }
   if (release_left) {
+    // In paper mode an edit of the pattern changes the sheet itself: the contour is then made valid.
+    if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper && changed_any(g))
+      make_contour_valid(a);
     commit_edit(a, g.start(), g.view() == editor::DragGesture::View::Sheet ? "drag contour" : "drag pattern");
     a.drag.gesture.reset();
     a.drag.view = ViewId::None;

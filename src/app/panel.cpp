@@ -131,6 +131,17 @@ void panel(App& a) {
     ImGui::RadioButton("free", &mode, 2);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Only the grabbed points move.");
     a.drag_mode = editor::DragMode(mode);
+    if (ImGui::Button("Make valid")) {
+      const Scene before = a.scene;
+      if (make_contour_valid(a)) {
+        commit_edit(a, before, "make valid");
+        request_fold(a);
+      }
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Move the contour to the nearest one a simple sheet has: edges keep their length,\n"
+                        "no chord is longer than in the pattern (for a file's contour, free edits, FOLD imports).");
+    ImGui::SameLine();
     if (ImGui::Button("Pin selected")) for (int p : a.selection.points) a.pinned.insert(p);
     ImGui::SameLine();
     if (ImGui::Button("Unpin all")) a.pinned.clear();

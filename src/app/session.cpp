@@ -2,7 +2,10 @@
 // undo entries and the unsaved-changes flow.
 #include "app/studio.h"
 
+#include <cstdio>
 
+
+#include "editor/paper_drag.h"
 #include "io/image.h"
 #include "io/mesh_formats.h"
 #include "io/scene_json.h"
@@ -59,7 +62,7 @@ void collect(App& a) {
     return;
   }
   a.messages = out->result.warnings;
-  a.status.clear();
+  if (a.status == "kept the last good mesh") a.status.clear();  // an action's result (saved, made valid) stays
   a.result = std::move(out->result);
   a.level_mesh = std::move(out->level_mesh);
   a.have_result = true;
@@ -158,6 +161,31 @@ void step_history(App& a, bool redo) {
   }
   a.unsaved = true;
   request_fold(a);
+}
+
+// Moves the contour to the nearest one a simple sheet has (editor::make_valid); selection and pins
+// follow inserted points. The caller records the edit. Returns false (and shows why) when it cannot.
+bool make_contour_valid(App& a) {
+  editor::MakeValidResult mv = editor::make_valid(a.scene);
+  if (!mv.ok) {
+    a.messages = mv.errors;
+    return false;
+  }
+  const size_t inserted = mv.scene.pattern.size() - a.scene.pattern.size();
+  a.scene.pattern = std::move(mv.scene.pattern);
+  a.scene.contour = std::move(mv.scene.contour);
+  std::set<int> sel, pins;
+  for (int i : a.selection.points) sel.insert(mv.index_of_start[i]);
+  for (int i : a.pinned) pins.insert(mv.index_of_start[i]);
+  a.selection.points = std::move(sel);
+  a.pinned = std::move(pins);
+  char text[200];
+  if (mv.max_move_point < 0) std::snprintf(text, sizeof text, "the contour was already valid");
+  else
+    std::snprintf(text, sizeof text, "made valid: contour point %d moved most, by %.4g; %zu points inserted where folds meet the border",
+                  mv.max_move_point, mv.max_move, inserted);
+  a.status = text;
+  return true;
 }
 
 }  // namespace paperfold::app

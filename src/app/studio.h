@@ -149,6 +149,7 @@ void set_scene(App& a, const Scene& s, const std::string& path);
 void collect(App& a);
 void commit_edit(App& a, const Scene& before, const std::string& label);
 void step_history(App& a, bool redo);
+bool make_contour_valid(App& a);
 std::string load_image(App& a, const std::string& path);
 void save_scene(App& a);
 void open_scene(App& a, const std::string& path);

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/examples.h"
 #include "core/fold.h"
+#include "editor/paper_drag.h"
 #include "io/files.h"
 #include "io/image.h"
 #include "io/mesh_formats.h"
@@ -67,6 +69,20 @@ int run_fold(const FoldArgs& a) {
     std::cerr << "paperfold: error [bad_option]: " << bad << "\n";
     return 2;
   }
+  nlohmann::json made_valid;
+  if (a.make_valid) {
+    Scene s = scene;
+    s.settings = options;
+    editor::MakeValidResult mv = editor::make_valid(s);
+    if (!mv.ok) {
+      print_messages(mv.errors, "error");
+      return 2;
+    }
+    made_valid = {{"max_move", mv.max_move}, {"max_move_point", mv.max_move_point},
+                  {"inserted", mv.scene.pattern.size() - scene.pattern.size()}};
+    scene.pattern = mv.scene.pattern;
+    scene.contour = mv.scene.contour;
+  }
   FoldResult R = fold(scene, options);
   if (!R.ok) {
     bool internal = false;
@@ -106,7 +122,12 @@ int run_fold(const FoldArgs& a) {
       return 1;
     }
   }
-  const std::string report = io::report_json(R, mesh, cut ? a.level : R.depth);
+  std::string report = io::report_json(R, mesh, cut ? a.level : R.depth);
+  if (a.make_valid) {  // the report gains what making the contour valid moved
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(report);
+    j["make_valid"] = made_valid;
+    report = j.dump(2) + "\n";
+  }
   if (a.report.empty() || a.report == "-") {
     if (a.report == "-" || a.outputs.empty()) std::cout << report;
   } else if (std::string e = io::write_file_atomic(a.report, report); !e.empty()) {

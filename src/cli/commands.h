@@ -21,6 +21,7 @@ struct FoldArgs {
   int level = -1;
   OptionOverrides overrides;
   io::ExportOptions export_options;
+  bool make_valid = false;  // fold the contour of the nearest simple sheet (editor::make_valid)
 };
 int run_fold(const FoldArgs& args);
 

@@ -94,23 +94,42 @@ int run_drag(const DragArgs& a) {
   const Vec3 offset = a.to.empty() ? move : Vec3(move - scene.contour[grabbed[0]]);
   editor::DragGesture g = editor::DragGesture::press_sheet(scene, &base.tree, grabbed, grabbed[0], pins, mode);
   std::vector<double> ms;
-  for (int k = 1; k <= a.steps; ++k) {
+  Scene out;
+  std::vector<int> idx, inserted_after;
+  if (mode == editor::DragMode::Paper && offset.norm() == 0) {
+    // A zero move in paper mode is "make valid": the contour of the nearest simple sheet.
     const auto t0 = std::chrono::steady_clock::now();
-    g.move_by(offset * (double(k) / a.steps));
+    editor::MakeValidResult mv = editor::make_valid(scene);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!mv.ok) {
+      for (const auto& m : mv.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";
+      return 2;
+    }
+    out = std::move(mv.scene);
+    idx = std::move(mv.index_of_start);
+    inserted_after = std::move(mv.inserted_after);
+  } else {
+    for (int k = 1; k <= a.steps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      g.move_by(offset * (double(k) / a.steps));
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    out = g.scene();
+    idx = g.index_of_start();
+    inserted_after = g.inserted_after();
   }
-  const Scene& out = g.scene();
-  const auto& idx = g.index_of_start();
   double max_move = 0;
+  const bool made_valid = mode == editor::DragMode::Paper && offset.norm() == 0;
   for (int i = 0; i < n; ++i)
-    if (std::find(grabbed.begin(), grabbed.end(), i) == grabbed.end())
+    if (made_valid || std::find(grabbed.begin(), grabbed.end(), i) == grabbed.end())
       max_move = std::max(max_move, (out.contour[idx[i]] - scene.contour[i]).norm());
   const auto v = editor::contour_validity(out);
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());
   nlohmann::json r;
   r["mode"] = a.mode;
-  r["steps"] = a.steps;
+  r["steps"] = made_valid ? 0 : a.steps;
+  r["made_valid"] = made_valid;
   r["solve_ms"] = sorted[sorted.size() / 2];
   r["solve_ms_max"] = sorted.back();
   r["reach_error"] = (out.contour[idx[grabbed[0]]] - (scene.contour[grabbed[0]] + offset)).norm();
@@ -123,7 +142,7 @@ int run_drag(const DragArgs& a) {
   for (int i = 0; i < n; ++i) original[idx[i]] = 1;
   for (size_t p = 0, k = 0; p < out.pattern.size(); ++p) {
     if (original[p]) continue;
-    inserted.push_back({{"index", p}, {"after", g.inserted_after()[k++]}, {"pattern", {out.pattern[p].x(), out.pattern[p].y()}}});
+    inserted.push_back({{"index", p}, {"after", inserted_after[k++]}, {"pattern", {out.pattern[p].x(), out.pattern[p].y()}}});
   }
   r["inserted"] = inserted;
   const std::string report = r.dump(2) + "\n";

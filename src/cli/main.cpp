@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   fold->add_flag("--svg-labels", fold_args.export_options.svg_labels, "SVG: label creases with fold angle and level");
   fold->add_flag("--fold-join-edges", fold_args.export_options.fold.join_flat_edges, "FOLD: flat triangulation edges as J, not F");
   fold->add_option("--report", fold_args.report, "report JSON path ('-' for stdout; stdout when no -o)");
+  fold->add_flag("--make-valid", fold_args.make_valid,
+                 "first move the contour to the nearest one a simple sheet has (report: make_valid.max_move)");
   fold->add_option("--level", fold_args.level, "cut the recursion at this subdivision level")->check(CLI::NonNegativeNumber);
   add_option_flags(fold, fold_args.overrides, storage);
 

@@ -428,6 +428,23 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
   }
   std::vector<Vec3> targets;
   for (int g : grabbed_) targets.push_back(start_.contour[g] + offset);
+  return solve_targets(targets);
+}
+
+void PaperDrag::set_rigid(const Eigen::Matrix3d& R, const Vec3& translation) {
+  // G(x) = Rg (x - c) + c + tg = R x + translation
+  Rg_ = R;
+  tg_ = translation - rigid_center_ + R * rigid_center_;
+}
+
+PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
+  PaperFrame F;
+  const int n = int(start_.pattern.size());
+  if (grabbed_.empty() || n < 3 || targets.size() != grabbed_.size()) {
+    F.scene = start_;
+    for (int i = 0; i < n; ++i) F.index_of_start.push_back(i);
+    return F;
+  }
   const int H = int(hinges_.size());
   std::vector<double> prev(H);
   for (int h = 0; h < H; ++h) prev[h] = hinges_[h].theta;
@@ -449,7 +466,7 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
   bool flat = true;
   for (int h : chain) flat = flat && std::abs(prev[h]) < 1e-6;
   if (!flat) kicked_ = false;
-  if (flat && !kicked_ && reach(best, bestR, bestT) > 1e-3 * diag_) {
+  if (opt_.kicks && flat && !kicked_ && reach(best, bestR, bestT) > 1e-3 * diag_) {
     kicked_ = true;  // once per flat state: a taut sheet held by a pin stays flat and need not pay again
     int tried = 0;
     bool improved = false;
@@ -480,8 +497,11 @@ PaperFrame PaperDrag::solve(const Vec3& offset) {
   // The border of the new sheet: the start points and the ends of turned hinges inside edges.
   std::vector<char> keep(border_.size(), 0);
   for (int i = 0; i < n; ++i) keep[border_of_start_[i]] = 1;
+  // A hinge turned by less than kTurned changes the border edges across it by under 1e-9 of their
+  // length: its ends are not worth new contour points.
+  constexpr double kTurned = 1e-4;
   for (const Hinge& h : hinges_) {
-    if (std::abs(h.theta) <= 1e-9) continue;
+    if (std::abs(h.theta) <= kTurned) continue;
     ++F.hinges_turned;
     keep[h.end[0]] = keep[h.end[1]] = 1;
   }
@@ -519,6 +539,70 @@ ContourValidity contour_validity(const Scene& s) {
       }
     }
   return v;
+}
+
+MakeValidResult make_valid(const Scene& scene) {
+  MakeValidResult out;
+  const int n = int(scene.pattern.size());
+  // A contour that is already valid is its own nearest: no chord (edges included) longer than in the
+  // pattern by 0.5 %, no edge longer by 0.1 % or shorter by 1 % (a sampled curved border edge is a
+  // little shorter than its pattern edge, as a chord of its arc).
+  const Validation check = validate_scene(scene, scene.settings);
+  if (!check.ok()) {
+    out.errors = check.errors;
+    return out;
+  }
+  double stretch = 0, shrink = 0;
+  for (int i = 0; i < n; ++i) {
+    const double l2 = (scene.pattern[(i + 1) % n] - scene.pattern[i]).norm();
+    const double l3 = (scene.contour[(i + 1) % n] - scene.contour[i]).norm();
+    stretch = std::max(stretch, (l3 - l2) / l2);
+    shrink = std::max(shrink, (l2 - l3) / l2);
+  }
+  const ContourValidity v = contour_validity(scene);
+  if (stretch <= 1e-3 && shrink <= 1e-2 && v.max_chord_stretch <= 5e-3) {
+    out.ok = true;
+    out.scene = scene;
+    for (int i = 0; i < n; ++i) out.index_of_start.push_back(i);
+    return out;
+  }
+  // The hinges: the straight folds the engine finds in this contour (they are where the sheet is
+  // straight), laid on the flat pattern.
+  FoldOptions o = scene.settings;
+  o.curved_folds = o.kinked_folds = false;
+  const FoldResult R = fold(scene, o);
+  if (!R.ok) {
+    out.errors = R.errors;
+    return out;
+  }
+  Scene flat = scene;
+  for (int i = 0; i < n; ++i) flat.contour[i] = Vec3(scene.pattern[i].x(), scene.pattern[i].y(), 0);
+  PaperDragOptions po;
+  po.new_creases = 0;
+  po.kicks = false;
+  po.max_active_hinges = 1 << 20;
+  po.reach_weight = 1;
+  po.damping = 1e-4;
+  po.max_iterations = 200;
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  PaperDrag drag(flat, &R.tree, all, {}, po);
+  std::vector<Vec2> p2(scene.pattern.begin(), scene.pattern.end());
+  std::vector<Vec3> p3(scene.contour.begin(), scene.contour.end());
+  const RigidFit fit = fit_rigid(p2, p3);  // the flat sheet placed as well as one rigid motion can
+  drag.set_rigid(fit.rotation, fit.translation);
+  PaperFrame F = drag.solve_targets(scene.contour);
+  out.ok = true;
+  out.scene = std::move(F.scene);
+  out.scene.name = scene.name;
+  out.index_of_start = std::move(F.index_of_start);
+  out.inserted_after = std::move(F.inserted_after);
+  out.hinges = drag.hinge_count();
+  for (int i = 0; i < n; ++i) {
+    const double d = (out.scene.contour[out.index_of_start[i]] - scene.contour[i]).norm();
+    if (d > out.max_move) out.max_move = d, out.max_move_point = i;
+  }
+  return out;
 }
 
 }  // namespace paperfold::editor

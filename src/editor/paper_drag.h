@@ -26,6 +26,7 @@ struct PaperDragOptions {
   int max_active_hinges = 32;   // hinges turned by the solver: the grabbed points' chains, nearest first, then spread
   int max_motion_points = 64;   // start points (evenly spaced) whose motion the solver weighs
   double straight_tolerance = 1e-3;  // a new crease must keep its length in 3D within this share
+  bool kicks = true;            // kicked starts when a flat hinge chain cannot turn toward the target
 };
 
 // One frame of a drag: the scene (with any inserted points) and what it cost.
@@ -46,6 +47,10 @@ class PaperDrag {
   // Grabbed points moved by `offset` from where they were at press time (the others keep their offsets
   // from the first one). Warm-starts from the previous call.
   PaperFrame solve(const Vec3& offset);
+  // Each grabbed point toward its own target (targets in the order of `grabbed`).
+  PaperFrame solve_targets(const std::vector<Vec3>& targets);
+  // The rigid placement of the start sheet before any hinge turns: x -> R x + translation.
+  void set_rigid(const Eigen::Matrix3d& R, const Vec3& translation);
   int hinge_count() const { return int(hinges_.size()); }
 
  private:
@@ -96,6 +101,24 @@ class PaperDrag {
   Eigen::Matrix3d Rg_ = Eigen::Matrix3d::Identity();
   Vec3 tg_ = Vec3::Zero();
 };
+
+// Make valid: the contour of the simple sheet nearest to `scene`'s contour. A contour that is already
+// valid (no chord stretched by more than 0.5 %, no contour edge longer by 0.1 % or shorter by 1 % than
+// its pattern edge) is returned as it is. Otherwise the sheet is the flat
+// pattern folded along the straight folds the engine finds in this contour (exactly isometric, so every
+// contour edge keeps its length and no chord is longer than in the pattern), turned to fit every
+// contour point in least squares. Like a paper drag it may insert the points where its folds meet the
+// border.
+struct MakeValidResult {
+  bool ok = false;
+  std::vector<Message> errors;  // the scene cannot be folded
+  Scene scene;
+  std::vector<int> index_of_start, inserted_after;
+  double max_move = 0;          // the largest move of a contour point, scene units
+  int max_move_point = -1;
+  int hinges = 0;
+};
+MakeValidResult make_valid(const Scene& scene);
 
 // How far a contour is from the border of an isometric sheet of a convex pattern.
 struct ContourValidity {

@@ -136,7 +136,9 @@ struct DragRow {
   const char* args;  // after `paperfold drag SCENE`
   const char* code;
   const char* output = "out.json";
+  const char* scene = nullptr;  // the input scene (default: the unit square)
 };
+const char* kBowtie = R"({"pattern": [[0,0],[1,1],[1,0],[0,1]], "contour": [[0,0,0],[1,1,0],[1,0,0],[0,1,0]]})";
 
 const std::vector<DragRow>& drag_rows() {
   static const std::vector<DragRow> r = {
@@ -153,6 +155,7 @@ const std::vector<DragRow>& drag_rows() {
       {"unknown_mode", "--point 0 --by=0,0,1 --mode rubber", "bad_mode"},
       {"zero_steps", "--point 0 --by=0,0,1 --steps 0", "bad_steps"},
       {"not_a_scene_output", "--point 0 --by=0,0,1", "unknown_extension", "out.obj"},
+      {"make_valid_unfoldable", "--point 0 --by=0,0,0", "self_intersecting", "out.json", kBowtie},
   };
   return r;
 }
@@ -165,7 +168,7 @@ TEST_P(DragBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto in = dir / "input.json";
-  std::ofstream(in) << square();
+  std::ofstream(in) << (row.scene ? std::string(row.scene) : square());
   const auto err = dir / "stderr.txt";
   const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " drag " + in.string() + " " + row.args + " -o " +
                           (dir / row.output).string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();

@@ -203,3 +203,28 @@ TEST(Cli, DragToATargetInsertsCreaseEndsBetweenNeighbours) {
   std::remove(out.c_str());
   std::remove(report.c_str());
 }
+
+TEST(Cli, MakeValidFoldsTheNearestSheetAndADragWithNoMoveWritesIt) {
+  const std::string bad = tmp("chain_dragged.json"), valid = tmp("made_valid.json"), report = tmp("mv_report.json");
+  ASSERT_EQ(run("drag " + asset("accordion.json") + " --point 0 --by=0,0,0.4 --mode chain -o " + bad + " --report " + report).code, 0);
+  CliRun plain = run("fold " + bad);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  CliRun mv = run("fold " + bad + " --make-valid");
+  ASSERT_EQ(mv.code, 0) << mv.err;
+  const auto p = nlohmann::json::parse(plain.out), m = nlohmann::json::parse(mv.out);
+  EXPECT_GT(p["max_rel_edge_error"].get<double>(), 0.05);
+  EXPECT_LT(m["max_rel_edge_error"].get<double>(), 0.01);
+  ASSERT_TRUE(m.contains("make_valid"));
+  EXPECT_GT(m["make_valid"]["max_move"].get<double>(), 0);
+  // `drag` with a zero move makes the contour valid and writes it.
+  CliRun d = run("drag " + bad + " --point 0 --by=0,0,0 -o " + valid + " --report " + report);
+  ASSERT_EQ(d.code, 0) << d.err;
+  std::ifstream rin(report);
+  const auto r = nlohmann::json::parse(rin);
+  EXPECT_TRUE(r["made_valid"].get<bool>());
+  EXPECT_LT(r["max_chord_stretch"].get<double>(), 1e-6);
+  CliRun f = run("fold " + valid);
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_LT(nlohmann::json::parse(f.out)["max_rel_edge_error"].get<double>(), 0.01);
+  for (const auto& x : {bad, valid, report}) std::remove(x.c_str());
+}

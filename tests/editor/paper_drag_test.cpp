@@ -151,3 +151,44 @@ TEST(DragGesture, RaysOnTheDragPlaneAndAxisLocks) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MakeValid, AValidContourStaysAndAStretchedOneBecomesASheet) {
+  for (const char* name : {"accordion", "cylinder", "cone", "curved-fold"}) {
+    const Scene scene = make_example(name, 48).scene;
+    const MakeValidResult same = make_valid(scene);
+    ASSERT_TRUE(same.ok) << name;
+    EXPECT_EQ(same.scene.contour, scene.contour) << name << ": a valid contour is its own nearest";
+    EXPECT_EQ(same.max_move, 0) << name;
+    // A chain drag leaves a contour no simple sheet has; making it valid gives one that folds exactly.
+    DragGesture chain = DragGesture::press_sheet(scene, nullptr, {0}, 0, {}, DragMode::Chain);
+    chain.move_by(Vec3(0, 0, 0.2 * diagonal(scene)));
+    const Scene bad = chain.scene();
+    ASSERT_GT(contour_validity(bad).max_chord_stretch, 0.01) << name;
+    const MakeValidResult mv = make_valid(bad);
+    ASSERT_TRUE(mv.ok) << name;
+    const ContourValidity v = contour_validity(mv.scene);
+    EXPECT_LT(v.max_edge_error, 1e-3) << name;
+    EXPECT_LT(v.max_chord_stretch, 5e-3) << name;
+    EXPECT_GT(mv.max_move, 0) << name;
+    EXPECT_LT(mv.max_move, 0.3 * diagonal(scene)) << name << ": near the given contour";
+    for (size_t i = 0; i < bad.pattern.size(); ++i) EXPECT_EQ(mv.scene.pattern[mv.index_of_start[i]], bad.pattern[i]);
+    const FoldResult F = fold(mv.scene, mv.scene.settings);
+    ASSERT_TRUE(F.ok) << name;
+    EXPECT_LT(F.stats.max_rel_edge_error, 0.01) << name;
+    EXPECT_LT(F.stats.max_rel_edge_error, fold(bad, bad.settings).stats.max_rel_edge_error) << name;
+  }
+}
+
+TEST(MakeValid, RefusesWhatCannotBeFolded) {
+  Scene s;
+  s.pattern = {{0, 0}, {1, 0}, {2, 0}};
+  s.contour = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  const MakeValidResult mv = make_valid(s);
+  EXPECT_FALSE(mv.ok);
+  ASSERT_FALSE(mv.errors.empty());
+  EXPECT_EQ(mv.errors[0].code, "zero_area");
+}
+
+}  // namespace

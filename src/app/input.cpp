@@ -139,18 +139,23 @@ void handle_mouse(App& a) {
     const vec2 at = to_pattern(a, m);
     changed = g.move_to(Vec2(at.x, at.y));
   }
-  if (changed) {
+  // The gesture's scene on screen. A paper drag may insert points (where turned hinges meet the
+  // border): selection and pins follow them.
+  auto show = [&] {
     a.scene.pattern = g.scene().pattern;
     a.scene.contour = g.scene().contour;
-    // A paper drag may insert points (where turned hinges meet the border): selection and pins follow.
     const auto& idx = g.index_of_start();
     a.selection.points.clear();
     for (int i : a.drag.start_selection) a.selection.points.insert(idx[i]);
     a.pinned.clear();
     for (int i : a.drag.start_pins) a.pinned.insert(idx[i]);
+  };
+  if (changed) {
+    show();
     request_fold(a, true);
   }
   if (release_left) {
+    if (g.settle()) show();
     // In paper mode an edit of the pattern changes the sheet itself: the contour is then made valid.
     if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper && changed_any(g))
       make_contour_valid(a);

@@ -114,6 +114,7 @@ int run_drag(const DragArgs& a) {
       g.move_by(offset * (double(k) / a.steps));
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
+    g.settle();  // the release, as in the studio
     out = g.scene();
     idx = g.index_of_start();
     inserted_after = g.inserted_after();

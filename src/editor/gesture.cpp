@@ -53,12 +53,19 @@ bool DragGesture::move_by(const Vec3& offset) {
     index_ = std::move(f.index_of_start);
     inserted_after_ = std::move(f.inserted_after);
     reach_error_ = f.reach_error;
+    limited_ = f.limited;
   } else {
     next = chain_->moved(offset);
   }
   if (next.pattern == scene_.pattern && next.contour == scene_.contour) return false;
   scene_ = std::move(next);
   return true;
+}
+
+bool DragGesture::settle(int frames) {
+  bool changed = false;
+  for (int k = 0; k < frames && paper_ && limited_; ++k) changed |= move_by(offset_);
+  return changed;
 }
 
 bool DragGesture::move_to(const Vec2& at) {

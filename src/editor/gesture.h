@@ -38,6 +38,9 @@ class DragGesture {
   bool move_by(const Vec3& offset);
   // Pattern view: the mouse's pattern position.
   bool move_to(const Vec2& at);
+  // On release: a paper drag that was held back in a frame (no point moves more than a few times the
+  // hand's move per frame) finishes the way to the last target, at most `frames` more solves.
+  bool settle(int frames = 30);
 
   View view() const { return view_; }
   DragMode mode() const { return mode_; }
@@ -62,6 +65,7 @@ class DragGesture {
   Vec3 plane_point_ = Vec3::Zero(), plane_normal_ = Vec3::UnitZ(), start_hit_ = Vec3::Zero(), offset_ = Vec3::Zero();
   Vec2 start_at_ = Vec2::Zero();
   double reach_error_ = 0;
+  bool limited_ = false;
   std::shared_ptr<ContourDrag> chain_;  // chain and free modes
   std::shared_ptr<PaperDrag> paper_;    // paper mode
 };

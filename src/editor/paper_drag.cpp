@@ -488,10 +488,46 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
       F.iterations += it;
     }
   }
+  // Nothing jumps: where the solution moves some point by more than max_frame_move times the hand's
+  // move this frame (a pull going taut against a pin, a flat sheet starting to buckle), go only that far
+  // toward it; later frames (and settle()) catch up.
+  double hand = 0;
+  for (size_t k = 0; k < targets.size(); ++k)
+    hand = std::max(hand, (targets[k] - (last_targets_.size() == targets.size() ? last_targets_[k] : start_.contour[grabbed_[k]])).norm());
+  if (hand > 1e-9 * diag_) hand_step_ = hand;
+  last_targets_ = targets;
+  std::vector<Vec3> x, wq, ww;
+  if (opt_.max_frame_move > 0 && hand_step_ > 0) {
+    std::vector<Vec3> x0;
+    forward(prev, Rg_, tg_, x0, wq, ww);
+    const Eigen::AngleAxisd turn(bestR * Rg_.transpose());
+    auto blend = [&](double a, std::vector<double>& th, Eigen::Matrix3d& R, Vec3& T) {
+      th.resize(H);
+      for (int h = 0; h < H; ++h) th[h] = prev[h] + a * (best[h] - prev[h]);
+      R = Eigen::AngleAxisd(a * turn.angle(), turn.axis()).toRotationMatrix() * Rg_;
+      T = tg_ + a * (bestT - tg_);
+    };
+    auto largest_move = [&](double a) {
+      std::vector<double> th;
+      Eigen::Matrix3d R;
+      Vec3 T;
+      blend(a, th, R, T);
+      forward(th, R, T, x, wq, ww);
+      double m = 0;
+      for (int i = 0; i < n; ++i) m = std::max(m, (x[border_of_start_[i]] - x0[border_of_start_[i]]).norm());
+      return m;
+    };
+    const double limit = opt_.max_frame_move * hand_step_;
+    if (largest_move(1) > limit) {
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 12; ++k) (largest_move(0.5 * (lo + hi)) > limit ? hi : lo) = 0.5 * (lo + hi);
+      blend(lo, best, bestR, bestT);
+      F.limited = true;
+    }
+  }
   for (int h = 0; h < H; ++h) hinges_[h].theta = best[h];
   Rg_ = bestR;
   tg_ = bestT;
-  std::vector<Vec3> x, wq, ww;
   forward(best, Rg_, tg_, x, wq, ww);
   F.reach_error = (x[border_of_start_[grabbed_[0]]] - targets[0]).norm();
   // The border of the new sheet: the start points and the ends of turned hinges inside edges.
@@ -584,6 +620,7 @@ MakeValidResult make_valid(const Scene& scene) {
   po.reach_weight = 1;
   po.damping = 1e-4;
   po.max_iterations = 200;
+  po.max_frame_move = 0;
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   PaperDrag drag(flat, &R.tree, all, {}, po);

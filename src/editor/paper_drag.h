@@ -27,6 +27,7 @@ struct PaperDragOptions {
   int max_motion_points = 64;   // start points (evenly spaced) whose motion the solver weighs
   double straight_tolerance = 1e-3;  // a new crease must keep its length in 3D within this share
   bool kicks = true;            // kicked starts when a flat hinge chain cannot turn toward the target
+  double max_frame_move = 4;    // no point moves more than this times the hand's move in one frame (0: off)
 };
 
 // One frame of a drag: the scene (with any inserted points) and what it cost.
@@ -37,6 +38,7 @@ struct PaperFrame {
   double reach_error = 0;           // first grabbed point's distance from its target, scene units
   int iterations = 0;
   int hinges_turned = 0;
+  bool limited = false;             // the frame went only part of the way (max_frame_move)
 };
 
 class PaperDrag {
@@ -98,6 +100,8 @@ class PaperDrag {
   Vec3 rigid_center_ = Vec3::Zero();
   bool family_added_ = false;
   bool kicked_ = false;
+  std::vector<Vec3> last_targets_;  // the previous frame's targets
+  double hand_step_ = 0;            // the hand's last non-zero move in one frame
   Eigen::Matrix3d Rg_ = Eigen::Matrix3d::Identity();
   Vec3 tg_ = Vec3::Zero();
 };

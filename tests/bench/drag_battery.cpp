@@ -96,6 +96,7 @@ Row run(const std::string& name, const Scene& scene, const FoldResult& base, con
     if (worst / hand > r.jump) r.jump = worst / hand, r.jump_frame = k;
     for (size_t i = 0; i < prev.size(); ++i) prev[i] = s.contour[idx[i]];
   }
+  g.settle();  // the release, as in the studio
   const Scene& s = g.scene();
   r.inserted = int(s.pattern.size() - scene.pattern.size());
   r.solve_ms = median(ms);

@@ -616,10 +616,10 @@ MakeValidResult make_valid(const Scene& scene) {
   PaperDragOptions po;
   po.new_creases = 0;
   po.kicks = false;
-  po.max_active_hinges = 1 << 20;
+  po.max_active_hinges = 96;  // enough to follow a 256-point cone; more costs cubically
   po.reach_weight = 1;
   po.damping = 1e-4;
-  po.max_iterations = 200;
+  po.max_iterations = 80;
   po.max_frame_move = 0;
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;

@@ -61,10 +61,10 @@ void frame_at(const FoldResult& R, const Scene& s, Vec3& normal, Vec3& outward) 
 }
 
 Row run(const std::string& name, const Scene& scene, const FoldResult& base, const Vec3& offset, bool pinned,
-        editor::DragMode mode) {
+        editor::DragMode mode, bool make_valid = false) {
   Row r;
   r.scene = name;
-  r.mode = mode == editor::DragMode::Paper ? "paper" : "chain";
+  r.mode = mode == editor::DragMode::Paper ? "paper" : make_valid ? "chain + make valid" : "chain";
   r.pinned = pinned;
   double diag = 0;
   {
@@ -97,11 +97,18 @@ Row run(const std::string& name, const Scene& scene, const FoldResult& base, con
     for (size_t i = 0; i < prev.size(); ++i) prev[i] = s.contour[idx[i]];
   }
   g.settle();  // the release, as in the studio
-  const Scene& s = g.scene();
+  Scene valid;
+  if (make_valid) {  // the chain drag's contour moved to the nearest simple sheet's (timed as one more frame)
+    const auto t0 = std::chrono::steady_clock::now();
+    editor::MakeValidResult mv = editor::make_valid(g.scene());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    valid = mv.ok ? std::move(mv.scene) : g.scene();
+  }
+  const Scene& s = make_valid ? valid : g.scene();
   r.inserted = int(s.pattern.size() - scene.pattern.size());
   r.solve_ms = median(ms);
   r.solve_ms_max = *std::max_element(ms.begin(), ms.end());
-  r.reach = (s.contour[g.index_of_start()[0]] - target).norm() / diag;
+  r.reach = (make_valid ? (s.contour[0] - target).norm() : (s.contour[g.index_of_start()[0]] - target).norm()) / diag;
   const auto v = editor::contour_validity(s);
   r.chord = v.max_chord_stretch;
   r.edge = v.max_edge_error;
@@ -134,8 +141,9 @@ int main(int argc, char** argv) {
     for (const auto& [dname, d] : dirs)
       for (double m : moves)
         for (bool pinned : {false, true})
-          for (auto mode : {editor::DragMode::Chain, editor::DragMode::Paper}) {
-            Row r = run(name, scene, base, d * (m * diag), pinned, mode);
+          for (int k = 0; k < 3; ++k) {
+            const auto mode = k == 2 ? editor::DragMode::Paper : editor::DragMode::Chain;
+            Row r = run(name, scene, base, d * (m * diag), pinned, mode, k == 1);
             r.dir = dname;
             r.move = m;
             all.push_back(r);
@@ -148,12 +156,12 @@ int main(int argc, char** argv) {
           }
   }
   std::printf("\nDrag battery, %d contour points: %zu drags per mode (6 scenes x 4 directions x 4 moves x pin or not), "
-              "20 frames each\n\n", n, all.size() / 2);
+              "20 frames each\n\n", n, all.size() / 3);
   std::printf("| mode | fold max edge error: median | worst | <= 1 %% | <= 2 %% | reachable targets reached (0.5 %%) | "
               "reach, median | worst | "
               "chord stretch, worst | contour edge, worst | solve ms/frame, median | worst frame | jump, worst |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const char* mode : {"chain", "paper"}) {
+  for (const char* mode : {"chain", "chain + make valid", "paper"}) {
     std::vector<double> fm, reach, chord, edge, ms, msmax, jump;
     int le1 = 0, le2 = 0, count = 0, reached = 0;
     for (const Row& r : all) {

@@ -201,3 +201,19 @@ TEST(Fold, SplitBudgetBoundsTheRecursionAndSaysSo) {
 }
 
 }  // namespace
+
+// A contour a little off an isometric sheet (every chord 0.5 % long: the sheet scaled up) folds with
+// about that error, not with the large errors of a contour no sheet is near.
+TEST(Fold, AContourHalfAPercentOffFoldsWithAboutThatError) {
+  for (const char* name : {"flat-rigid", "oblique-fold", "accordion", "cylinder", "cone", "curved-fold"}) {
+    Scene s = make_example(name, 48).scene;
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : s.contour) c += p;
+    c /= double(s.contour.size());
+    for (Vec3& p : s.contour) p = c + (p - c) * 1.005;
+    const FoldResult R = fold(s, s.settings);
+    ASSERT_TRUE(R.ok) << name;
+    EXPECT_LT(R.stats.max_rel_edge_error, 0.01) << name;
+    EXPECT_LT(R.stats.rms_edge_error, 0.006) << name;
+  }
+}

@@ -43,6 +43,26 @@ std::string square(double scale = 1, bool clockwise = false) {
   }
   return points_json(p, c);
 }
+// A convex hexagon with points along its edges, written with 12 significant digits: its collinear
+// points have cross products of about 1e-13 either way.
+std::string hexagon_12_digits() {
+  std::ostringstream o;
+  o.precision(12);
+  std::vector<std::array<double, 2>> p;
+  for (int k = 0; k < 6; ++k) {
+    const double a0 = M_PI / 3 * k, a1 = M_PI / 3 * (k + 1);
+    for (int j = 0; j < 5; ++j) {
+      const double s = j / 5.0;
+      p.push_back({(1 - s) * std::cos(a0) + s * std::cos(a1), (1 - s) * std::sin(a0) + s * std::sin(a1)});
+    }
+  }
+  o << "{\"pattern\": [";
+  for (size_t i = 0; i < p.size(); ++i) o << (i ? "," : "") << "[" << p[i][0] << "," << p[i][1] << "]";
+  o << "], \"contour\": [";
+  for (size_t i = 0; i < p.size(); ++i) o << (i ? "," : "") << "[" << p[i][0] << "," << p[i][1] << ",0]";
+  o << "]}";
+  return o.str();
+}
 std::string circle(int n) {
   std::vector<std::array<double, 2>> p;
   std::vector<std::array<double, 3>> c;
@@ -79,6 +99,7 @@ const std::vector<Row>& rows() {
       {"self_intersecting", [] { return points_json({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}}); }, ".json", 2, "self_intersecting"},
       {"non_convex", [] { return points_json({{0, 0}, {2, 0}, {2, 2}, {1, 0.5}, {0, 2}}, {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 0.5, 0}, {0, 2, 0}}); }, ".json", 2, "non_convex"},
       {"counter_clockwise", [] { return square(); }, ".json", 0, ""},
+      {"collinear_points_12_digits", [] { return hexagon_12_digits(); }, ".json", 0, ""},
       {"clockwise", [] { return square(1, true); }, ".json", 0, ""},
       {"contour_stretched_far", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {5, 0, 0}, {5, 5, 0}, {0, 1, 0}}); }, ".json", 0, "stretched_edge"},
       {"no_isometric_sheet", [] { return points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0.2, 0, 0}, {0.8, 0, 0}, {1, 1, 0}, {0, 1, 0}}); }, ".json", 0, "distorted"},

@@ -207,14 +207,26 @@ MeshStats compute_stats(const FoldMesh& M) {
 
 namespace {
 // Where the mesh is furthest from isometric: the worst edge, named by its contour points (or the
-// nearest one), how far off, and how many edges are beyond the threshold.
-Message distortion_message(const FoldMesh& M, int contour_points, double threshold) {
-  size_t worst = 0;
+// nearest one), how far off, and how many edges are beyond the threshold. The mesh edges of contour
+// edge `reported` (already named by a stretched_edge warning, -1 if none) are left out: one problem,
+// one message. Returns a message with an empty code when nothing is left to say.
+Message distortion_message(const FoldMesh& M, int contour_points, double threshold, int reported) {
+  auto on_reported = [&](size_t e) {
+    if (reported < 0 || M.edge_class[e] != EdgeClass::Boundary) return false;
+    const int a = reported, b = (reported + 1) % contour_points;
+    const auto [u, v] = M.edges[e];
+    return (u == a || u == b || u >= contour_points) && (v == a || v == b || v >= contour_points) &&
+           (u == a || u == b || v == a || v == b);
+  };
+  size_t worst = M.edges.size();
   int over = 0;
   for (size_t e = 0; e < M.edges.size(); ++e) {
+    if (on_reported(e)) continue;
+    if (worst == M.edges.size()) worst = e;
     if (M.edge_rel_error[e] > M.edge_rel_error[worst]) worst = e;
     over += M.edge_rel_error[e] > threshold;
   }
+  if (worst == M.edges.size() || M.edge_rel_error[worst] <= threshold) return {Message::Severity::Warning, "", "", -1};
   const auto [u, v] = M.edges[worst];
   const Vec2 mid = 0.5 * (M.pattern[u] + M.pattern[v]);
   int near = 0;
@@ -243,7 +255,7 @@ Message distortion_message(const FoldMesh& M, int contour_points, double thresho
   s << " is " << 100 * M.edge_rel_error[worst] << "% "
     << (M.edge_length[worst] > M.edge_pattern_length[worst] ? "longer" : "shorter") << " than in the pattern ("
     << over << (over == 1 ? " edge" : " edges") << " off by more than " << 100 * threshold
-    << "%): this contour may have no isometric sheet; the error colours show where";
+    << "%): this contour may have no isometric sheet";
   return {Message::Severity::Warning, "distorted", s.str(), index};
 }
 }  // namespace
@@ -291,8 +303,13 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
-  if (options.distortion_warning > 0 && R.stats.max_rel_edge_error > options.distortion_warning)
-    R.warnings.push_back(distortion_message(R.mesh, int(scene.pattern.size()), options.distortion_warning));
+  if (options.distortion_warning > 0 && R.stats.max_rel_edge_error > options.distortion_warning) {
+    int reported = -1;  // a stretched contour edge is already its own warning
+    for (const auto& w : R.warnings)
+      if (w.code == "stretched_edge") reported = w.index;
+    Message m = distortion_message(R.mesh, int(scene.pattern.size()), options.distortion_warning, reported);
+    if (!m.code.empty()) R.warnings.push_back(std::move(m));
+  }
   R.ok = true;
   return R;
 }

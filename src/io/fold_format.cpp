@@ -185,7 +185,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   }
   static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
   std::map<int, std::vector<int>> border;  // vertex -> border neighbours
-  int border_edges = 0;
+  int border_edges = 0, creases = 0;  // creases: the file's mountain and valley edges
   for (size_t e = 0; e < E.size(); ++e) {
     const json& ev = E[e];
     if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_integer() || !ev[1].is_number_integer()) {
@@ -207,6 +207,8 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       border[u].push_back(v);
       border[v].push_back(u);
       ++border_edges;
+    } else if (A[e] == "M" || A[e] == "m" || A[e] == "V" || A[e] == "v") {
+      ++creases;
     }
   }
   if (border_edges == 0) {
@@ -254,6 +256,12 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   }
   if (folded < 0)
     L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; opened as a flat sheet", -1});
+  // Until prescribed creases land, say plainly that the file's own creases are not what folds it.
+  if (creases > 0)
+    L.warnings.push_back({Message::Severity::Warning, "unused_creases",
+                          "the file's " + std::to_string(creases) + " interior crease" + (creases == 1 ? " was" : "s were") +
+                              " not used: paperfold folds from the border",
+                          -1});
   L.scene = std::move(s);
   return L;
 }

@@ -412,3 +412,21 @@ TEST(SvgOutline, PolygonAndPathImportAsAFlatSheet) {
   EXPECT_EQ(io::parse_svg_outline(R"(<svg><path d="M 0 0 L 1 0 L 1 1"/></svg>)").errors[0].code, "open_path");
   EXPECT_EQ(io::parse_svg_outline("<svg><rect/></svg>").errors[0].code, "no_outline");
 }
+
+TEST(FoldFormat, SaysWhenTheFilesCreasesAreNotUsed) {
+  const std::string with_crease = R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],
+    "faces_vertices": [[0,1,2],[0,2,3]]})";
+  io::SceneLoad L = io::parse_fold(with_crease, "square.fold");
+  ASSERT_TRUE(L.ok());
+  bool said = false;
+  for (const auto& w : L.warnings)
+    if (w.code == "unused_creases") {
+      said = true;
+      EXPECT_EQ(w.text, "the file's 1 interior crease was not used: paperfold folds from the border");
+    }
+  EXPECT_TRUE(said);
+  std::string flat_only = with_crease;
+  flat_only.replace(flat_only.find("\"V\""), 3, "\"F\"");
+  for (const auto& w : io::parse_fold(flat_only, "square.fold").warnings) EXPECT_NE(w.code, "unused_creases");
+}

@@ -8,7 +8,7 @@ struct ViewArgs {
   std::string scene;       // empty: the embedded default
   std::string screenshot;  // PNG path
   int level = -1;
-  std::string size = "1280x720";
+  std::string size = "1400x900";  // the whole panel fits (the studio opens at 1400x820)
   std::string camera = "iso";
   int scale = 1;
   int bench_drag = 0;       // > 0: time this many simulated drag frames (fold + upload + draw) and print the median

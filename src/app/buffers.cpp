@@ -21,11 +21,11 @@ vec3 colormap(float t) {  // blue -> cyan -> yellow -> red
 }
 
 vec3 level_color(int level) {
-  float h = std::fmod(level * 0.61803f, 1.0f) * 6;
-  int i = int(h);
-  float f = h - i;
-  vec3 rgb[6] = {{1, f, 0}, {1 - f, 1, 0}, {0, 1, f}, {0, 1 - f, 1}, {f, 0, 1}, {1, 0, 1 - f}};
-  return rgb[i % 6] * 0.85f;
+  // Green, olive, brown, orange, violet: none of them is a crease colour (red, blue), the stretched
+  // edges' magenta, the new folds' yellow, the hover's cyan or the grey of splits that are no crease.
+  static const vec3 palette[5] = {{0.1f, 0.6f, 0.2f}, {0.5f, 0.5f, 0.0f}, {0.55f, 0.3f, 0.1f}, {0.95f, 0.55f, 0.1f},
+                                  {0.5f, 0.35f, 0.75f}};
+  return palette[((level % 5) + 5) % 5];
 }
 
 void push_line(std::vector<float>& v, const vec3& p, const vec3& q, const vec4& c) {
@@ -42,7 +42,7 @@ void upload_mesh(App& a) {
   const auto& splits = a.result.tree.splits;
   // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
   std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
-  std::vector<float> l2, flat2;
+  std::vector<float> l2, flat2, curved2;
   // A split is a crease when the sheet bends somewhere along it; the others (chords of flat pieces)
   // are drawn thin and grey in the pattern view, so they do not read as folds.
   std::vector<char> crease(splits.size(), 0);
@@ -57,30 +57,40 @@ void upload_mesh(App& a) {
     const EdgeClass c = M.edge_class[e];
     const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth;
     vec4& col = edge_color[e];
+    const bool is_crease = c == EdgeClass::Mountain || c == EdgeClass::Valley;
+    const bool bent = s >= 0 && s < int(splits.size()) && splits[s].kind != SplitKind::Straight;
     if (new_fold) {
-      col = vec4(1.0f, 0.85f, 0.0f, 1);
+      col = vec4(kNewFold, 1);
       push_line(l2, pu, pv, col);
+      if (bent) push_line(curved2, pu, pv, vec4(0.97f, 0.97f, 0.97f, 1));
       continue;
     }
     if (a.show_error) {
-      col = vec4(colormap(float(M.edge_rel_error[e] / std::max(1e-9f, a.error_max))), 1);
-      push_line(l2, pu, pv, col);
+      // The triangles carry the error colours; creases stay visible as dark lines, and the outline.
+      if (is_crease && a.show_creases) {
+        col = vec4(0.12f, 0.12f, 0.12f, 1);
+        push_line(flat2, pu, pv, col);  // thin in the pattern view
+      } else if (c == EdgeClass::Boundary) {
+        col = vec4(0.25f, 0.22f, 0.2f, 1);
+        push_line(l2, pu, pv, col);
+      }
       continue;
     }
-    if (a.show_creases && (c == EdgeClass::Mountain || c == EdgeClass::Valley)) {
+    if (a.show_creases && is_crease) {
       float k = std::clamp(float(std::abs(M.edge_dihedral[e]) / 3.1416f) * 1.5f + 0.35f, 0.35f, 1.0f);
-      vec3 mv = c == EdgeClass::Mountain ? vec3(0.9f, 0.1f, 0.1f) : vec3(0.1f, 0.25f, 0.95f);
-      col = vec4(glm::mix(vec3(0.95f), mv, k), 1);
+      col = vec4(glm::mix(vec3(0.95f), c == EdgeClass::Mountain ? kMountain : kValley, k), 1);
     } else if (c == EdgeClass::Boundary) {
       col = vec4(0.25f, 0.22f, 0.2f, 1);
       push_line(l2, pu, pv, col);
     } else if (a.wireframe) {
-      col = vec4(0.55f, 0.55f, 0.6f, 1);
+      col = vec4(0.5f, 0.5f, 0.5f, 1);  // neutral: blue is a valley
       push_line(l2, pu, pv, col);
     }
     if (a.show_folds2d && s >= 0 && s < int(splits.size())) {
       if (crease[s]) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
       else push_line(flat2, pu, pv, vec4(0.55f, 0.55f, 0.55f, 1));
+      // A curved or kinked fold: a light core along its line, so it reads apart from a straight one.
+      if (bent) push_line(curved2, pu, pv, vec4(0.97f, 0.97f, 0.97f, 1));
     }
   }
   std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
@@ -141,6 +151,7 @@ void upload_mesh(App& a) {
   a.sheet2d.upload(s2);
   a.lines2d.upload(l2);
   a.flat2d.upload(flat2);
+  a.curved2d.upload(curved2);
   a.shown_stats = compute_stats(M);
   a.mesh_dirty = false;
 }
@@ -152,10 +163,10 @@ void upload_points(App& a) {
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
   for (size_t i = 0; i < a.scene.contour.size(); ++i) {
-    vec4 c(0.95f, 0.55f, 0.1f, 1);
-    if (a.pinned.count(int(i))) c = vec4(0.8f, 0.1f, 0.1f, 1);
-    if (a.selection.contains(int(i))) c = vec4(0.15f, 0.8f, 0.25f, 1);
-    if (int(i) == a.hovered) c = vec4(1.0f, 1.0f, 0.3f, 1);
+    vec4 c(kPoint, 1);
+    if (a.pinned.count(int(i))) c = vec4(kPinned, 1);
+    if (a.selection.contains(int(i))) c = vec4(kSelected, 1);
+    if (int(i) == a.hovered) c = vec4(kHovered, 1);
     vec3 x = to_glm(a.scene.contour[i]);
     p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
     p2.insert(p2.end(), {float(a.scene.pattern[i].x()), float(a.scene.pattern[i].y()), 0.0f, c.r, c.g, c.b, c.a});
@@ -164,7 +175,7 @@ void upload_points(App& a) {
   a.points2d.upload(p2);
   // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
   std::vector<float> f3, f2;
-  const vec4 magenta(0.9f, 0.0f, 0.8f, 1);
+  const vec4 magenta(kStretched, 1);
   for (int e : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
     size_t j = (e + 1) % a.scene.contour.size();
     push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);

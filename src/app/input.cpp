@@ -195,9 +195,9 @@ void keys(App& a) {
       take_screenshot(a);
     } else if (key == GLFW_KEY_F && !ctrl) {
       frame_all(a);
-    } else if (key == GLFW_KEY_PAGE_UP) {
+    } else if (key == GLFW_KEY_PAGE_DOWN) {  // down the page: deeper into the recursion
       a.stepper.next();
-    } else if (key == GLFW_KEY_PAGE_DOWN) {
+    } else if (key == GLFW_KEY_PAGE_UP) {
       a.stepper.previous();
     }
   }

@@ -3,6 +3,9 @@
 #include "app/studio.h"
 
 
+#include <cstdio>
+#include <string_view>
+
 #include "io/mesh_formats.h"
 
 namespace paperfold::app {
@@ -12,31 +15,82 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 
+namespace {
+
+// Readable labels for the fold options; the tooltip keeps the `settings` name and the help text.
+// `percent`: the value is a share shown (and typed) in percent.
+struct OptionLabel {
+  const char* name;
+  const char* label;
+  bool percent;
+};
+constexpr OptionLabel kOptionLabels[] = {
+    {"length_tolerance", "straight fold tolerance %", true},
+    {"planarity_tolerance", "planar piece tolerance %", true},
+    {"edge_search", "chord ends along edges", false},
+    {"curved_folds", "curved folds (cubics)", false},
+    {"kinked_folds", "kinked folds", false},
+    {"compare_straight", "compare with straight only", false},
+    {"curved_min_gain", "curved fold min gain %", true},
+    {"split_min_gain", "split min gain %", true},
+    {"curve_solver", "curve solver", false},
+    {"solver_max_iterations", "solver iterations", false},
+    {"min_region_size", "min region (spacings)", false},
+    {"max_points", "max contour points", false},
+    {"max_depth", "max depth", false},
+    {"max_splits", "max splits", false},
+    {"mesh_shape_bound", "mesh shape bound", false},
+    {"mesh_max_edge", "max mesh edge %", true},
+    {"stretch_tolerance", "stretch warning %", true},
+    {"distortion_warning", "distortion warning %", true},
+    {"flat_angle_degrees", "flat below (degrees)", false},
+};
+
+const OptionLabel* label_of(const char* name) {
+  for (const auto& l : kOptionLabels)
+    if (std::string_view(l.name) == name) return &l;
+  return nullptr;
+}
+
+}  // namespace
+
 void option_widgets(App& a) {
   bool changed = false;
   for (const auto& f : fold_option_fields()) {
     ImGui::PushID(f.name);
+    const OptionLabel* L = label_of(f.name);
+    const char* label = L ? L->label : f.name;
+    const bool percent = L && L->percent;
     if (f.type == OptionField::Type::Bool) {
-      changed |= ImGui::Checkbox(f.name, f.as_bool(a.options));
+      changed |= ImGui::Checkbox(label, f.as_bool(a.options));
+    } else if (std::string_view(f.name) == "curve_solver") {
+      int v = *f.as_int(a.options);
+      if (ImGui::Combo(label, &v, "Levenberg-Marquardt (Eigen)\0L-BFGS (LBFGSpp)\0")) {
+        *f.as_int(a.options) = v;
+        changed = true;
+      }
     } else if (f.type == OptionField::Type::Int) {
       int v = *f.as_int(a.options);
-      if (ImGui::InputInt(f.name, &v)) {
+      if (ImGui::InputInt(label, &v)) {
         *f.as_int(a.options) = std::clamp(v, int(f.min_value), int(f.max_value));
         changed = true;
       }
     } else {
-      double v = *f.as_double(a.options);
-      if (ImGui::InputDouble(f.name, &v, 0, 0, "%.6g", ImGuiInputTextFlags_EnterReturnsTrue)) {
-        if (v >= f.min_value && v <= f.max_value) {
-          *f.as_double(a.options) = v;
+      const double k = percent ? 100 : 1;
+      double v = *f.as_double(a.options) * k;
+      if (ImGui::InputDouble(label, &v, 0, 0, "%.6g", ImGuiInputTextFlags_EnterReturnsTrue)) {
+        if (v / k >= f.min_value && v / k <= f.max_value) {
+          *f.as_double(a.options) = v / k;
           changed = true;
         } else {
-          a.messages = {{Message::Severity::Error, "bad_option",
-                         std::string(f.name) + " must be in [" + std::to_string(f.min_value) + ", " + std::to_string(f.max_value) + "]", -1}};
+          char text[160];
+          std::snprintf(text, sizeof text, "%s must be in [%.6g, %.6g]%s", label, f.min_value * k, f.max_value * k,
+                        percent ? " %" : "");
+          set_status(a, text, true);
         }
       }
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.help);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(settings: \"%s\")", f.help, f.name);
     ImGui::PopID();
   }
   if (ImGui::Button("Reset to defaults")) {
@@ -45,7 +99,8 @@ void option_widgets(App& a) {
   }
   if (changed) {
     a.scene.settings = a.options;
-    a.unsaved = true;
+    a.settings_changed = true;
+    update_unsaved(a);
     request_fold(a);
   }
 }
@@ -89,20 +144,27 @@ void panel(App& a) {
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
   ImGui::Begin("paperfold", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::PopStyleColor();
+  // Labels sit right of their items: items take a fixed width so the labels fit the panel.
+  ImGui::PushItemWidth(ImGui::GetFontSize() * 12);
   ImGui::Text("%s%s", a.scene.name.c_str(), a.unsaved ? " *" : "");
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::InputText("path", a.path_buffer, sizeof a.path_buffer);
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##path", a.path_buffer, sizeof a.path_buffer);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("scene file: .json, .fold or .svg (Open), .json (Save)");
     if (ImGui::Button("Open")) ask_or_do(a, App::Pending::OpenFile, a.path_buffer);
     ImGui::SameLine();
     if (ImGui::Button("Save")) save_scene(a);
     ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo("##examples", "Examples")) {
       for (size_t i = 0; i < assets::count(); ++i) {
         if (ImGui::Selectable(assets::name_at(i))) ask_or_do(a, App::Pending::OpenExample, assets::name_at(i));
       }
       ImGui::EndCombo();
     }
-    ImGui::InputText("export", a.export_buffer, sizeof a.export_buffer);
+    const float button = ImGui::CalcTextSize("Export").x + 2 * ImGui::GetStyle().FramePadding.x;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - button - ImGui::GetStyle().ItemSpacing.x);
+    ImGui::InputText("##export", a.export_buffer, sizeof a.export_buffer);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("mesh file by extension: %s", io::supported_mesh_extensions());
     ImGui::SameLine();
     if (ImGui::Button("Export") && a.have_result) {
@@ -110,14 +172,18 @@ void panel(App& a) {
       o.obj_textured = a.export_textured;
       o.texture_image = a.image_path;
       std::string err = io::write_mesh_file(a.export_buffer, shown_mesh(a), a.result.tree, a.scene.name, o);
-      a.status = err.empty() ? std::string("exported ") + a.export_buffer : err;
+      set_status(a, err.empty() ? "exported " + shown_path(a.export_buffer) : err, !err.empty());
     }
     ImGui::Checkbox("OBJ with texture", &a.export_textured);
     if (ImGui::Button("Undo")) step_history(a, false);
     ImGui::SameLine();
     if (ImGui::Button("Redo")) step_history(a, true);
     ImGui::SameLine();
-    ImGui::TextDisabled("%zu edits", a.history.size());
+    const size_t c = a.history.cursor();
+    if (!a.unsaved) ImGui::TextDisabled("saved");
+    else if (a.saved_cursor == std::string::npos || a.settings_changed) ImGui::TextDisabled("unsaved changes");
+    else ImGui::TextDisabled("%zu edit%s since saved", c > a.saved_cursor ? c - a.saved_cursor : a.saved_cursor - c,
+                             (c > a.saved_cursor ? c - a.saved_cursor : a.saved_cursor - c) == 1 ? "" : "s");
   }
   if (ImGui::CollapsingHeader("Edit", ImGuiTreeNodeFlags_DefaultOpen)) {
     int mode = int(a.drag_mode);
@@ -148,7 +214,17 @@ void panel(App& a) {
     ImGui::Checkbox("draft while dragging", &a.draft_while_dragging);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Fold with straight folds only during a drag (fast), with every option on release.");
-    ImGui::TextDisabled("%zu selected, %zu pinned. Drag points; hold X/Y/Z for an axis.", a.selection.points.size(), a.pinned.size());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%zu selected, %zu pinned. Drag points; hold X, Y or Z to move along that axis.",
+                       a.selection.points.size(), a.pinned.size());
+    ImGui::PopStyleColor();
+    if (a.hovered >= 0 && a.hovered < int(a.scene.contour.size())) {
+      const Vec2& p = a.scene.pattern[a.hovered];
+      const Vec3& q = a.scene.contour[a.hovered];
+      ImGui::TextWrapped("point %d: pattern (%.4g, %.4g), 3D (%.4g, %.4g, %.4g)", a.hovered, p.x(), p.y(), q.x(), q.y(), q.z());
+    } else {
+      ImGui::TextDisabled("hover a point for its index and position");
+    }
   }
   if (ImGui::CollapsingHeader("Levels", ImGuiTreeNodeFlags_DefaultOpen)) {
     int level = a.stepper.level;
@@ -158,7 +234,10 @@ void panel(App& a) {
     if (ImGui::Button("next >")) a.stepper.next();
     ImGui::SameLine();
     ImGui::Checkbox("play", &a.stepper.playing);
-    if (a.stepper.level < a.stepper.depth) ImGui::TextColored(ImVec4(0.8f, 0.6f, 0, 1), "level %d folds in yellow", a.stepper.level);
+    ImGui::SameLine();
+    ImGui::TextDisabled("PgDn deeper, PgUp back");
+    if (a.stepper.level < a.stepper.depth)
+      ImGui::TextColored(ImVec4(kNewFold.r * 0.8f, kNewFold.g * 0.8f, kNewFold.b * 0.8f, 1), "level %d: its new folds in yellow", a.stepper.level);
   }
   if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool ch = false;
@@ -168,33 +247,51 @@ void panel(App& a) {
     ImGui::SameLine();
     ch |= ImGui::Checkbox("folds 2D", &a.show_folds2d);
     ch |= ImGui::Checkbox("edge length error", &a.show_error);
-    ch |= ImGui::SliderFloat("error range", &a.error_max, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
-    // Legend of the error colour map.
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    ImVec2 p = ImGui::GetCursorScreenPos();
-    for (int i = 0; i < 64; ++i) {
-      vec3 c = colormap(i / 63.0f);
-      dl->AddRectFilled(ImVec2(p.x + i * 4, p.y), ImVec2(p.x + i * 4 + 4, p.y + 12), ImColor(c.r, c.g, c.b));
+    float error_pct = 100 * a.error_max;
+    if (ImGui::SliderFloat("error range", &error_pct, 0.1f, 20.0f, "%.1f %%", ImGuiSliderFlags_Logarithmic)) {
+      a.error_max = error_pct / 100;
+      ch = true;
     }
-    ImGui::Dummy(ImVec2(256, 14));
-    ImGui::Text("0%%%*s%.1f%%", 40, "", 100 * a.error_max);
-    ImGui::TextColored(ImVec4(0.9f, 0.1f, 0.1f, 1), "mountain");
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.1f, 0.25f, 0.95f, 1), "valley");
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.9f, 0.0f, 0.8f, 1), "stretched contour edge");
-    ImGui::SliderFloat("flag contour edges off by", &a.flag_tolerance, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
+    // The legend of what is on screen: the error colour map, or creases and fold lines.
+    if (a.show_error) {
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      ImVec2 p = ImGui::GetCursorScreenPos();
+      for (int i = 0; i < 64; ++i) {
+        vec3 c = colormap(i / 63.0f);
+        dl->AddRectFilled(ImVec2(p.x + i * 4, p.y), ImVec2(p.x + i * 4 + 4, p.y + 12), ImColor(c.r, c.g, c.b));
+      }
+      ImGui::Dummy(ImVec2(256, 14));
+      ImGui::Text("0 %%");
+      ImGui::SameLine(256 - ImGui::CalcTextSize("00.0 %").x + ImGui::GetStyle().WindowPadding.x);
+      ImGui::Text("%.1f %%", 100 * a.error_max);
+      ImGui::TextDisabled("edge length error; creases: dark lines");
+    } else {
+      ImGui::TextColored(ImVec4(kMountain.r, kMountain.g, kMountain.b, 1), "mountain");
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(kValley.r, kValley.g, kValley.b, 1), "valley");
+      ImGui::SameLine();
+      ImGui::TextDisabled("creases");
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      ImGui::TextWrapped("pattern view: fold lines take a colour per level; thin grey ones are no crease; a light core marks a curved fold");
+      ImGui::PopStyleColor();
+    }
+    ImGui::TextColored(ImVec4(kStretched.r, kStretched.g, kStretched.b, 1), "stretched contour edge:");
+    float flag_pct = 100 * a.flag_tolerance;
+    if (ImGui::SliderFloat("off by more than", &flag_pct, 0.1f, 20.0f, "%.1f %%", ImGuiSliderFlags_Logarithmic))
+      a.flag_tolerance = flag_pct / 100;
     ImGui::Checkbox("##grid", &a.show_grid);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("grid lines on the sheet");
     ImGui::SameLine();
     ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SetNextItemWidth(a.image.get() ? 150.0f : 230.0f);
+    const float load = ImGui::CalcTextSize("Load image").x + 2 * ImGui::GetStyle().FramePadding.x;
+    const float none = a.image.get() ? ImGui::CalcTextSize("No image").x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x : 0;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - load - none - ImGui::GetStyle().ItemSpacing.x);
     ImGui::InputText("##image", a.image_buffer, sizeof a.image_buffer);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("an image (PNG, JPEG, ...) over the pattern's bounding square");
     ImGui::SameLine();
     if (ImGui::Button("Load image")) {
       std::string err = load_image(a, a.image_buffer);
-      a.status = err.empty() ? "image " + a.image_path : err;
+      set_status(a, err.empty() ? "image " + shown_path(a.image_path) : err, !err.empty());
     }
     if (a.image.get()) {
       ImGui::SameLine();
@@ -212,22 +309,39 @@ void panel(App& a) {
   }
   if (ImGui::CollapsingHeader("Fold options")) option_widgets(a);
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen) && a.have_result) {
+    // Of what is shown: the level's mesh and folds when the recursion is cut.
     const MeshStats& s = a.shown_stats;
-    ImGui::Text("vertices %d  triangles %d", s.vertices, s.triangles);
-    ImGui::Text("folds: %d straight, %d curved, %d kinked; depth %d", a.result.straight_folds, a.result.curved_folds,
-                a.result.kinked_folds, a.result.depth);
-    ImGui::Text("edge error: mean %.3f%%  max %.3f%%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
-    ImGui::Text("area ratio %.4f   fold %.2f ms", s.area_ratio, a.result.time_ms);
+    const bool cut = a.stepper.level < a.stepper.depth;
+    int folds[3] = {0, 0, 0};
+    for (const Split& sp : a.result.tree.splits)
+      if (!cut || sp.level <= a.stepper.level) ++folds[int(sp.kind)];
+    if (cut) ImGui::Text("level %d of %d", a.stepper.level, a.result.depth);
+    ImGui::TextWrapped("vertices %d, triangles %d", s.vertices, s.triangles);
+    ImGui::TextWrapped("folds: %d straight, %d curved, %d kinked; depth %d", folds[0], folds[1], folds[2], a.result.depth);
+    ImGui::TextWrapped("edge error: mean %.3f %%, max %.3f %%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
+    ImGui::TextWrapped("area ratio %.4f, fold %.2f ms", s.area_ratio, a.result.time_ms);
   }
   if (a.worker.busy()) ImGui::TextColored(ImVec4(0.2f, 0.5f, 0.9f, 1), "folding... %c", "|/-\\"[int(ImGui::GetTime() * 8) % 4]);
-  // Warnings, errors and the last action's result, under the statistics they are about.
-  for (const auto& m : a.messages) {  // wrapped: they name the element and can be long
+  // Warnings and errors of the sheet on screen, each with "show" when it names a point or an edge.
+  for (size_t k = 0; k < a.messages.size(); ++k) {
+    const Message& m = a.messages[k];
+    if (m.index >= 0 && m.index < int(a.scene.contour.size())) {
+      ImGui::PushID(int(k));
+      if (ImGui::SmallButton("show")) show_message(a, m);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame contour point %d and turn the error colours on", m.index);
+      ImGui::PopID();
+      ImGui::SameLine();
+    }
     ImGui::PushStyleColor(ImGuiCol_Text, m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1)
-                                                                                : ImVec4(0.75f, 0.5f, 0, 1));
+                                                                                : ImVec4(0.7f, 0.45f, 0, 1));
     ImGui::TextWrapped("%s", m.text.c_str());
     ImGui::PopStyleColor();
   }
-  if (!a.status.empty()) ImGui::TextWrapped("%s", a.status.c_str());
+  if (!a.status.empty()) {
+    if (a.status_error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.85f, 0.1f, 0.1f, 1));
+    ImGui::TextWrapped("%s", a.status.c_str());
+    if (a.status_error) ImGui::PopStyleColor();
+  }
   if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Combo("of", &a.shot_target, "window\0pattern view\0sheet view\0");
     ImGui::Combo("scale", &a.shot_scale, "1x\0" "1x\0" "2x\0" "2x\0" "4x\0");
@@ -235,7 +349,14 @@ void panel(App& a) {
     if (ImGui::Button("Save PNG (F12)")) take_screenshot(a);
     if (!a.last_shot.empty()) ImGui::TextWrapped("%s", a.last_shot.c_str());
   }
+  ImGui::PopItemWidth();
+  a.panel_content_height = ImGui::GetCursorPosY() + ImGui::GetScrollY();
   ImGui::End();
+  // Under the cursor in a view: the point's index and position.
+  if (a.hovered >= 0 && a.hovered < int(a.scene.contour.size()) && !a.drag.gesture && !ImGui::GetIO().WantCaptureMouse) {
+    const Vec3& q = a.scene.contour[a.hovered];
+    ImGui::SetTooltip("point %d  (%.3g, %.3g, %.3g)", a.hovered, q.x(), q.y(), q.z());
+  }
   // Box selection rectangle.
   if (a.drag.boxing) {
     ImGui::GetForegroundDrawList()->AddRect(ImVec2(a.drag.box_start.x, a.drag.box_start.y),

@@ -50,7 +50,7 @@ void take_screenshot(App& a) {
   std::snprintf(name, sizeof name, "paperfold-%03d.png", ++a.shot_counter);
   std::string path = a.shot_dir + "/" + name;
   std::string err = screenshot(a, path, a.shot_target, a.shot_scale);
-  a.last_shot = err.empty() ? "saved " + path : err;
+  a.last_shot = err.empty() ? "saved " + shown_path(path) : err;
 }
 
 }  // namespace paperfold::app

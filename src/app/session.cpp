@@ -3,6 +3,7 @@
 #include "app/studio.h"
 
 #include <cstdio>
+#include <filesystem>
 
 
 #include "editor/paper_drag.h"
@@ -48,7 +49,9 @@ void set_scene(App& a, const Scene& s, const std::string& path) {
   a.pinned.clear();
   a.have_result = false;
   a.stepper = {};
-  a.unsaved = false;
+  a.settings_changed = false;
+  a.saved_cursor = 0;
+  update_unsaved(a);
   request_fold(a);
 }
 
@@ -58,7 +61,7 @@ void collect(App& a) {
   if (!out) return;
   if (!out->result.ok) {
     a.messages = out->result.errors;
-    a.status = "kept the last good mesh";
+    set_status(a, "kept the last good mesh", true);
     return;
   }
   a.messages = out->result.warnings;
@@ -74,8 +77,9 @@ void collect(App& a) {
 void commit_edit(App& a, const Scene& before, const std::string& label) {
   auto cmd = editor::diff_command(label, before, a.scene);
   if (cmd.empty()) return;
+  if (a.saved_cursor > a.history.cursor()) a.saved_cursor = std::string::npos;  // the redo tail with the saved state goes
   a.history.push(std::move(cmd));
-  a.unsaved = true;
+  update_unsaved(a);
 }
 
 // Loads an image onto the sheet; on failure the message, and the current image stays.
@@ -88,34 +92,50 @@ std::string load_image(App& a, const std::string& path) {
   return {};
 }
 
+// A path as the user can find it again: absolute (relative paths are relative to the working folder).
+std::string shown_path(const std::string& path) {
+  std::error_code ec;
+  const auto p = std::filesystem::absolute(path, ec);
+  return ec ? path : p.lexically_normal().string();
+}
+
+void set_status(App& a, const std::string& text, bool error) {
+  a.status = text;
+  a.status_error = error;
+}
+
 void save_scene(App& a) {
   std::string err = io::save_scene_file(a.path_buffer, a.scene);
-  a.status = err.empty() ? std::string("saved ") + a.path_buffer : err;
+  set_status(a, err.empty() ? "saved " + shown_path(a.path_buffer) : err, !err.empty());
   if (err.empty()) {
     a.scene_path = a.path_buffer;
-    a.unsaved = false;
+    a.settings_changed = false;
+    a.saved_cursor = a.history.cursor();
+    update_unsaved(a);
   }
 }
 
 void open_scene(App& a, const std::string& path) {
   io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold crease pattern, .svg outline
-  if (!L.ok()) {
-    a.messages = L.errors;  // the current scene stays
+  if (!L.ok()) {  // the current scene stays, and so do its warnings: the sheet still has them
+    set_status(a, "could not open " + shown_path(path) + ": " + L.errors[0].text, true);
     return;
   }
   set_scene(a, *L.scene, save_path_for(path));
+  set_status(a, "opened " + shown_path(path), false);
   a.messages = L.warnings;
-  frame_all(a);
+  view_from_sheet(a);
 }
 
 void open_example(App& a, const std::string& name) {
   io::SceneLoad L = io::parse_scene_json(std::string(assets::find(name)), name);
   if (!L.ok()) {
-    a.messages = L.errors;
+    set_status(a, "could not open the example " + name + ": " + L.errors[0].text, true);
     return;
   }
   set_scene(a, *L.scene, name);
-  frame_all(a);
+  set_status(a, "opened the example " + name, false);
+  view_from_sheet(a);
 }
 
 void do_pending(App& a) {
@@ -159,9 +179,13 @@ void step_history(App& a, bool redo) {
     a.selection.clear();
     for (auto it = a.pinned.begin(); it != a.pinned.end();) it = *it >= int(a.scene.pattern.size()) ? a.pinned.erase(it) : std::next(it);
   }
-  a.unsaved = true;
+  update_unsaved(a);
   request_fold(a);
 }
+
+// Dirty when the settings changed or the history is not where it was saved: undo back to the saved
+// state is clean again.
+void update_unsaved(App& a) { a.unsaved = a.settings_changed || a.history.cursor() != a.saved_cursor; }
 
 // Moves the contour to the nearest one a simple sheet has (editor::make_valid); selection and pins
 // follow inserted points. The caller records the edit. Returns false (and shows why) when it cannot.
@@ -184,7 +208,7 @@ bool make_contour_valid(App& a) {
   else
     std::snprintf(text, sizeof text, "made valid: contour point %d moved most, by %.4g; %zu points inserted where folds meet the border",
                   mv.max_move_point, mv.max_move, inserted);
-  a.status = text;
+  set_status(a, text, false);
   return true;
 }
 

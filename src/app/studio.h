@@ -32,8 +32,19 @@ std::string_view find(std::string_view name);
 
 namespace paperfold::app {
 
-constexpr float kPanelWidth = 340;
+constexpr float kPanelWidth = 410;
 constexpr float kLineWidth = 2.5f;  // pixels: mesh edges and fold lines in both views
+
+// Colours that mean one thing each, in the views and in the panel's legend. Fold lines of the levels
+// take theirs from level_color(), a palette that avoids all of these.
+inline const glm::vec3 kMountain{0.9f, 0.1f, 0.1f};
+inline const glm::vec3 kValley{0.1f, 0.25f, 0.95f};
+inline const glm::vec3 kStretched{0.9f, 0.0f, 0.8f};  // contour edges off their pattern length
+inline const glm::vec3 kNewFold{1.0f, 0.85f, 0.0f};   // the shown level's new folds
+inline const glm::vec3 kHovered{0.0f, 0.75f, 0.85f};  // the point under the cursor
+inline const glm::vec3 kSelected{0.15f, 0.8f, 0.25f};
+inline const glm::vec3 kPinned{0.1f, 0.1f, 0.1f};
+inline const glm::vec3 kPoint{0.95f, 0.55f, 0.1f};
 constexpr std::chrono::microseconds kFoldWait{4000};  // how long a frame waits for a fold it asked for
 
 struct Camera3D {
@@ -76,8 +87,9 @@ struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
   render::VertexStream sheet3d, sheet2d, points3d, points2d;
-  render::LineStream lines2d, flat2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader;
-                                                        // flat2d: the pattern view's splits that are no crease (thin, grey)
+  render::LineStream lines2d, flat2d, curved2d, flagged3d, flagged2d;  // the 3D view's mesh edges are drawn by the sheet shader;
+                                                        // flat2d: the pattern view's splits that are no crease (thin, grey);
+                                                        // curved2d: a light core line on curved and kinked folds
   MeshStats shown_stats;        // statistics of the mesh on screen, computed once per new mesh
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
@@ -102,8 +114,11 @@ struct App {
   bool have_result = false;
   bool mesh_dirty = true;      // GPU buffers of the sheet need a rebuild
   std::vector<Message> messages;
-  std::string status;
-  bool unsaved = false;
+  std::string status;           // the last action's result (set_status), under the messages
+  bool status_error = false;
+  bool unsaved = false;          // = settings_changed || history.cursor() != saved_cursor (update_unsaved)
+  bool settings_changed = false;  // fold options edited since the last save or load
+  size_t saved_cursor = 0;        // history cursor of the saved state; npos when a new edit dropped it
 
   editor::Selection selection;
   editor::History history;
@@ -134,6 +149,7 @@ struct App {
   enum class Pending { None, Quit, OpenFile, OpenExample } pending = Pending::None;
   std::string pending_target;
   bool quit = false;
+  float panel_content_height = 0;  // the panel's content, for `view` to say whether the panel fits
   // --bench-drag's stage breakdown: when set, frame() waits for the GL work of each stage and adds
   // its milliseconds here (CPU panel + upload, pattern view, sheet view, ImGui draw).
   std::array<double, 4>* stage_ms = nullptr;
@@ -149,6 +165,9 @@ void set_scene(App& a, const Scene& s, const std::string& path);
 void collect(App& a);
 void commit_edit(App& a, const Scene& before, const std::string& label);
 void step_history(App& a, bool redo);
+void update_unsaved(App& a);
+std::string shown_path(const std::string& path);
+void set_status(App& a, const std::string& text, bool error);
 bool make_contour_valid(App& a);
 std::string load_image(App& a, const std::string& path);
 void save_scene(App& a);
@@ -164,6 +183,8 @@ glm::mat4 view_proj3(const App& a, float aspect);
 glm::vec3 eye3(const App& a);
 glm::mat4 view_proj2(const App& a, float aspect);
 void frame_all(App& a);
+void view_from_sheet(App& a);  // the 3D camera above the sheet, oriented like the pattern view
+void show_message(App& a, const Message& m);  // frames the point or edge a message names, error colours on
 bool set_camera(App& a, const std::string& name);
 void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale = 1);
 void layout_views(App& a);

@@ -171,6 +171,8 @@ int run_view(const ViewArgs& args) {
     return 1;
   }
   std::cout << "paperfold: wrote " << args.screenshot << "\n";
+  std::cout << "paperfold: panel content " << int(a.panel_content_height) << " of " << a.height << " px"
+            << (a.panel_content_height <= a.height ? " (fits)" : " (scrolls)") << "\n";
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // The studio's two views: cameras, layout, projection between window pixels and the views, drawing.
 #include "app/studio.h"
+#include "core/geometry.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -44,7 +45,10 @@ void frame_all(App& a) {
   auto b = bounds3(a);
   if (!b.isEmpty()) {
     a.cam3.target = to_glm(b.center());
-    a.cam3.distance = std::max(0.1f, float(b.diagonal().norm()) * 2.4f);
+    // The bounding sphere fits the narrower of the view's two fields of view (40 degrees vertical).
+    const float aspect = a.rect3.w / std::max(1.0f, a.rect3.h);
+    const float half = std::min(glm::radians(20.0f), std::atan(aspect * std::tan(glm::radians(20.0f))));
+    a.cam3.distance = std::max(0.1f, 1.1f * 0.5f * float(b.diagonal().norm()) / std::sin(half));
   }
   Eigen::AlignedBox2d p;
   for (const auto& q : a.scene.pattern) p.extend(q);
@@ -56,6 +60,39 @@ void frame_all(App& a) {
   }
 }
 
+// The 3D camera above the sheet's mean plane (the side the pattern is seen unmirrored from), tilted 30
+// degrees so the pattern's y axis points up on screen and its x axis right, as in the pattern view.
+void view_from_sheet(App& a) {
+  if (a.scene.pattern.size() < 3) return;
+  std::vector<Vec2> p2(a.scene.pattern.begin(), a.scene.pattern.end());
+  std::vector<Vec3> p3(a.scene.contour.begin(), a.scene.contour.end());
+  const RigidFit fit = fit_rigid(p2, p3);
+  const Vec3 ex = fit.rotation.col(0), ey = fit.rotation.col(1), n = fit.rotation.col(2);
+  const Vec3 d = (std::cos(0.52) * n - std::sin(0.52) * ey).normalized();  // from the target to the eye
+  a.cam3.pitch = float(std::clamp(std::asin(std::clamp(d.z(), -1.0, 1.0)), -1.45, 1.45));
+  const double h = std::hypot(d.x(), d.y());
+  a.cam3.yaw = h > 0.05 ? float(std::atan2(d.y(), d.x())) : float(std::atan2(-ex.x(), ex.y()) - 1.5708);
+  frame_all(a);
+}
+
+// Frames the point (or the contour edge) a message names, selects it and turns the error colours on.
+void show_message(App& a, const Message& m) {
+  const int n = int(a.scene.contour.size());
+  if (m.index < 0 || m.index >= n) return;
+  const int i = m.index, j = (i + 1) % n;
+  const bool edge = m.code == "stretched_edge" || m.text.find("contour edge") != std::string::npos;
+  const Vec3 p3 = edge ? Vec3(0.5 * (a.scene.contour[i] + a.scene.contour[j])) : a.scene.contour[i];
+  const Vec2 p2 = edge ? Vec2(0.5 * (a.scene.pattern[i] + a.scene.pattern[j])) : a.scene.pattern[i];
+  frame_all(a);
+  a.cam3.target = to_glm(p3);
+  a.cam3.distance *= 0.4f;
+  a.cam2.center = vec2(float(p2.x()), float(p2.y()));
+  a.cam2.half_height *= 0.4f;
+  a.selection.points = edge ? std::set<int>{i, j} : std::set<int>{i};
+  a.show_error = true;
+  a.mesh_dirty = true;
+}
+
 bool set_camera(App& a, const std::string& name) {
   if (name == "front") { a.cam3.yaw = -1.5708f; a.cam3.pitch = 0.0f; }
   else if (name == "back") { a.cam3.yaw = 1.5708f; a.cam3.pitch = 0.0f; }
@@ -63,6 +100,7 @@ bool set_camera(App& a, const std::string& name) {
   else if (name == "right") { a.cam3.yaw = 0.0f; a.cam3.pitch = 0.0f; }
   else if (name == "top") { a.cam3.yaw = -1.5708f; a.cam3.pitch = 1.55f; }
   else if (name == "iso") { a.cam3.yaw = -0.9f; a.cam3.pitch = 0.6f; }
+  else if (name == "sheet") { view_from_sheet(a); }
   else {
     float y, p;
     if (std::sscanf(name.c_str(), "%f,%f", &y, &p) != 2) return false;
@@ -112,13 +150,24 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
     a.flat2d.draw();
     glUniform1f(glGetUniformLocation(lp, "u_width"), kLineWidth * scale);
     a.lines2d.draw();
+    glUniform1f(glGetUniformLocation(lp, "u_width"), 0.9f * scale);
+    a.curved2d.draw();
   }
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f * scale);
   (flat ? a.flagged2d : a.flagged3d).draw();
   GLuint pp = a.shaders.point.get();
   glUseProgram(pp);
   glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
-  glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f * scale);
+  // Point markers shrink when the sheet is small on screen (zoomed far out), down to a third.
+  float extent = 0;  // the sheet's size in this view, pixels
+  if (flat) {
+    Eigen::AlignedBox2d b;
+    for (const Vec2& q : a.scene.pattern) b.extend(q);
+    extent = float(b.diagonal().norm()) / (2 * a.cam2.half_height) * float(ph) / scale;
+  } else {
+    extent = float(bounds3(a).diagonal().norm()) / (2 * a.cam3.distance * std::tan(glm::radians(20.0f))) * float(ph) / scale;
+  }
+  glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f * scale * std::clamp(extent / 350.0f, 0.35f, 1.0f));
   glEnable(GL_PROGRAM_POINT_SIZE);
   (flat ? a.points2d : a.points3d).draw(GL_POINTS);
   glDisable(GL_DEPTH_TEST);

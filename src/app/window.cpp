@@ -67,7 +67,7 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   }
   for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3, 4, 4, 4});
   for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
-  for (auto* s : {&a.lines2d, &a.flat2d, &a.flagged3d, &a.flagged2d}) s->init();
+  for (auto* s : {&a.lines2d, &a.flat2d, &a.curved2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
   return true;
 }
@@ -80,7 +80,7 @@ void close_window(App& a) {
   a.shaders = {};
   a.image.reset();
   for (auto* v : {&a.sheet3d, &a.sheet2d, &a.points3d, &a.points2d}) *v = {};
-  for (auto* l : {&a.lines2d, &a.flat2d, &a.flagged3d, &a.flagged2d}) *l = {};
+  for (auto* l : {&a.lines2d, &a.flat2d, &a.curved2d, &a.flagged3d, &a.flagged2d}) *l = {};
   glfwDestroyWindow(a.window);
   glfwTerminate();
 }
@@ -155,14 +155,14 @@ int run_studio(const std::string& scene_path) {
     std::cerr << "paperfold: " << error << "\n";
     return 2;
   }
-  if (!open_window(a, 1400, 820, true, error)) {
+  if (!open_window(a, 1400, 900, true, error)) {
     std::cerr << error;
     return 2;
   }
   if (const char* d = std::getenv("PAPERFOLD_SHOT_DIR")) a.shot_dir = d;
   a.worker.wait_idle();
   collect(a);
-  frame_all(a);
+  view_from_sheet(a);
   // For scripted end-to-end tests (tests/app/drag_e2e.sh): once the first frames are up, the window
   // pixel of each contour point in the 3D view, one "x y" line per point.
   const char* layout_out = std::getenv("PAPERFOLD_LAYOUT_OUT");

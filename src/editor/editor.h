@@ -63,6 +63,7 @@ class History {
   bool can_undo() const { return cursor_ > 0; }
   bool can_redo() const { return cursor_ < commands_.size(); }
   size_t size() const { return commands_.size(); }
+  size_t cursor() const { return cursor_; }  // commands applied: the state after the cursor-th edit
   const EditCommand* last() const { return cursor_ ? &commands_[cursor_ - 1] : nullptr; }
 
  private:

@@ -14,6 +14,8 @@
 
 namespace {
 
+constexpr int kPanel = 410;  // the studio panel's width (src/app/studio.h kPanelWidth)
+
 struct Image {
   int w = 0, h = 0;
   std::vector<unsigned char> rgb;
@@ -69,7 +71,7 @@ Image view(const std::string& scene, const std::string& extra, const std::string
 template <class Pred>
 long count_in_sheet_view(const Image& img, Pred pred) {
   long c = 0;
-  const int x0 = 340 + (img.w - 340) / 2 + 4;
+  const int x0 = kPanel + (img.w - kPanel) / 2 + 4;
   for (int y = 0; y < img.h; ++y)
     for (int x = x0; x < img.w; ++x)
       if (pred(img.at(x, y))) ++c;
@@ -85,7 +87,7 @@ bool yellow(const unsigned char* p) { return p[0] > 200 && p[1] > 160 && p[2] < 
 template <class Pred>
 long count_in_pattern_view(const Image& img, Pred pred) {
   long c = 0;
-  const int x1 = 340 + (img.w - 340) / 2 - 4;
+  const int x1 = kPanel + (img.w - kPanel) / 2 - 4;
   for (int y = 0; y < img.h; ++y)
     for (int x = 344; x < x1; ++x)
       if (pred(img.at(x, y))) ++c;
@@ -98,7 +100,7 @@ TEST(View, SheetIsDrawnWithCreasesOnAFoldedScene) {
   Image img = view("accordion.json", "--camera iso", "accordion.png");
   ASSERT_EQ(img.w, 1200);
   ASSERT_EQ(img.h, 700);
-  const long sheet_area = (img.w - 340) / 2 * img.h;
+  const long sheet_area = (img.w - kPanel) / 2 * img.h;
   EXPECT_GT(count_in_sheet_view(img, paper), sheet_area / 20) << "the paper sheet is visible in the 3D view";
   EXPECT_GT(count_in_sheet_view(img, red) + count_in_sheet_view(img, blue), 50) << "mountain/valley creases drawn";
 }
@@ -162,7 +164,7 @@ TEST(View, AnImageOnTheSheetReplacesThePaperAndABadOneIsRefused) {
 
 TEST(View, DoubleScaleScreenshotHasBothViewsAtTwiceTheirPixels) {
   Image img = view("accordion.json", "--camera iso --scale 2", "accordion_2x.png");
-  ASSERT_EQ(img.w, (1200 - 340) * 2) << "both views, without the panel";
+  ASSERT_EQ(img.w, (1200 - kPanel) * 2) << "both views, without the panel";
   ASSERT_EQ(img.h, 700 * 2);
   long paper_px = 0, crease_px = 0;
   for (int y = 0; y < img.h; ++y)
@@ -228,4 +230,60 @@ TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
   stbi_image_free(p1);
   stbi_image_free(p2);
   EXPECT_GT(diff, 2000) << "the sheet was refolded on screen";
+}
+
+// The default size of `view` shows the whole panel (the studio's own size: nothing to scroll).
+TEST(View, TheDefaultSizeShowsTheWholePanel) {
+  const std::string out = tmp("default_size.png");
+  const std::string cmd = std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1600x1000x24' " + PAPERFOLD_BIN +
+                          " view --screenshot " + out + " > " + out + ".log 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << cmd;
+  std::ifstream in(out + ".log");
+  std::stringstream log;
+  log << in.rdbuf();
+  EXPECT_NE(log.str().find("(fits)"), std::string::npos) << log.str();
+  int w = 0, h = 0, n = 0;
+  unsigned char* p = stbi_load(out.c_str(), &w, &h, &n, 3);
+  ASSERT_NE(p, nullptr);
+  stbi_image_free(p);
+  EXPECT_EQ(w, 1400);
+  EXPECT_EQ(h, 900);
+}
+
+// With the error colours on, creases stay as dark lines in the pattern view (a flat sheet has none).
+TEST(View, CreasesStayVisibleInTheErrorView) {
+  auto dark = [](const unsigned char* p) { return p[0] < 45 && p[1] < 45 && p[2] < 45; };
+  Image folded = view("accordion.json", "--error", "accordion_error_creases.png");
+  Image flat = view("flat-rigid.json", "--error", "flat_error_creases.png");
+  // Both have a dark outline and dark rims on the points; the accordion also has its creases.
+  EXPECT_GT(count_in_pattern_view(folded, dark), count_in_pattern_view(flat, dark) + 400) << "the accordion's creases";
+}
+
+// The point under the cursor is cyan, not the yellow of a level's new folds.
+TEST(Studio, AHoveredPointIsCyanNotTheLevelsYellow) {
+  const std::string work = tmp("hover");
+  std::filesystem::remove_all(work);
+  const std::string scene = std::string(PAPERFOLD_ASSETS) + "/flat-rigid.json";
+  std::string cmd = std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1600x1000x24' " + PAPERFOLD_HOVER_E2E +
+                    " " + PAPERFOLD_BIN + " " + scene + " " + work + " > " + work + ".log 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << cmd;
+  std::ifstream pt(work + "/point.txt");
+  int px = -1, py = -1;
+  pt >> px >> py;
+  Image img;
+  int n = 0;
+  unsigned char* data = stbi_load((work + "/paperfold-001.png").c_str(), &img.w, &img.h, &n, 3);
+  ASSERT_NE(data, nullptr) << "F12 wrote a screenshot";
+  img.rgb.assign(data, data + size_t(img.w) * img.h * 3);
+  stbi_image_free(data);
+  ASSERT_TRUE(px >= 3 && py >= 3 && px + 3 < img.w && py + 3 < img.h) << px << " " << py;
+  int cyan = 0, yellowish = 0;
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const unsigned char* p = img.at(px + dx, py + dy);
+      cyan += p[0] < 60 && p[1] > 150 && p[2] > 170;
+      yellowish += yellow(p);
+    }
+  EXPECT_GT(cyan, 10) << "the hovered point is drawn in the hover colour";
+  EXPECT_EQ(yellowish, 0);
 }

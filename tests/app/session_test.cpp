@@ -1,0 +1,115 @@
+// The studio's session without a window: dirty state, messages and their wording, colours that mean
+// one thing. (App holds no GL object until a window opens.)
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "app/studio.h"
+#include "core/examples.h"
+#include "editor/gesture.h"
+
+using namespace paperfold;
+using namespace paperfold::app;
+
+namespace {
+
+void settle(App& a) {
+  a.worker.wait_idle();
+  collect(a);
+}
+
+Scene stretched_square() {
+  Scene s;
+  s.name = "stretched";
+  s.pattern = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  s.contour = {{0, 0, 0}, {5, 0, 0}, {5, 5, 0}, {0, 1, 0}};
+  return s;
+}
+
+TEST(Session, UndoBackToTheSavedStateIsClean) {
+  App a;
+  set_scene(a, make_example("accordion", 24).scene, "accordion.json");
+  settle(a);
+  EXPECT_FALSE(a.unsaved);
+  const Scene before = a.scene;
+  a.scene.contour[0] += Vec3(0, 0, 0.1);
+  commit_edit(a, before, "drag");
+  EXPECT_TRUE(a.unsaved);
+  step_history(a, false);
+  EXPECT_FALSE(a.unsaved) << "undo brought back the saved state";
+  step_history(a, true);
+  EXPECT_TRUE(a.unsaved);
+  // A new edit after undo drops the redo tail; the saved state is then out of reach.
+  step_history(a, false);
+  const Scene b2 = a.scene;
+  a.scene.contour[1] += Vec3(0, 0, 0.1);
+  commit_edit(a, b2, "drag");
+  step_history(a, false);
+  EXPECT_FALSE(a.unsaved) << "back at the saved state again";
+  settle(a);
+}
+
+TEST(Session, AFailedOpenKeepsTheSheetsWarningsAndSaysWhereItLooked) {
+  App a;
+  set_scene(a, stretched_square(), "stretched.json");
+  settle(a);
+  ASSERT_FALSE(a.messages.empty());
+  const auto warnings = a.messages;
+  open_scene(a, "no/such/scene.json");
+  EXPECT_EQ(a.messages.size(), warnings.size()) << "the sheet still has its warnings";
+  EXPECT_EQ(a.messages[0].text, warnings[0].text);
+  EXPECT_TRUE(a.status_error);
+  const std::string where = (std::filesystem::current_path() / "no/such/scene.json").lexically_normal().string();
+  EXPECT_EQ(a.status.rfind("could not open " + where + ": ", 0), 0u) << a.status;
+  settle(a);
+}
+
+TEST(Session, OneProblemOneMessage) {
+  App a;
+  set_scene(a, stretched_square(), "stretched.json");
+  settle(a);
+  int stretched = -1;
+  for (const auto& m : a.messages)
+    if (m.code == "stretched_edge") stretched = m.index;
+  ASSERT_GE(stretched, 0);
+  const std::string name = "contour edge " + std::to_string(stretched) + "-" + std::to_string((stretched + 1) % 4) + " ";
+  int naming = 0;
+  for (const auto& m : a.messages) naming += m.text.find(name) != std::string::npos;
+  EXPECT_EQ(naming, 1) << "the stretched edge is not named again as distorted";
+  for (const auto& m : a.messages) EXPECT_EQ(m.text.find("error colours"), std::string::npos) << m.text;
+}
+
+TEST(Session, SavedAndMadeValidSayWhereAndWhat) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pf_session_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  App a;
+  set_scene(a, make_example("accordion", 24).scene, "scene.json");
+  settle(a);
+  save_scene(a);
+  EXPECT_EQ(a.status, "saved " + (dir / "scene.json").string());
+  EXPECT_FALSE(a.status_error);
+  // A chain drag leaves a contour no sheet has; Make valid says which point moved most.
+  editor::DragGesture g = editor::DragGesture::press_sheet(a.scene, nullptr, {0}, 0, {}, editor::DragMode::Chain);
+  g.move_by(Vec3(0, 0, 0.8));
+  a.scene = g.scene();
+  ASSERT_TRUE(make_contour_valid(a));
+  EXPECT_EQ(a.status.rfind("made valid: contour point ", 0), 0u) << a.status;
+  std::filesystem::current_path(cwd);
+  std::filesystem::remove_all(dir);
+  settle(a);
+}
+
+TEST(Colours, LevelColoursAvoidTheColoursThatMeanSomethingElse) {
+  for (int level = 0; level < 10; ++level) {
+    const glm::vec3 c = level_color(level);
+    for (const glm::vec3& other : {kMountain, kValley, kStretched, kNewFold, kHovered, glm::vec3(0.55f)})
+      EXPECT_GT(glm::length(c - other), 0.25f) << "level " << level;
+  }
+  EXPECT_GT(glm::length(kHovered - kNewFold), 0.5f) << "a hovered point is not a new fold";
+}
+
+}  // namespace

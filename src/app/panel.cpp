@@ -65,7 +65,7 @@ void option_widgets(App& a) {
       changed |= ImGui::Checkbox(label, f.as_bool(a.options));
     } else if (std::string_view(f.name) == "curve_solver") {
       int v = *f.as_int(a.options);
-      if (ImGui::Combo(label, &v, "Levenberg-Marquardt (Eigen)\0L-BFGS (LBFGSpp)\0")) {
+      if (ImGui::Combo(label, &v, "Levenberg-Marquardt\0L-BFGS\0")) {
         *f.as_int(a.options) = v;
         changed = true;
       }

@@ -45,6 +45,7 @@ void set_scene(App& a, const Scene& s, const std::string& path) {
   a.scene_path = path;
   std::snprintf(a.path_buffer, sizeof a.path_buffer, "%s", path.c_str());
   a.history = {};
+  a.file_warnings.clear();
   a.selection.clear();
   a.pinned.clear();
   a.have_result = false;
@@ -60,11 +61,13 @@ void collect(App& a) {
   auto out = a.worker.take();
   if (!out) return;
   if (!out->result.ok) {
-    a.messages = out->result.errors;
+    a.messages = a.file_warnings;
+    a.messages.insert(a.messages.end(), out->result.errors.begin(), out->result.errors.end());
     set_status(a, "kept the last good mesh", true);
     return;
   }
-  a.messages = out->result.warnings;
+  a.messages = a.file_warnings;  // what the file said (unused creases, ...) stays with the sheet
+  a.messages.insert(a.messages.end(), out->result.warnings.begin(), out->result.warnings.end());
   if (a.status == "kept the last good mesh") a.status.clear();  // an action's result (saved, made valid) stays
   a.result = std::move(out->result);
   a.level_mesh = std::move(out->level_mesh);
@@ -123,7 +126,7 @@ void open_scene(App& a, const std::string& path) {
   }
   set_scene(a, *L.scene, save_path_for(path));
   set_status(a, "opened " + shown_path(path), false);
-  a.messages = L.warnings;
+  a.file_warnings = a.messages = L.warnings;
   view_from_sheet(a);
 }
 
@@ -166,7 +169,7 @@ bool load_initial(App& a, const std::string& path, std::string& error) {
     return false;
   }
   set_scene(a, *L.scene, save_path_for(path));
-  a.messages = L.warnings;
+  a.file_warnings = a.messages = L.warnings;
   return true;
 }
 
@@ -192,7 +195,7 @@ void update_unsaved(App& a) { a.unsaved = a.settings_changed || a.history.cursor
 bool make_contour_valid(App& a) {
   editor::MakeValidResult mv = editor::make_valid(a.scene);
   if (!mv.ok) {
-    a.messages = mv.errors;
+    set_status(a, mv.errors.empty() ? "cannot make this contour valid" : mv.errors[0].text, true);
     return false;
   }
   const size_t inserted = mv.scene.pattern.size() - a.scene.pattern.size();

@@ -113,7 +113,8 @@ struct App {
   FoldMesh level_mesh;         // mesh of stepper.level when below depth
   bool have_result = false;
   bool mesh_dirty = true;      // GPU buffers of the sheet need a rebuild
-  std::vector<Message> messages;
+  std::vector<Message> messages;       // of the sheet on screen: the file's warnings, then the fold's
+  std::vector<Message> file_warnings;  // what loading the scene's file said
   std::string status;           // the last action's result (set_status), under the messages
   bool status_error = false;
   bool unsaved = false;          // = settings_changed || history.cursor() != saved_cursor (update_unsaved)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "app/studio.h"
 #include "core/examples.h"
@@ -110,6 +111,27 @@ TEST(Colours, LevelColoursAvoidTheColoursThatMeanSomethingElse) {
       EXPECT_GT(glm::length(c - other), 0.25f) << "level " << level;
   }
   EXPECT_GT(glm::length(kHovered - kNewFold), 0.5f) << "a hovered point is not a new fold";
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Session, AFoldFilesUnusedCreasesAreSaidAndStayAfterTheFold) {
+  const auto path = std::filesystem::temp_directory_path() / ("pf_session_" + std::to_string(::getpid()) + ".fold");
+  std::ofstream(path) << R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],
+    "faces_vertices": [[0,1,2],[0,2,3]]})";
+  App a;
+  set_scene(a, make_example("accordion", 24).scene, "accordion.json");
+  settle(a);
+  open_scene(a, path.string());
+  settle(a);
+  bool said = false;
+  for (const auto& m : a.messages)
+    said |= m.text == "the file's 1 interior crease was not used: paperfold folds from the border";
+  EXPECT_TRUE(said) << "the panel says it after the fold arrived";
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -118,10 +118,10 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
     double cr = cross(e1, e2) * orient;
     turning += std::atan2(cross(e1, e2), e1.dot(e2));
     // A reflex turn counts only when the point is off the line through its neighbours by more than
-    // 1e-9 of the pattern's diagonal: collinear points written with limited precision (or a crease end
+    // 1e-6 of the pattern's diagonal: collinear points written with limited precision (or a crease end
     // inserted on an edge) are collinear, whatever their tiny cross product's sign.
     const double off_line = std::abs(cross(e1, e2)) / std::max((c - a).norm(), 1e-300);
-    if (cr < 0 && off_line > 1e-9 * diag && first_reflex < 0) first_reflex = i;
+    if (cr < 0 && off_line > 1e-6 * diag && first_reflex < 0) first_reflex = i;
     if (cr <= 1e-12 * e1.norm() * e2.norm() && e1.dot(e2) < 0 && first_reflex < 0) first_reflex = i;  // folds back
   }
   const bool one_turn = std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;

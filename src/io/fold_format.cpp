@@ -1,5 +1,6 @@
 #include "io/fold_format.h"
 
+#include "io/fold_unfold.h"
 #include "io/json_read.h"
 
 #include <cmath>
@@ -77,6 +78,24 @@ bool read_coords(const json& frame, const std::string& where, std::vector<Vec3>&
   return true;
 }
 
+// faces_vertices as vertex lists (each of at least 3 valid vertices); the message when it is not.
+std::string read_faces(const json& frame, int nv, std::vector<std::vector<int>>& faces) {
+  const json& FV = frame["faces_vertices"];
+  if (!FV.is_array()) return "faces_vertices must be an array";
+  for (size_t i = 0; i < FV.size(); ++i) {
+    const json& f = FV[i];
+    if (!f.is_array() || f.size() < 3) return "faces_vertices[" + std::to_string(i) + "] must list at least 3 vertices";
+    std::vector<int> face;
+    for (const json& v : f) {
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= nv)
+        return "faces_vertices[" + std::to_string(i) + "] names " + v.dump() + ", not a vertex of " + std::to_string(nv);
+      face.push_back(v.get<int>());
+    }
+    faces.push_back(std::move(face));
+  }
+  return {};
+}
+
 }  // namespace
 
 namespace {
@@ -110,27 +129,22 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       L.errors.push_back(file_error(source, "wrong_type", problem));
       return L;
     }
-    if (planar && f.contains("edges_vertices")) {
+    // A frame that says it is a folded form is not the crease pattern, even when it lies in a plane.
+    bool folded_form = false;
+    if (f.contains("frame_classes") && f["frame_classes"].is_array())
+      for (const json& c2 : f["frame_classes"]) folded_form |= c2 == "foldedForm";
+    if (planar && f.contains("edges_vertices") && !folded_form) {
       flat = k;
       flat_coords = c;
       flat_frame = f;
     }
   }
-  if (flat < 0) {
-    L.errors.push_back(file_error(source, "no_flat_frame",
-                           "no flat crease-pattern frame (2D vertices_coords with edges); folded-only files are "
-                           "not supported yet"));
-    return L;
-  }
-  // The folded frame: a frame over the same vertices with 3D coordinates (a genuinely non-planar one
-  // first, preferring a child of the flat frame). Frames with another vertex count are other patterns.
-  int mismatched = -1, mismatched_count = 0;
-  int best_score = -1;
-  for (int k = 0; k < frames; ++k) {
-    if (k == flat) continue;
+  // A folded-only file: lay its faces flat (the first frame with 3D coordinates, faces and edges).
+  bool unfolded = false;
+  for (int k = 0; k < frames && flat < 0; ++k) {
     json f;
     if (!resolve_frame(file, k, f, problem)) continue;
-    if (!f.contains("vertices_coords")) continue;
+    if (!f.contains("vertices_coords") || !f.contains("edges_vertices") || !f.contains("faces_vertices")) continue;
     std::vector<Vec3> c;
     bool planar = false;
     const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
@@ -138,16 +152,61 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       L.errors.push_back(file_error(source, "wrong_type", problem));
       return L;
     }
-    if (c.size() != flat_coords.size()) {
-      if (mismatched < 0) { mismatched = k; mismatched_count = int(c.size()); }
-      continue;
+    std::vector<std::vector<int>> faces;
+    if (std::string e = read_faces(f, int(c.size()), faces); !e.empty()) {
+      L.errors.push_back(file_error(source, "wrong_type", e));
+      return L;
     }
-    const int parent = f.contains("frame_parent") && f["frame_parent"].is_number_integer() ? f["frame_parent"].get<int>() : -1;
-    const int score = (planar ? 0 : 2) + (parent == flat ? 1 : 0);
-    if (score > best_score) {
-      best_score = score;
-      folded = k;
-      folded_coords = c;
+    const Unfolding U = unfold_faces(c, faces);
+    if (!U.code.empty()) {
+      L.errors.push_back(file_error(source, U.code, U.text, U.index));
+      return L;
+    }
+    flat = folded = k;
+    folded_coords = c;
+    flat_coords.clear();
+    for (const Vec2& p : U.flat) flat_coords.emplace_back(p.x(), p.y(), 0);
+    flat_frame = f;
+    unfolded = true;
+    L.warnings.push_back({Message::Severity::Warning, "unfolded",
+                          source + ": a folded form only; its " + std::to_string(faces.size()) +
+                              " faces were laid flat to make the pattern",
+                          -1});
+  }
+  if (flat < 0) {
+    L.errors.push_back(file_error(source, "no_flat_frame",
+                           "no flat crease-pattern frame (2D vertices_coords with edges), and no frame with faces to "
+                           "lay flat"));
+    return L;
+  }
+  int mismatched = -1, mismatched_count = 0;
+  if (!unfolded) {
+    // The folded frame: a frame over the same vertices with 3D coordinates (a genuinely non-planar one
+    // first, preferring a child of the flat frame). Frames with another vertex count are other patterns.
+    int best_score = -1;
+    for (int k = 0; k < frames; ++k) {
+      if (k == flat) continue;
+      json f;
+      if (!resolve_frame(file, k, f, problem)) continue;
+      if (!f.contains("vertices_coords")) continue;
+      std::vector<Vec3> c;
+      bool planar = false;
+      const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
+      if (!read_coords(f, where, c, planar, problem)) {
+        L.errors.push_back(file_error(source, "wrong_type", problem));
+        return L;
+      }
+      if (c.size() != flat_coords.size()) {
+        if (mismatched < 0) { mismatched = k; mismatched_count = int(c.size()); }
+        continue;
+      }
+      const int parent = f.contains("frame_parent") && f["frame_parent"].is_number_integer() ? f["frame_parent"].get<int>() : -1;
+      const int score = (planar ? 0 : 2) + (parent == flat ? 1 : 0);
+      if (score > best_score) {
+        best_score = score;
+        folded = k;
+        folded_coords = c;
+      }
     }
   }
   if (folded < 0 && mismatched >= 0) {
@@ -179,9 +238,14 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
                                                         " entries but edges_vertices has " + std::to_string(E.size())));
     return L;
   }
-  if (!F.contains("faces_vertices") || !F["faces_vertices"].is_array() || F["faces_vertices"].empty()) {
-    L.errors.push_back(file_error(source, "missing_field", "faces_vertices is missing or empty"));
-    return L;
+  // Faces are not needed (the border comes from the B edges); where a file has them they must be
+  // faces of its vertices.
+  if (F.contains("faces_vertices")) {
+    std::vector<std::vector<int>> faces;
+    if (std::string e = read_faces(F, nv, faces); !e.empty()) {
+      L.errors.push_back(file_error(source, "wrong_type", e));
+      return L;
+    }
   }
   static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
   std::map<int, std::vector<int>> border;  // vertex -> border neighbours

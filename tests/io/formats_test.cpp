@@ -130,16 +130,32 @@ TEST(FoldFormat, SharedSamplesImport) {
   FoldResult R = fold(*strip.scene, FoldOptions{});
   ASSERT_TRUE(R.ok);
   EXPECT_LT(R.stats.max_rel_edge_error, 1e-6);
-  // A flat-only file opens as a flat sheet (the cube net is not convex: the engine then says so).
+  // A planar file that calls itself a folded form (the cube's crease pattern) is laid flat as it is: it
+  // opens as the flat sheet (the cube net is not convex: the engine then says so).
   io::SceneLoad cube = io::load_any_scene((dir / "cube-cp.fold").string());
   ASSERT_TRUE(cube.ok()) << first_error(cube);
   ASSERT_FALSE(cube.warnings.empty());
-  EXPECT_EQ(cube.warnings[0].code, "flat_only");
+  EXPECT_EQ(cube.warnings[0].code, "unfolded");
+  for (size_t i = 0; i < cube.scene->contour.size(); ++i) EXPECT_NEAR(cube.scene->contour[i].z(), 0, 1e-12);
   EXPECT_EQ(fold(*cube.scene, FoldOptions{}).errors[0].code, "non_convex");
-  // Folded-only files (no crease pattern frame) are refused with a message.
-  io::SceneLoad box = io::load_any_scene((dir / "box.fold").string());
-  ASSERT_FALSE(box.ok());
-  EXPECT_EQ(box.errors[0].code, "no_flat_frame");
+  // Folded-only files (no crease pattern frame) open by laying their faces flat; the border loop of the
+  // unfolded sheet is the pattern, the same vertices in 3D the contour.
+  for (const char* f : {"box.fold", "simple.fold", "squaretwist.fold", "cube-folded.fold"}) {
+    io::SceneLoad L = io::load_any_scene((dir / f).string());
+    ASSERT_TRUE(L.ok()) << f << ": " << first_error(L);
+    bool unfolded = false;
+    for (const auto& w : L.warnings) unfolded |= w.code == "unfolded";
+    EXPECT_TRUE(unfolded) << f;
+    // Laid flat isometrically: each contour edge keeps its 3D length in the pattern.
+    const Scene& s = *L.scene;
+    for (size_t i = 0; i < s.pattern.size(); ++i) {
+      const size_t j = (i + 1) % s.pattern.size();
+      EXPECT_NEAR((s.pattern[j] - s.pattern[i]).norm(), (s.contour[j] - s.contour[i]).norm(), 1e-4) << f << " edge " << i;
+    }
+  }
+  // The square twist unfolds to its square and folds.
+  io::SceneLoad twist = io::load_any_scene((dir / "squaretwist.fold").string());
+  EXPECT_TRUE(fold(*twist.scene, FoldOptions{}).ok);
 }
 
 namespace {
@@ -185,11 +201,16 @@ TEST(FoldFormat, RejectionsNameTheFieldAndIndex) {
   j["edges_foldAngle"].erase(0);
   EXPECT_EQ(parse(j).errors[0].code, "count_mismatch");
 
+  // Faces are optional (the B edges give the border) but, where given, must be faces of the vertices.
   j = square_fold();
   j.erase("faces_vertices");
+  EXPECT_TRUE(parse(j).ok()) << first_error(parse(j));
+  j = square_fold();
+  j["faces_vertices"][1] = {0, 2, 9};
   L = parse(j);
-  EXPECT_EQ(L.errors[0].code, "missing_field");
-  EXPECT_NE(first_error(L).find("faces_vertices"), std::string::npos);
+  ASSERT_FALSE(L.ok());
+  EXPECT_EQ(L.errors[0].code, "wrong_type");
+  EXPECT_NE(first_error(L).find("faces_vertices[1] names 9"), std::string::npos) << first_error(L);
 
   j = square_fold();
   j["file_frames"][0]["vertices_coords"].erase(3);

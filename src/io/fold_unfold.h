@@ -1,0 +1,21 @@
+// Laying a folded-only FOLD frame flat: its faces placed one by one across shared edges, in a
+// breadth-first order, each isometrically from its own 3D shape. The result is a sheet only when the
+// corner angles around every interior vertex sum to 360 degrees and no two faces overlap in the plane.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace paperfold::io {
+
+struct Unfolding {
+  std::vector<Vec2> flat;  // per vertex (vertices in no face keep (0, 0))
+  std::string code;        // empty on success; else not_developable, overlapping_unfold, bad_face, several_pieces
+  std::string text;        // names the vertex or the faces
+  int index = -1;
+};
+
+Unfolding unfold_faces(const std::vector<Vec3>& coords, const std::vector<std::vector<int>>& faces);
+
+}  // namespace paperfold::io

@@ -12,16 +12,14 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 
-bool changed_any(const editor::DragGesture& g) {
-  return g.scene().pattern != g.start().pattern || g.scene().contour != g.start().contour;
-}
-
+namespace {
 // The mouse ray of the 3D view, for the drag gesture.
 editor::Ray mouse_ray(const App& a, vec2 m) {
   vec3 o, d;
   ray3(a, m, o, d);
   return {Vec3(o.x, o.y, o.z), Vec3(d.x, d.y, d.z)};
 }
+}  // namespace
 
 void handle_mouse(App& a) {
   ImGuiIO& io = ImGui::GetIO();
@@ -157,7 +155,8 @@ void handle_mouse(App& a) {
   if (release_left) {
     if (g.settle()) show();
     // In paper mode an edit of the pattern changes the sheet itself: the contour is then made valid.
-    if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper && changed_any(g))
+    if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper &&
+        !g.release("").empty())
       make_contour_valid(a);
     commit_edit(a, g.start(), g.view() == editor::DragGesture::View::Sheet ? "drag contour" : "drag pattern");
     a.drag.gesture.reset();

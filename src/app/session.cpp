@@ -7,6 +7,7 @@
 
 
 #include "editor/paper_drag.h"
+#include "editor/make_valid.h"
 #include "io/image.h"
 #include "io/mesh_formats.h"
 #include "io/scene_json.h"

@@ -9,6 +9,7 @@
 #include "core/examples.h"
 #include "core/fold.h"
 #include "editor/paper_drag.h"
+#include "editor/make_valid.h"
 #include "io/files.h"
 #include "io/image.h"
 #include "io/mesh_formats.h"

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "core/fold.h"
 #include "editor/gesture.h"
+#include "editor/make_valid.h"
 #include "io/files.h"
 #include "io/mesh_formats.h"
 #include "io/scene_json.h"
@@ -92,7 +93,6 @@ int run_drag(const DragArgs& a) {
     return 2;
   }
   const Vec3 offset = a.to.empty() ? move : Vec3(move - scene.contour[grabbed[0]]);
-  editor::DragGesture g = editor::DragGesture::press_sheet(scene, &base.tree, grabbed, grabbed[0], pins, mode);
   std::vector<double> ms;
   Scene out;
   std::vector<int> idx, inserted_after;
@@ -109,6 +109,7 @@ int run_drag(const DragArgs& a) {
     idx = std::move(mv.index_of_start);
     inserted_after = std::move(mv.inserted_after);
   } else {
+    editor::DragGesture g = editor::DragGesture::press_sheet(scene, &base.tree, grabbed, grabbed[0], pins, mode);
     for (int k = 1; k <= a.steps; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       g.move_by(offset * (double(k) / a.steps));

@@ -75,26 +75,29 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
       if (s.kind != SplitKind::Straight || s.polyline.size() < 2) continue;
       const double ka = key_of(s.polyline.front()), kb = key_of(s.polyline.back());
       if (ka < 0 || kb < 0) continue;
-      add_hinge(ka, kb, false);
+      add_hinge(ka, kb);
     }
   }
   rebuild();
 }
 
-void PaperDrag::add_hinge(double ka, double kb, bool added) {
+PaperDrag::BorderPoint PaperDrag::point_at(double key) const {
+  const int n = int(start_.pattern.size());
+  BorderPoint b;
+  b.edge = int(std::floor(key)) % n;
+  b.t = key - std::floor(key);
+  b.pattern = (1 - b.t) * start_.pattern[b.edge] + b.t * start_.pattern[(b.edge + 1) % n];
+  b.position = (1 - b.t) * start_.contour[b.edge] + b.t * start_.contour[(b.edge + 1) % n];
+  return b;
+}
+
+void PaperDrag::add_hinge(double ka, double kb) {
   const int n = int(start_.pattern.size());
   if (ka > kb) std::swap(ka, kb);
   if (kb - ka < kKeyEps) return;
-  auto at = [&](double k, Vec2& p2, Vec3& p3) {
-    const int e = int(std::floor(k)) % n;
-    const double t = k - std::floor(k);
-    p2 = (1 - t) * start_.pattern[e] + t * start_.pattern[(e + 1) % n];
-    p3 = (1 - t) * start_.contour[e] + t * start_.contour[(e + 1) % n];
-  };
-  Vec2 a2, b2;
-  Vec3 a3, b3;
-  at(ka, a2, a3);
-  at(kb, b2, b3);
+  const BorderPoint A = point_at(ka), B = point_at(kb);
+  const Vec2 &a2 = A.pattern, &b2 = B.pattern;
+  const Vec3 &a3 = A.position, &b3 = B.position;
   if ((b3 - a3).norm() < 1e-12 * diag_) return;
   // A chord along the border (both ends on one edge, or adjacent points of a straight run) is no hinge.
   const Vec2 mid = 0.5 * (a2 + b2);
@@ -109,7 +112,6 @@ void PaperDrag::add_hinge(double ka, double kb, bool added) {
   h.key[1] = kb;
   h.q = a3;
   h.w = (b3 - a3).normalized();
-  h.added = added;
   hinges_.push_back(std::move(h));
 }
 
@@ -131,12 +133,7 @@ void PaperDrag::rebuild() {
   border_.clear();
   for (double k : keys) {
     if (!border_.empty() && k - (border_.back().edge + border_.back().t) < kKeyEps) continue;
-    BorderPoint b;
-    b.edge = int(std::floor(k)) % n;
-    b.t = k - std::floor(k);
-    b.pattern = (1 - b.t) * start_.pattern[b.edge] + b.t * start_.pattern[(b.edge + 1) % n];
-    b.position = (1 - b.t) * start_.contour[b.edge] + b.t * start_.contour[(b.edge + 1) % n];
-    border_.push_back(b);
+    border_.push_back(point_at(k));
   }
   const int N = int(border_.size());
   border_of_start_.assign(n, 0);
@@ -275,22 +272,13 @@ void PaperDrag::add_crease_family(const Vec3& offset) {
       }
     }
     if (cut.size() != 2) continue;
-    auto at3 = [&](double key) {
-      const int e = int(std::floor(key)) % n;
-      const double t = key - std::floor(key);
-      return Vec3((1 - t) * start_.contour[e] + t * start_.contour[(e + 1) % n]);
-    };
-    auto at2 = [&](double key) {
-      const int e = int(std::floor(key)) % n;
-      const double t = key - std::floor(key);
-      return Vec2((1 - t) * start_.pattern[e] + t * start_.pattern[(e + 1) % n]);
-    };
-    const double l2 = (at2(cut[0]) - at2(cut[1])).norm(), l3 = (at3(cut[0]) - at3(cut[1])).norm();
+    const BorderPoint A = point_at(cut[0]), B = point_at(cut[1]);
+    const double l2 = (A.pattern - B.pattern).norm(), l3 = (A.position - B.position).norm();
     if (l2 <= 0 || std::abs(l3 - l2) > opt_.straight_tolerance * l2) continue;
     const double lo = std::min(cut[0], cut[1]), hi = std::max(cut[0], cut[1]);
     bool ok = true;
     for (const Hinge& h : hinges_) ok = ok && !crosses(h.key[0], h.key[1], lo, hi);
-    if (ok) add_hinge(lo, hi, true);
+    if (ok) add_hinge(lo, hi);
   }
   rebuild();
 }
@@ -458,7 +446,6 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   Vec3 bestT = tg_;
   int it = 0;
   double bestc = run(best, bestR, bestT, targets, prev, it, opt_.max_iterations);
-  F.iterations = it;
   // A turn through a flat state starts with no gradient toward an in-plane target: when the warm
   // start leaves the grabbed point off its target and every hinge on its chain is still flat, try
   // kicked starts on the hinges nearest it (both ways) and keep the best.
@@ -479,13 +466,11 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
         Eigen::Matrix3d R = Rg_;
         Vec3 t = tg_;
         const double c = run(th, R, t, targets, prev, it, opt_.max_iterations / 4);  // a basin, not its bottom
-        F.iterations += it;
         if (c < bestc) bestc = c, best = th, bestR = R, bestT = t, improved = true;
       }
     }
     if (improved) {
       bestc = run(best, bestR, bestT, targets, prev, it, opt_.max_iterations);
-      F.iterations += it;
     }
   }
   // Nothing jumps: where the solution moves some point by more than max_frame_move times the hand's
@@ -538,7 +523,6 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   constexpr double kTurned = 1e-4;
   for (const Hinge& h : hinges_) {
     if (std::abs(h.theta) <= kTurned) continue;
-    ++F.hinges_turned;
     keep[h.end[0]] = keep[h.end[1]] = 1;
   }
   F.scene.name = start_.name;
@@ -552,94 +536,6 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
     F.scene.contour.push_back(x[p]);
   }
   return F;
-}
-
-ContourValidity contour_validity(const Scene& s) {
-  ContourValidity v;
-  const int n = int(s.pattern.size());
-  if (int(s.contour.size()) != n) return v;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    const double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
-    if (l2 > 0) v.max_edge_error = std::max(v.max_edge_error, std::abs(l3 - l2) / l2);
-  }
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const double l2 = (s.pattern[j] - s.pattern[i]).norm();
-      if (l2 <= 0) continue;
-      const double r = ((s.contour[j] - s.contour[i]).norm() - l2) / l2;
-      if (r > v.max_chord_stretch) {
-        v.max_chord_stretch = r;
-        v.worst_chord[0] = i;
-        v.worst_chord[1] = j;
-      }
-    }
-  return v;
-}
-
-MakeValidResult make_valid(const Scene& scene) {
-  MakeValidResult out;
-  const int n = int(scene.pattern.size());
-  // A contour that is already valid is its own nearest: no chord (edges included) longer than in the
-  // pattern by 0.5 %, no edge longer by 0.1 % or shorter by 1 % (a sampled curved border edge is a
-  // little shorter than its pattern edge, as a chord of its arc).
-  const Validation check = validate_scene(scene, scene.settings);
-  if (!check.ok()) {
-    out.errors = check.errors;
-    return out;
-  }
-  double stretch = 0, shrink = 0;
-  for (int i = 0; i < n; ++i) {
-    const double l2 = (scene.pattern[(i + 1) % n] - scene.pattern[i]).norm();
-    const double l3 = (scene.contour[(i + 1) % n] - scene.contour[i]).norm();
-    stretch = std::max(stretch, (l3 - l2) / l2);
-    shrink = std::max(shrink, (l2 - l3) / l2);
-  }
-  const ContourValidity v = contour_validity(scene);
-  if (stretch <= 1e-3 && shrink <= 1e-2 && v.max_chord_stretch <= 5e-3) {
-    out.ok = true;
-    out.scene = scene;
-    for (int i = 0; i < n; ++i) out.index_of_start.push_back(i);
-    return out;
-  }
-  // The hinges: the straight folds the engine finds in this contour (they are where the sheet is
-  // straight), laid on the flat pattern.
-  FoldOptions o = scene.settings;
-  o.curved_folds = o.kinked_folds = false;
-  const FoldResult R = fold(scene, o);
-  if (!R.ok) {
-    out.errors = R.errors;
-    return out;
-  }
-  Scene flat = scene;
-  for (int i = 0; i < n; ++i) flat.contour[i] = Vec3(scene.pattern[i].x(), scene.pattern[i].y(), 0);
-  PaperDragOptions po;
-  po.new_creases = 0;
-  po.kicks = false;
-  po.max_active_hinges = 96;  // enough to follow a 256-point cone; more costs cubically
-  po.reach_weight = 1;
-  po.damping = 1e-4;
-  po.max_iterations = 80;
-  po.max_frame_move = 0;
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i) all[i] = i;
-  PaperDrag drag(flat, &R.tree, all, {}, po);
-  std::vector<Vec2> p2(scene.pattern.begin(), scene.pattern.end());
-  std::vector<Vec3> p3(scene.contour.begin(), scene.contour.end());
-  const RigidFit fit = fit_rigid(p2, p3);  // the flat sheet placed as well as one rigid motion can
-  drag.set_rigid(fit.rotation, fit.translation);
-  PaperFrame F = drag.solve_targets(scene.contour);
-  out.ok = true;
-  out.scene = std::move(F.scene);
-  out.scene.name = scene.name;
-  out.index_of_start = std::move(F.index_of_start);
-  out.inserted_after = std::move(F.inserted_after);
-  out.hinges = drag.hinge_count();
-  for (int i = 0; i < n; ++i) {
-    const double d = (out.scene.contour[out.index_of_start[i]] - scene.contour[i]).norm();
-    if (d > out.max_move) out.max_move = d, out.max_move_point = i;
-  }
-  return out;
 }
 
 }  // namespace paperfold::editor

@@ -36,8 +36,6 @@ struct PaperFrame {
   std::vector<int> index_of_start;  // start point i is point index_of_start[i] of `scene`
   std::vector<int> inserted_after;  // per inserted point: the start index of the edge it splits
   double reach_error = 0;           // first grabbed point's distance from its target, scene units
-  int iterations = 0;
-  int hinges_turned = 0;
   bool limited = false;             // the frame went only part of the way (max_frame_move)
 };
 
@@ -53,7 +51,6 @@ class PaperDrag {
   PaperFrame solve_targets(const std::vector<Vec3>& targets);
   // The rigid placement of the start sheet before any hinge turns: x -> R x + translation.
   void set_rigid(const Eigen::Matrix3d& R, const Vec3& translation);
-  int hinge_count() const { return int(hinges_.size()); }
 
  private:
   struct BorderPoint {
@@ -67,7 +64,7 @@ class PaperDrag {
     int end[2] = {0, 0};  // border positions (rebuilt)
     Vec3 q, w;         // axis point and unit direction at press time
     double theta = 0;
-    bool frozen = false, added = false;
+    bool frozen = false;
     bool active = false;  // a degree of freedom of the solver (on a grabbed point's chain, not frozen)
     int parent = -1;   // hinge whose far side holds this one (-1: the root piece)
     std::vector<char> far;  // per border position: moved by this hinge
@@ -75,7 +72,8 @@ class PaperDrag {
   };
 
   int border_position(double key) const;
-  void add_hinge(double ka, double kb, bool added);
+  BorderPoint point_at(double key) const;  // the start contour at border key edge + t
+  void add_hinge(double ka, double kb);
   void rebuild();
   void add_crease_family(const Vec3& offset);
   // Positions of every border point for the current angles and rigid move; world hinge axes.
@@ -105,31 +103,5 @@ class PaperDrag {
   Eigen::Matrix3d Rg_ = Eigen::Matrix3d::Identity();
   Vec3 tg_ = Vec3::Zero();
 };
-
-// Make valid: the contour of the simple sheet nearest to `scene`'s contour. A contour that is already
-// valid (no chord stretched by more than 0.5 %, no contour edge longer by 0.1 % or shorter by 1 % than
-// its pattern edge) is returned as it is. Otherwise the sheet is the flat
-// pattern folded along the straight folds the engine finds in this contour (exactly isometric, so every
-// contour edge keeps its length and no chord is longer than in the pattern), turned to fit every
-// contour point in least squares. Like a paper drag it may insert the points where its folds meet the
-// border.
-struct MakeValidResult {
-  bool ok = false;
-  std::vector<Message> errors;  // the scene cannot be folded
-  Scene scene;
-  std::vector<int> index_of_start, inserted_after;
-  double max_move = 0;          // the largest move of a contour point, scene units
-  int max_move_point = -1;
-  int hinges = 0;
-};
-MakeValidResult make_valid(const Scene& scene);
-
-// How far a contour is from the border of an isometric sheet of a convex pattern.
-struct ContourValidity {
-  double max_edge_error = 0;     // contour edges: | |Γi+1 − Γi| − |Γ̄i+1 − Γ̄i| | / |Γ̄i+1 − Γ̄i|
-  double max_chord_stretch = 0;  // all point pairs: (|Γi − Γj| − |Γ̄i − Γ̄j|) / |Γ̄i − Γ̄j|, 0 if none stretched
-  int worst_chord[2] = {-1, -1};
-};
-ContourValidity contour_validity(const Scene& scene);
 
 }  // namespace paperfold::editor

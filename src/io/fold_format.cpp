@@ -50,6 +50,9 @@ bool resolve_frame(const json& file, int k, json& out, std::string& problem, int
 }
 
 // Reads vertices_coords; dim is 2 or 3 (2D coordinates read as z = 0).
+// How a message names frame k: the key frame (0) or file_frames[k - 1].
+std::string frame_name(int k) { return k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]"; }
+
 bool read_coords(const json& frame, const std::string& where, std::vector<Vec3>& out, bool& planar, std::string& problem) {
   if (!frame.contains("vertices_coords") || !frame["vertices_coords"].is_array()) {
     problem = where + " has no vertices_coords";
@@ -115,6 +118,12 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   std::vector<Vec3> flat_coords, folded_coords;
   json flat_frame;
   std::string problem;
+  // Frame k's vertices_coords; false (with the message in L) when they are malformed.
+  auto coords_of = [&](int k, const json& f, std::vector<Vec3>& c, bool& planar) {
+    if (read_coords(f, frame_name(k), c, planar, problem)) return true;
+    L.errors.push_back(file_error(source, "wrong_type", problem));
+    return false;
+  };
   for (int k = 0; k < frames && flat < 0; ++k) {
     json f;
     if (!resolve_frame(file, k, f, problem)) {
@@ -123,12 +132,8 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     }
     std::vector<Vec3> c;
     bool planar = false;
-    const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
     if (!f.contains("vertices_coords")) continue;
-    if (!read_coords(f, where, c, planar, problem)) {
-      L.errors.push_back(file_error(source, "wrong_type", problem));
-      return L;
-    }
+    if (!coords_of(k, f, c, planar)) return L;
     // A frame that says it is a folded form is not the crease pattern, even when it lies in a plane.
     bool folded_form = false;
     if (f.contains("frame_classes") && f["frame_classes"].is_array())
@@ -147,11 +152,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     if (!f.contains("vertices_coords") || !f.contains("edges_vertices") || !f.contains("faces_vertices")) continue;
     std::vector<Vec3> c;
     bool planar = false;
-    const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
-    if (!read_coords(f, where, c, planar, problem)) {
-      L.errors.push_back(file_error(source, "wrong_type", problem));
-      return L;
-    }
+    if (!coords_of(k, f, c, planar)) return L;
     std::vector<std::vector<int>> faces;
     if (std::string e = read_faces(f, int(c.size()), faces); !e.empty()) {
       L.errors.push_back(file_error(source, "wrong_type", e));
@@ -191,11 +192,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       if (!f.contains("vertices_coords")) continue;
       std::vector<Vec3> c;
       bool planar = false;
-      const std::string where = k == 0 ? "key frame" : "file_frames[" + std::to_string(k - 1) + "]";
-      if (!read_coords(f, where, c, planar, problem)) {
-        L.errors.push_back(file_error(source, "wrong_type", problem));
-        return L;
-      }
+      if (!coords_of(k, f, c, planar)) return L;
       if (c.size() != flat_coords.size()) {
         if (mismatched < 0) { mismatched = k; mismatched_count = int(c.size()); }
         continue;
@@ -211,7 +208,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   }
   if (folded < 0 && mismatched >= 0) {
     L.errors.push_back(file_error(source, "count_mismatch",
-                           (mismatched == 0 ? std::string("key frame") : "file_frames[" + std::to_string(mismatched - 1) + "]") +
+                           frame_name(mismatched) +
                                " has " + std::to_string(mismatched_count) + " vertices_coords but the flat frame has " +
                                std::to_string(flat_coords.size()) + "; no frame folds the flat one"));
     return L;

@@ -9,14 +9,8 @@ set -euo pipefail
 bin=$1; scene=$2; work=$3
 mkdir -p "$work"
 cp "$scene" "$work/scene.json"
-PAPERFOLD_LAYOUT_OUT="$work/layout.txt" PAPERFOLD_SHOT_DIR="$work" "$bin" "$work/scene.json" > "$work/studio.log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-for _ in $(seq 150); do [ -f "$work/layout.txt" ] && break; sleep 0.1; done
-[ -f "$work/layout.txt" ] || { echo "the studio did not come up"; cat "$work/studio.log"; exit 1; }
-wid=$(xdotool search --sync --name "paperfold studio" | head -1)
-eval "$(xdotool getwindowgeometry --shell "$wid")"  # X, Y: the window's position on the screen
-read -r px py < "$work/layout.txt"
+. "$(dirname "$0")/studio_e2e_lib.sh"
+start_studio "$bin" "$work" "$work/scene.json"
 x=$((X + px)); y=$((Y + py))
 step() { xdotool "$@"; sleep 0.15; }
 step mousemove 900 600

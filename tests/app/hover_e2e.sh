@@ -5,15 +5,8 @@
 # Leaves WORKDIR/paperfold-001.png and WORKDIR/point.txt ("x y": point 0 in the PNG's pixels).
 set -euo pipefail
 bin=$1; scene=$2; work=$3
-mkdir -p "$work"
-PAPERFOLD_LAYOUT_OUT="$work/layout.txt" PAPERFOLD_SHOT_DIR="$work" "$bin" "$scene" > "$work/studio.log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-for _ in $(seq 150); do [ -f "$work/layout.txt" ] && break; sleep 0.1; done
-[ -f "$work/layout.txt" ] || { echo "the studio did not come up"; cat "$work/studio.log"; exit 1; }
-wid=$(xdotool search --sync --name "paperfold studio" | head -1)
-eval "$(xdotool getwindowgeometry --shell "$wid")"
-read -r px py < "$work/layout.txt"
+. "$(dirname "$0")/studio_e2e_lib.sh"
+start_studio "$bin" "$work" "$scene"
 echo "$px $py" > "$work/point.txt"
 xdotool mousemove $((X + px)) $((Y + py)); sleep 0.4
 xdotool key F12

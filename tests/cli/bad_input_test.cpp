@@ -120,26 +120,37 @@ const std::vector<Row>& rows() {
   return r;
 }
 
+// A fresh scratch folder for one row (removed first if a previous run left it).
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pf_bad_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Runs `paperfold ARGS` with stderr kept in DIR/stderr.txt: the exit code and that text.
+std::pair<int, std::string> run_paperfold(const std::filesystem::path& dir, const std::string& args) {
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " " + args + " 2>" + err.string();
+  const int s = std::system(cmd.c_str());
+  std::ifstream e(err);
+  std::stringstream text;
+  text << e.rdbuf();
+  return {WIFEXITED(s) ? WEXITSTATUS(s) : -1, text.str()};
+}
+
 class BadInput : public ::testing::TestWithParam<size_t> {};
 
 TEST_P(BadInput, AnswersWithTheRightMessageAndWritesNothingElse) {
   const Row& row = rows()[GetParam()];
-  const auto dir = std::filesystem::temp_directory_path() / ("pf_bad_" + std::to_string(getpid()) + "_" + row.name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = fresh_dir(row.name);
   const auto in = dir / (std::string("input") + row.extension);
   std::ofstream(in, std::ios::binary) << row.content();
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " fold " + in.string() + " -o " +
-                          (dir / "out.obj").string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
-  int s = std::system(cmd.c_str());
-  const int code = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  std::ifstream e(err);
-  std::stringstream text;
-  text << e.rdbuf();
-  EXPECT_EQ(code, row.exit_code) << row.name << ": " << text.str();
+  const auto [code, text] = run_paperfold(dir, "fold " + in.string() + " -o " + (dir / "out.obj").string() +
+                                                      " --report " + (dir / "report.json").string());
+  EXPECT_EQ(code, row.exit_code) << row.name << ": " << text;
   if (*row.code) {
-    EXPECT_NE(text.str().find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text.str();
+    EXPECT_NE(text.find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text;
   }
   size_t files = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir)) files += f.path().filename() != "stderr.txt" && f.path() != in;
@@ -188,20 +199,13 @@ class DragBadInput : public ::testing::TestWithParam<size_t> {};
 
 TEST_P(DragBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
   const DragRow& row = drag_rows()[GetParam()];
-  const auto dir = std::filesystem::temp_directory_path() / ("pf_drag_bad_" + std::to_string(getpid()) + "_" + row.name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = fresh_dir(std::string("drag_") + row.name);
   const auto in = dir / "input.json";
   std::ofstream(in) << (row.scene ? std::string(row.scene) : square());
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = std::string("timeout 60 ") + PAPERFOLD_BIN + " drag " + in.string() + " " + row.args + " -o " +
-                          (dir / row.output).string() + " --report " + (dir / "report.json").string() + " 2>" + err.string();
-  const int s = std::system(cmd.c_str());
-  std::ifstream e(err);
-  std::stringstream text;
-  text << e.rdbuf();
-  EXPECT_EQ(WIFEXITED(s) ? WEXITSTATUS(s) : -1, 2) << row.name << ": " << text.str();
-  EXPECT_NE(text.str().find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text.str();
+  const auto [code, text] = run_paperfold(dir, "drag " + in.string() + " " + row.args + " -o " + (dir / row.output).string() +
+                                                   " --report " + (dir / "report.json").string());
+  EXPECT_EQ(code, 2) << row.name << ": " << text;
+  EXPECT_NE(text.find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text;
   EXPECT_FALSE(std::filesystem::exists(dir / row.output));
   EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));
   std::filesystem::remove_all(dir);

@@ -7,6 +7,7 @@
 #include "core/examples.h"
 #include "core/fold.h"
 #include "editor/gesture.h"
+#include "editor/make_valid.h"
 #include "editor/paper_drag.h"
 
 using namespace paperfold;

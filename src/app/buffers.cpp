@@ -1,6 +1,7 @@
 // GPU buffers of the studio: the shown mesh (rebuilt only when a new mesh arrives) and the contour
 // points (rebuilt when points, selection, pins or hover change).
 #include "app/studio.h"
+#include "core/triangulation.h"
 
 #include <cmath>
 #include <unordered_map>
@@ -131,20 +132,26 @@ void upload_mesh(App& a) {
     }
   }
   // Without error colours the pattern view is plain paper: the outline as a few large triangles
-  // (collinear outline points dropped, then a fan; patterns are convex) instead of the mesh, whose
-  // long thin triangles are what a software rasteriser is slowest at.
+  // (collinear outline points dropped, then the outline's own triangulation: patterns may be
+  // non-convex) instead of the mesh, whose long thin triangles are what a software rasteriser is
+  // slowest at.
   if (!a.show_error) {
     const auto& T = a.result.tree;
     const int n = T.contour_points;
-    std::vector<vec2> corner;
+    std::vector<Vec2> corner;
     for (int i = 0; i < n; ++i) {
       const Vec2 d0 = T.pattern[i] - T.pattern[(i + n - 1) % n], d1 = T.pattern[(i + 1) % n] - T.pattern[i];
       const double c = d0.x() * d1.y() - d0.y() * d1.x();
-      if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(vec2(float(T.pattern[i].x()), float(T.pattern[i].y())));
+      if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(T.pattern[i]);
     }
-    for (size_t i = 1; i + 1 < corner.size(); ++i) {
-      for (const vec2& u : {corner[0], corner[i], corner[i + 1]})
+    std::vector<int> outline(corner.size());
+    for (size_t i = 0; i < corner.size(); ++i) outline[i] = int(i);
+    const PlanarMesh P = corner.size() >= 3 ? triangulate_regions(corner, {outline}, {0}, 0, 0) : PlanarMesh{};
+    for (const Tri& t : P.triangles) {
+      for (int k : t) {
+        const vec2 u(float(P.pattern[k].x()), float(P.pattern[k].y()));
         s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+      }
     }
   }
   a.sheet3d.upload(s3);

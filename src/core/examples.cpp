@@ -11,7 +11,8 @@
 namespace paperfold {
 
 std::vector<std::string> example_names() {
-  return {"flat-rigid", "oblique-fold", "accordion", "cylinder", "cone", "curved-fold", "compressed", "pinched-base"};
+  return {"flat-rigid", "oblique-fold", "accordion",  "cylinder",     "cone",      "curved-fold",
+          "compressed", "pinched-base", "l-bracket", "star",        "letter-u"};
 }
 
 std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n) {
@@ -76,6 +77,12 @@ struct Profile {
     return p;
   }
 };
+
+// The turn of the plane's points by `angle` about the pattern line through o with direction d.
+Vec3 turn_about(const Vec2& p, const Vec2& o, const Vec2& d, double angle) {
+  const Vec3 q(p.x(), p.y(), 0), o3(o.x(), o.y(), 0), axis = Vec3(d.x(), d.y(), 0).normalized();
+  return o3 + Eigen::AngleAxisd(angle, axis) * (q - o3);
+}
 
 Eigen::Matrix3d rotation(double ax, double ay, double az) {
   return (Eigen::AngleAxisd(az, Vec3::UnitZ()) * Eigen::AngleAxisd(ay, Vec3::UnitY()) *
@@ -191,6 +198,49 @@ ExampleScene make_example(const std::string& name, int n) {
       s.contour.push_back(corner ? Vec3(0.25 * p.x(), 0.25 * p.y(), z) : Vec3(p.x(), p.y(), 0));
     }
     ex.scene = s;
+  } else if (name == "l-bracket") {
+    // An L-shaped sheet (a concave corner) with one fold across each arm: the horizontal arm's end
+    // turned up 90 degrees, the vertical arm's end turned down 60.
+    const double rad = pi / 180.0;
+    ex.truth = [rad](const Vec2& p) {
+      if (p.x() > 1.4) return turn_about(p, {1.4, 0}, {0, 1}, -90 * rad);
+      if (p.y() > 1.4) return turn_about(p, {0, 1.4}, {1, 0}, -60 * rad);
+      return Vec3(p.x(), p.y(), 0);
+    };
+    ex.scene = from_truth(name, sample_boundary({{0, 0}, {2, 0}, {2, 0.8}, {0.8, 0.8}, {0.8, 2}, {0, 2}},
+                                                {{1.4, 0}, {1.4, 0.8}, {0, 1.4}, {0.8, 1.4}}, n),
+                          ex.truth);
+  } else if (name == "star") {
+    // A five-pointed star whose points are turned up 50 degrees about the sides of its inner pentagon
+    // (the creases meet at the concave corners).
+    std::vector<Vec2> corners, inner;
+    for (int k = 0; k < 5; ++k) {
+      const double a = pi / 2 + 2 * pi * k / 5, b = a + pi / 5;
+      corners.emplace_back(std::cos(a), std::sin(a));
+      corners.emplace_back(0.45 * std::cos(b), 0.45 * std::sin(b));
+      inner.emplace_back(0.45 * std::cos(b), 0.45 * std::sin(b));
+    }
+    ex.truth = [inner, pi](const Vec2& p) {
+      for (int k = 0; k < 5; ++k) {
+        const Vec2 o = inner[(k + 4) % 5], d = inner[k] - o;
+        if (cross2(d, p - o) < 0) return turn_about(p, o, d, -50 * pi / 180);
+      }
+      return Vec3(p.x(), p.y(), 0);
+    };
+    ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
+  } else if (name == "letter-u") {
+    // A U-shaped sheet whose arms are folded along one line across the notch between them, the left
+    // arm's end up 70 degrees and the right one's down: the chord across the notch is exact but off the
+    // sheet, and the arms' tips end farther apart than in the pattern.
+    const double rad = pi / 180.0;
+    ex.truth = [rad](const Vec2& p) {
+      if (p.y() > 1.5) return turn_about(p, {0, 1.5}, {1, 0}, (p.x() < 1.5 ? 70 : -70) * rad);
+      return Vec3(p.x(), p.y(), 0);
+    };
+    ex.scene = from_truth(name,
+                          sample_boundary({{0, 0}, {3, 0}, {3, 2.2}, {2, 2.2}, {2, 0.8}, {1, 0.8}, {1, 2.2}, {0, 2.2}},
+                                          {{0, 1.5}, {1, 1.5}, {2, 1.5}, {3, 1.5}}, n),
+                          ex.truth);
   } else {
     throw std::invalid_argument("unknown example scene '" + name + "'");
   }

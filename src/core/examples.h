@@ -16,13 +16,14 @@ struct ExampleScene {
   bool curved = false;                     // true when the truth has curved creases
 };
 
-// Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base.
+// Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base,
+// and the non-convex l-bracket, star and letter-u.
 std::vector<std::string> example_names();
 // n = approximate number of contour points (crease ends and corners are always included).
 // Throws std::invalid_argument for an unknown name.
 ExampleScene make_example(const std::string& name, int n = 48);
 
-// Points along a convex polygon's boundary: its corners, the `extra` points (on its edges) and about
+// Points along a simple polygon's boundary: its corners, the `extra` points (on its edges) and about
 // n points in all, evenly spaced by perimeter; counter-clockwise from corners[0].
 std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n);
 

@@ -106,46 +106,45 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
     v.errors.push_back(error("zero_area", "the pattern has zero area (all points on one line)"));
     return v;
   }
-  // Convexity: all turns one way (collinear neighbours allowed) and one full turn in total.
+  // The outline must be simple: no edge doubling back over the one before it, no two edges meeting
+  // except neighbours at their shared point. Convex outlines (all turns one way, one full turn) are
+  // simple; others are checked pair by pair (quadratic; n is bounded by max_points).
   const double orient = area > 0 ? 1.0 : -1.0;
-  int first_reflex = -1;
+  bool convex = true;
   double turning = 0;
   for (int i = 0; i < n; ++i) {
     const Vec2& a = P[(i + n - 1) % n];
     const Vec2& b = P[i];
     const Vec2& c = P[(i + 1) % n];
     Vec2 e1 = b - a, e2 = c - b;
-    double cr = cross(e1, e2) * orient;
     turning += std::atan2(cross(e1, e2), e1.dot(e2));
-    // A reflex turn counts only when the point is off the line through its neighbours by more than
-    // 1e-6 of the pattern's diagonal: collinear points written with limited precision (or a crease end
+    // A turn is reflex only when the point is off the line through its neighbours by more than 1e-6
+    // of the pattern's diagonal: collinear points written with limited precision (or a crease end
     // inserted on an edge) are collinear, whatever their tiny cross product's sign.
     const double off_line = std::abs(cross(e1, e2)) / std::max((c - a).norm(), 1e-300);
-    if (cr < 0 && off_line > 1e-6 * diag && first_reflex < 0) first_reflex = i;
-    if (cr <= 1e-12 * e1.norm() * e2.norm() && e1.dot(e2) < 0 && first_reflex < 0) first_reflex = i;  // folds back
+    if (cross(e1, e2) * orient < 0 && off_line > 1e-6 * diag) convex = false;
+    if (off_line <= 1e-12 * diag && e1.dot(e2) < 0) {  // the outline goes back along itself
+      std::ostringstream s;
+      s << "the pattern intersects itself: edge " << (i + n - 1) % n << "-" << i << " doubles back over edge " << i
+        << "-" << (i + 1) % n << " at point " << i;
+      v.errors.push_back(error("self_intersecting", s.str(), i));
+      return v;
+    }
   }
-  const bool one_turn = std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;
-  if (first_reflex >= 0 || !one_turn) {
-    // Tell a self-intersection from a plain non-convex outline (quadratic; bounded size).
-    if (n <= 20000) {
-      for (int i = 0; i < n; ++i) {
-        for (int j = i + 2; j < n; ++j) {
-          if (i == 0 && j == n - 1) continue;  // neighbours through the wrap
-          if (segments_intersect(P[i], P[(i + 1) % n], P[j], P[(j + 1) % n], 0.0)) {
-            std::ostringstream s;
-            s << "the pattern intersects itself: edge " << i << "-" << (i + 1) % n << " crosses edge " << j
-              << "-" << (j + 1) % n;
-            v.errors.push_back(error("self_intersecting", s.str(), i));
-            return v;
-          }
+  convex = convex && std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;
+  if (!convex) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;  // neighbours through the wrap
+        if (segments_intersect(P[i], P[(i + 1) % n], P[j], P[(j + 1) % n], 0.0)) {
+          std::ostringstream s;
+          s << "the pattern intersects itself: edge " << i << "-" << (i + 1) % n << " crosses edge " << j << "-"
+            << (j + 1) % n;
+          v.errors.push_back(error("self_intersecting", s.str(), i));
+          return v;
         }
       }
     }
-    int at = first_reflex >= 0 ? first_reflex : 0;
-    v.errors.push_back(error("non_convex", "the pattern is not convex at point " + std::to_string(at) +
-                                               ": non-convex patterns are not yet supported",
-                             at));
-    return v;
   }
   // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge.
   int worst = -1;

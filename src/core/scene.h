@@ -1,5 +1,5 @@
-// Scene: the input of the method (paper §3.1): a convex pattern polygon Γ̄ and the 3D placement Γ
-// of its contour; point i of `pattern` corresponds to point i of `contour`.
+// Scene: the input of the method (paper §3.1): a simple pattern polygon Γ̄ (convex or not, no holes)
+// and the 3D placement Γ of its contour; point i of `pattern` corresponds to point i of `contour`.
 #pragma once
 #include <string>
 #include <vector>
@@ -24,7 +24,7 @@ struct Validation {
 
 // Checks everything the engine relies on; every message names the problem and the point/edge index.
 // Errors: fewer than 3 points, counts that differ, non-finite or huge numbers, repeated consecutive
-// pattern points, zero-area (collinear) pattern, self-intersecting pattern, non-convex pattern.
+// pattern points, zero-area (collinear) pattern, self-intersecting pattern (the two edges named).
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
 

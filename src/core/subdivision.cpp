@@ -1,5 +1,6 @@
 #include "core/subdivision.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -10,6 +11,7 @@
 
 #include "core/curved_fold.h"
 #include "core/geometry.h"
+#include "core/polygon.h"
 #include "core/triangulation.h"
 
 namespace paperfold {
@@ -64,6 +66,9 @@ class Builder {
     double perimeter = 0;
     for (int i = 0; i < n; ++i) perimeter += (scene.pattern[i] - scene.pattern[(i + 1) % n]).norm();
     spacing_ = perimeter / n;
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : scene.pattern) box.extend(p);
+    tol_ = 1e-7 * box.diagonal().norm();
   }
 
   SubdivisionTree run() {
@@ -95,11 +100,13 @@ class Builder {
   const FoldOptions& opt_;
   SubdivisionTree T_;
   double spacing_ = 1;
+  double tol_ = 0;  // lengths below this (relative to the pattern's diagonal) are zero in the chord tests
   bool budget_hit_ = false, depth_hit_ = false;
   // Scratch for the current region.
   std::vector<Vec2> P2_;
   std::vector<Vec3> P3_;
   std::vector<double> prefix_;  // prefix_[k] = Σ_{q<k} cross(P2[q], P2[q+1]) (cyclic, prefix_[m] closes)
+  bool convex_ = true;          // the region is convex: a chord is inside when both sides have area
 
   void load(const Region& R) {
     const int m = int(R.boundary.size());
@@ -111,6 +118,7 @@ class Builder {
     }
     prefix_.assign(m + 1, 0.0);
     for (int q = 0; q < m; ++q) prefix_[q + 1] = prefix_[q] + cross2(P2_[q], P2_[(q + 1) % m]);
+    convex_ = is_convex_polygon(P2_, tol_);
   }
 
   // Σ cross over boundary edges from vertex i to vertex k walking forward.
@@ -139,7 +147,10 @@ class Builder {
     s += cross2(B, A);
     return s;
   }
+  // A chord is a candidate only when its segment runs inside the region, touching the border only at
+  // its ends. In a convex region that is: both sides have area.
   bool inside_chord(const ChordEnd& a, const ChordEnd& b, double area2) const {
+    if (!convex_) return segment_inside(P2_, end2(a), end2(b), tol_);
     double s1 = side_area2(a, b), s2 = side_area2(b, a);
     double eps = 1e-9 * area2;
     return s1 > eps && s2 > eps;
@@ -309,10 +320,10 @@ class Builder {
     return int(T_.pattern.size()) - 1;
   }
 
-  // E over the Delaunay edges of a convex polygon given by pattern and 3D points.
+  // E over the edges of a polygon's constrained Delaunay triangulation (pattern and 3D points).
   static double polygon_error(const std::vector<Vec2>& p2, const std::vector<Vec3>& p3) {
     double e = 0;
-    for (const auto& ed : delaunay_edges(p2)) {
+    for (const auto& ed : polygon_edges(p2)) {
       double l = (p3[ed[0]] - p3[ed[1]]).norm() - (p2[ed[0]] - p2[ed[1]]).norm();
       e += l * l;
     }
@@ -394,7 +405,7 @@ class Builder {
     for (const auto* side : {&sideA, &sideB}) {
       std::vector<Vec2> pts;
       for (int id : *side) pts.push_back(pos2(id));
-      for (const auto& e : delaunay_edges(pts)) {
+      for (const auto& e : polygon_edges(pts)) {
         int u = (*side)[e[0]], v = (*side)[e[1]];
         if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
         double rest = (pos2(u) - pos2(v)).norm();

@@ -1,6 +1,6 @@
-// The recursive subdivision of paper §3.1–3.2: regions (convex pieces of the pattern with their 3D
-// contour) split along straight folds (eq. 1) or cubic curved folds, recorded as a tree whose every
-// level can be turned into a mesh.
+// The recursive subdivision of paper §3.1–3.2: regions (simple polygonal pieces of the pattern, with
+// their 3D contour) split along straight folds (eq. 1) or cubic curved folds, recorded as a tree whose
+// every level can be turned into a mesh.
 #pragma once
 #include <vector>
 

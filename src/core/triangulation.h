@@ -9,6 +9,10 @@ namespace paperfold {
 // Edges of the Delaunay triangulation of points in convex position (a region, no interior points).
 std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points);
 
+// Edges of the constrained Delaunay triangulation of a simple polygon (its border and the diagonals
+// inside it; no interior points). The same as delaunay_edges for a convex polygon.
+std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon);
+
 struct PlanarMesh {
   std::vector<Vec2> pattern;     // per vertex
   std::vector<int> source_point; // tree point id, or -1 for a Steiner point
@@ -21,7 +25,7 @@ struct PlanarMesh {
   std::vector<int> triangle_region;   // index into the `regions` list given
 };
 
-// Constrained Delaunay triangulation of the union of the given convex polygons (tree point ids,
+// Constrained Delaunay triangulation of the union of the given simple polygons (tree point ids,
 // boundaries shared along folds), refined with CGAL's Delaunay mesher when shape_bound > 0 inside
 // the polygons whose `refine` flag is set.
 PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,

@@ -14,9 +14,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "core/geometry.h"
+#include "core/polygon.h"
 #include "core/triangulation.h"
 
 namespace paperfold {
@@ -41,17 +43,17 @@ using DVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
 using DTds = CGAL::Triangulation_data_structure_2<DVb>;
 using DT = CGAL::Delaunay_triangulation_2<K, DTds>;
 
-// How far p is outside a convex polygon (<= 0 inside): the worst signed distance past an edge.
-double outside_convex(const std::vector<Vec2>& poly, const Vec2& p) {
+// How far p is outside a simple polygon (< 0 inside): the distance to its border, signed.
+double outside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   const size_t n = poly.size();
-  double worst = -std::numeric_limits<double>::infinity();
+  double d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
-    Vec2 e = poly[(i + 1) % n] - poly[i];
-    double len = e.norm();
-    if (len <= 0) continue;
-    worst = std::max(worst, -cross2(e, p - poly[i]) / len);
+    const Vec2 a = poly[i], e = poly[(i + 1) % n] - a;
+    const double len2 = e.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+    d = std::min(d, (a + t * e - p).norm());
   }
-  return worst;
+  return point_in_polygon(poly, p, 0.0) > 0 ? -d : d;
 }
 
 }  // namespace
@@ -68,6 +70,36 @@ std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points) {
     auto f = e->first;
     int i = e->second;
     out.push_back({f->vertex(f->cw(i))->info(), f->vertex(f->ccw(i))->info()});
+  }
+  return out;
+}
+
+std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon) {
+  const size_t n = polygon.size();
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : polygon) box.extend(p);
+  if (n <= 3 || is_convex_polygon(polygon, 1e-9 * box.diagonal().norm())) return delaunay_edges(polygon);
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> h(n);
+  for (size_t i = 0; i < n; ++i) {
+    h[i] = cdt.insert(K::Point_2(polygon[i].x(), polygon[i].y()));
+    h[i]->info().id = int(i);
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (h[i] != h[(i + 1) % n]) cdt.insert_constraint(h[i], h[(i + 1) % n]);
+  // Inside faces: the ones whose centroid is inside the polygon (constraints keep the border, so
+  // every face is wholly inside or outside).
+  std::vector<EdgeIds> out;
+  std::set<std::pair<int, int>> seen;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    Vec2 c = Vec2::Zero();
+    for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
+    if (point_in_polygon(polygon, c / 3.0, 0.0) <= 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = f->vertex(f->cw(k))->info().id, v = f->vertex(f->ccw(k))->info().id;
+      if (u < 0 || v < 0 || !seen.emplace(std::min(u, v), std::max(u, v)).second) continue;
+      out.push_back({u, v});
+    }
   }
   return out;
 }
@@ -131,10 +163,10 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       // The region containing the centroid; if rounding puts it outside all, the nearest one.
       int region = -1;
       for (size_t r = 0; r < polygons.size() && region < 0; ++r)
-        if (boxes[r].contains(c) && outside_convex(poly2[r], c) <= 0) region = int(r);
+        if (boxes[r].contains(c) && point_in_polygon(poly2[r], c, 0.0) > 0) region = int(r);
       double best = std::numeric_limits<double>::infinity();
       for (size_t r = 0; r < polygons.size() && region < 0; ++r) {
-        double d = outside_convex(poly2[r], c);
+        double d = outside_polygon(poly2[r], c);
         if (d < best) { best = d; region = int(r); }
       }
       f->info().region = region;

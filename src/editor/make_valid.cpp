@@ -5,6 +5,7 @@
 
 #include "core/fold.h"
 #include "core/geometry.h"
+#include "core/polygon.h"
 #include "editor/paper_drag.h"
 
 namespace paperfold::editor {
@@ -18,11 +19,18 @@ ContourValidity contour_validity(const Scene& s) {
     const double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
     if (l2 > 0) v.max_edge_error = std::max(v.max_edge_error, std::abs(l3 - l2) / l2);
   }
+  // A chord's length on the sheet is the shortest path inside the pattern: on a non-convex sheet a
+  // chord across a notch may be longer in 3D than its straight pattern length. The straight length
+  // is a lower bound, so only pairs stretched against it (and beyond the worst so far) need the path.
+  const SheetDistance on_sheet(s.pattern);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
-      const double l2 = (s.pattern[j] - s.pattern[i]).norm();
-      if (l2 <= 0) continue;
-      const double r = ((s.contour[j] - s.contour[i]).norm() - l2) / l2;
+      const double straight = (s.pattern[j] - s.pattern[i]).norm();
+      if (straight <= 0) continue;
+      const double l3 = (s.contour[j] - s.contour[i]).norm();
+      if ((l3 - straight) / straight <= v.max_chord_stretch) continue;
+      const double l2 = on_sheet.between_vertices(i, j);
+      const double r = (l3 - l2) / l2;
       if (r > v.max_chord_stretch) {
         v.max_chord_stretch = r;
         v.worst_chord[0] = i;

@@ -24,10 +24,11 @@ struct MakeValidResult {
 };
 MakeValidResult make_valid(const Scene& scene);
 
-// How far a contour is from the border of an isometric sheet of a convex pattern.
+// How far a contour is from the border of an isometric sheet of its pattern. Chord lengths on the
+// sheet are shortest paths inside the pattern (d̄ij, the straight length on a convex one).
 struct ContourValidity {
   double max_edge_error = 0;     // contour edges: | |Γi+1 − Γi| − |Γ̄i+1 − Γ̄i| | / |Γ̄i+1 − Γ̄i|
-  double max_chord_stretch = 0;  // all point pairs: (|Γi − Γj| − |Γ̄i − Γ̄j|) / |Γ̄i − Γ̄j|, 0 if none stretched
+  double max_chord_stretch = 0;  // all point pairs: (|Γi − Γj| − d̄ij) / d̄ij, 0 if none stretched
   int worst_chord[2] = {-1, -1};
 };
 ContourValidity contour_validity(const Scene& scene);

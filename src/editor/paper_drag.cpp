@@ -8,6 +8,7 @@
 
 #include "core/fold.h"
 #include "core/geometry.h"
+#include "core/polygon.h"
 
 namespace paperfold::editor {
 namespace {
@@ -271,14 +272,21 @@ void PaperDrag::add_crease_family(const Vec3& offset) {
         cut.push_back(t < kKeyEps ? i : t > 1 - kKeyEps ? (i + 1) % n : i + t);
       }
     }
-    if (cut.size() != 2) continue;
-    const BorderPoint A = point_at(cut[0]), B = point_at(cut[1]);
-    const double l2 = (A.pattern - B.pattern).norm(), l3 = (A.position - B.position).norm();
-    if (l2 <= 0 || std::abs(l3 - l2) > opt_.straight_tolerance * l2) continue;
-    const double lo = std::min(cut[0], cut[1]), hi = std::max(cut[0], cut[1]);
-    bool ok = true;
-    for (const Hinge& h : hinges_) ok = ok && !crosses(h.key[0], h.key[1], lo, hi);
-    if (ok) add_hinge(lo, hi);
+    // Along the line, the border cuts alternate in and out of the sheet: on a non-convex one the line
+    // may cross it in several pieces, each a crease of its own.
+    if (cut.size() % 2 != 0) continue;
+    const Vec2 w(-u.y(), u.x());
+    std::sort(cut.begin(), cut.end(), [&](double a, double b) { return point_at(a).pattern.dot(w) < point_at(b).pattern.dot(w); });
+    for (size_t c = 0; c + 1 < cut.size(); c += 2) {
+      const BorderPoint A = point_at(cut[c]), B = point_at(cut[c + 1]);
+      const double l2 = (A.pattern - B.pattern).norm(), l3 = (A.position - B.position).norm();
+      if (l2 <= 0 || std::abs(l3 - l2) > opt_.straight_tolerance * l2) continue;
+      if (point_in_polygon(start_.pattern, 0.5 * (A.pattern + B.pattern), 1e-9 * diag_) <= 0) continue;
+      const double lo = std::min(cut[c], cut[c + 1]), hi = std::max(cut[c], cut[c + 1]);
+      bool ok = true;
+      for (const Hinge& h : hinges_) ok = ok && !crosses(h.key[0], h.key[1], lo, hi);
+      if (ok) add_hinge(lo, hi);
+    }
   }
   rebuild();
 }

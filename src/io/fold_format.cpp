@@ -1,5 +1,6 @@
 #include "io/fold_format.h"
 
+#include "core/polygon.h"
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 
@@ -303,8 +304,26 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     loops.push_back(std::move(loop));
   }
   if (loops.size() > 1) {
+    // A loop inside another is a hole; loops side by side are separate pieces.
+    std::vector<std::vector<Vec2>> polys(loops.size());
+    for (size_t k = 0; k < loops.size(); ++k)
+      for (int v : loops[k]) polys[k].emplace_back(flat_coords[v].x(), flat_coords[v].y());
+    int holes = 0, first_hole = -1;
+    for (size_t k = 0; k < loops.size(); ++k)
+      for (size_t o = 0; o < loops.size(); ++o)
+        if (o != k && point_in_polygon(polys[o], polys[k][0], 0.0) > 0) {
+          if (holes++ == 0) first_hole = loops[k][0];
+          break;
+        }
+    if (holes > 0) {
+      L.errors.push_back(file_error(source, "holes", "the sheet has " + std::to_string(holes) + (holes == 1 ? " hole" : " holes") +
+                                                         " (a border loop inside another, through vertex " +
+                                                         std::to_string(first_hole) +
+                                                         "); patterns with holes are not supported"));
+      return L;
+    }
     L.errors.push_back(file_error(source, "several_borders", "the border has " + std::to_string(loops.size()) +
-                                                         " loops; only a sheet with one outline (no holes, one piece) is supported"));
+                                                         " loops side by side; only a sheet in one piece is supported"));
     return L;
   }
   Scene s;

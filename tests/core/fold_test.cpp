@@ -40,7 +40,9 @@ TEST_P(ExactScenes, InterpolatesContourAndMatchesTruth) {
 INSTANTIATE_TEST_SUITE_P(Isometries, ExactScenes,
                          ::testing::Values(Case{"flat-rigid", 24}, Case{"oblique-fold", 40}, Case{"accordion", 60},
                                            Case{"cylinder", 48}, Case{"cylinder", 200}, Case{"cone", 48},
-                                           Case{"cone", 160}),
+                                           Case{"cone", 160}, Case{"l-bracket", 48}, Case{"l-bracket", 300},
+                                           Case{"star", 48}, Case{"star", 300}, Case{"letter-u", 48},
+                                           Case{"letter-u", 300}),
                          [](const auto& info) {
                            std::string s = std::string(info.param.name) + "_" + std::to_string(info.param.points);
                            for (char& ch : s)

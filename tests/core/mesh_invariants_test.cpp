@@ -2,8 +2,13 @@
 // Euler characteristic 1, no degenerate triangles, every fold polyline present as mesh edges.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "core/examples.h"
 #include "core/fold.h"
+#include "core/geometry.h"
+#include "core/polygon.h"
+#include "core/scene.h"
 #include "support/truth.h"
 
 using namespace paperfold;
@@ -38,6 +43,38 @@ TEST_P(EveryScene, UnrefinedMeshesAreWellFormedToo) {
   ASSERT_TRUE(R.ok);
   EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh), "");
   EXPECT_EQ(test_support::fold_edges_problem(R.tree, R.mesh, -1), "");
+}
+
+// Non-convex patterns included: every fold's pattern segment runs inside the region it splits
+// (touching its border only at its ends), and every level's mesh covers exactly the pattern.
+TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
+  ExampleScene ex = make_example(GetParam(), 48);
+  FoldOptions o;
+  FoldResult R = fold(ex.scene, o);
+  ASSERT_TRUE(R.ok);
+  const auto& T = R.tree;
+  const double area = std::abs(signed_area(ex.scene.pattern));
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : ex.scene.pattern) box.extend(p);
+  const double tol = 1e-7 * box.diagonal().norm();
+  for (size_t k = 0; k < T.splits.size(); ++k) {
+    const Split& S = T.splits[k];
+    std::vector<Vec2> region;
+    for (int id : T.regions[S.region].boundary) region.push_back(T.pattern[id]);
+    const Vec2 a = T.pattern[S.polyline.front()], b = T.pattern[S.polyline.back()];
+    EXPECT_TRUE(segment_inside(region, a, b, tol)) << GetParam() << ": split " << k << " leaves its region";
+    EXPECT_TRUE(segment_inside(ex.scene.pattern, a, b, tol)) << GetParam() << ": split " << k << " leaves the sheet";
+  }
+  for (int level = 0; level <= R.depth; ++level) {
+    FoldMesh M = mesh_at_level(T, level, o);
+    double covered = 0;
+    for (const Tri& t : M.triangles) {
+      covered += 0.5 * cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]);
+      const Vec2 c = (M.pattern[t[0]] + M.pattern[t[1]] + M.pattern[t[2]]) / 3.0;
+      ASSERT_GT(point_in_polygon(ex.scene.pattern, c, 0.0), 0) << GetParam() << " level " << level;
+    }
+    EXPECT_NEAR(covered, area, 1e-9 * area) << GetParam() << " level " << level;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, EveryScene, ::testing::ValuesIn(example_names()), [](const auto& info) {

@@ -82,14 +82,40 @@ TEST(BadInput, SelfIntersectingPattern) {
   EXPECT_NE(m.text.find("crosses edge"), std::string::npos) << m.text;
 }
 
-TEST(BadInput, NonConvexPatternIsNotYetSupported) {
+TEST(GoodInput, NonConvexPatternIsAccepted) {
   Scene s;
   s.pattern = {{0, 0}, {2, 0}, {2, 2}, {1, 0.5}, {0, 2}};
   s.contour = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 0.5, 0}, {0, 2, 0}};
+  Validation v = validate_scene(s, FoldOptions{});
+  EXPECT_TRUE(v.ok()) << v.errors[0].text;
+}
+
+TEST(BadInput, AnOutlineDoublingBackOnItselfIsSelfIntersecting) {
+  Scene s;
+  s.pattern = {{0, 0}, {2, 0}, {1, 0}, {1, 1}};  // 0 -> 2 -> back to 1 along the same line
+  s.contour = {{0, 0, 0}, {2, 0, 0}, {1, 0, 0}, {1, 1, 0}};
   auto m = first_error(s);
-  EXPECT_EQ(m.code, "non_convex");
-  EXPECT_EQ(m.index, 3);
-  EXPECT_NE(m.text.find("not yet supported"), std::string::npos) << m.text;
+  EXPECT_EQ(m.code, "self_intersecting");
+  EXPECT_NE(m.text.find("edge 0-1 doubles back over edge 1-2"), std::string::npos) << m.text;
+}
+
+TEST(BadInput, AnOutlineTouchingItselfAtAPointIsSelfIntersecting) {
+  Scene s;  // two squares meeting at one corner: not a simple polygon
+  s.pattern = {{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}};
+  s.contour.clear();
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  EXPECT_EQ(first_error(s).code, "self_intersecting");
+}
+
+TEST(GoodInput, ANotchFarBelowThePatternsSizeIsNoConcaveCorner) {
+  // A square whose bottom edge has a point pushed in by 1e-10 of the diagonal: accepted, and folded
+  // like the square (the point counts as on the edge).
+  Scene s;
+  s.pattern = {{0, 0}, {1, 1e-10}, {2, 0}, {2, 2}, {0, 2}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), 0, p.y());
+  FoldResult R = fold(s, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
 }
 
 TEST(GoodInput, CollinearNeighboursAndTouchingContourAreAccepted) {

@@ -78,7 +78,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flat-rigid", {1, 1, 0}, 0.2, true}, Case{"oblique-fold", {0, 0, 1}, 0.2, false},
                       Case{"accordion", {0, 0, 1}, 0.3, false}, Case{"accordion", {1, 0, 1}, 0.2, true},
                       Case{"cylinder", {0, 1, 1}, 0.2, false}, Case{"cone", {1, 0, 0}, 0.1, true},
-                      Case{"curved-fold", {0, 0, 1}, 0.1, false}),
+                      Case{"curved-fold", {0, 0, 1}, 0.1, false}, Case{"l-bracket", {0, 0, 1}, 0.2, false},
+                      Case{"l-bracket", {1, 0, 1}, 0.15, true}, Case{"star", {0, 0, 1}, 0.2, false},
+                      Case{"letter-u", {0, 0, 1}, 0.2, true}),
     [](const auto& info) {
       std::string n = std::string(info.param.scene) + "_" + std::to_string(info.index);
       for (char& ch : n)
@@ -156,7 +158,7 @@ TEST(DragGesture, RaysOnTheDragPlaneAndAxisLocks) {
 namespace {
 
 TEST(MakeValid, AValidContourStaysAndAStretchedOneBecomesASheet) {
-  for (const char* name : {"accordion", "cylinder", "cone", "curved-fold"}) {
+  for (const char* name : {"accordion", "cylinder", "cone", "curved-fold", "l-bracket", "letter-u"}) {
     const Scene scene = make_example(name, 48).scene;
     const MakeValidResult same = make_valid(scene);
     ASSERT_TRUE(same.ok) << name;
@@ -180,6 +182,28 @@ TEST(MakeValid, AValidContourStaysAndAStretchedOneBecomesASheet) {
     EXPECT_LT(F.stats.max_rel_edge_error, 0.01) << name;
     EXPECT_LT(F.stats.max_rel_edge_error, fold(bad, bad.settings).stats.max_rel_edge_error) << name;
   }
+}
+
+TEST(ContourValidity, ChordsAcrossANotchAreMeasuredOnTheSheet) {
+  // letter-u's arms are folded opposite ways: its tips end 65 % farther apart than straight across
+  // the notch, but far closer than the way round it on the sheet. The contour is valid.
+  const Scene scene = make_example("letter-u", 48).scene;
+  double straight_stretch = 0;
+  for (size_t i = 0; i < scene.pattern.size(); ++i)
+    for (size_t j = i + 1; j < scene.pattern.size(); ++j) {
+      const double l2 = (scene.pattern[i] - scene.pattern[j]).norm();
+      straight_stretch = std::max(straight_stretch, ((scene.contour[i] - scene.contour[j]).norm() - l2) / l2);
+    }
+  EXPECT_GT(straight_stretch, 0.5);
+  EXPECT_LT(contour_validity(scene).max_chord_stretch, 1e-12);
+  // Pulled apart beyond what the sheet allows, the tips are a stretched chord, and named.
+  Scene pulled = scene;
+  for (size_t i = 0; i < pulled.pattern.size(); ++i)
+    if (pulled.pattern[i].y() > 1.5) pulled.contour[i].z() *= 3;
+  const ContourValidity v = contour_validity(pulled);
+  EXPECT_GT(v.max_chord_stretch, 0.01);
+  ASSERT_GE(v.worst_chord[0], 0);
+  EXPECT_GT(scene.pattern[v.worst_chord[0]].y(), 1.5);
 }
 
 TEST(MakeValid, RefusesWhatCannotBeFolded) {

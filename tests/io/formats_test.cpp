@@ -131,13 +131,15 @@ TEST(FoldFormat, SharedSamplesImport) {
   ASSERT_TRUE(R.ok);
   EXPECT_LT(R.stats.max_rel_edge_error, 1e-6);
   // A planar file that calls itself a folded form (the cube's crease pattern) is laid flat as it is: it
-  // opens as the flat sheet (the cube net is not convex: the engine then says so).
+  // opens as the flat sheet, a non-convex cross that folds as the flat sheet it is.
   io::SceneLoad cube = io::load_any_scene((dir / "cube-cp.fold").string());
   ASSERT_TRUE(cube.ok()) << first_error(cube);
   ASSERT_FALSE(cube.warnings.empty());
   EXPECT_EQ(cube.warnings[0].code, "unfolded");
   for (size_t i = 0; i < cube.scene->contour.size(); ++i) EXPECT_NEAR(cube.scene->contour[i].z(), 0, 1e-12);
-  EXPECT_EQ(fold(*cube.scene, FoldOptions{}).errors[0].code, "non_convex");
+  FoldResult flat = fold(*cube.scene, FoldOptions{});
+  ASSERT_TRUE(flat.ok) << flat.errors[0].text;
+  EXPECT_LT(flat.stats.max_rel_edge_error, 1e-9);
   // Folded-only files (no crease pattern frame) open by laying their faces flat; the border loop of the
   // unfolded sheet is the pattern, the same vertices in 3D the contour.
   for (const char* f : {"box.fold", "simple.fold", "squaretwist.fold", "cube-folded.fold"}) {

@@ -12,7 +12,7 @@ namespace paperfold {
 
 std::vector<std::string> example_names() {
   return {"flat-rigid", "oblique-fold", "accordion",  "cylinder",     "cone",      "curved-fold",
-          "compressed", "pinched-base", "l-bracket", "star",        "letter-u"};
+          "compressed", "pinched-base", "l-bracket", "star",        "letter-u",  "star-cylinder"};
 }
 
 std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n) {
@@ -227,6 +227,18 @@ ExampleScene make_example(const std::string& name, int n) {
       }
       return Vec3(p.x(), p.y(), 0);
     };
+    ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
+  } else if (name == "star-cylinder") {
+    // The star (points 1.5 from its centre) rolled on a cylinder of radius 0.8: a curved non-convex
+    // sheet whose rulings are cut by the notches between its points.
+    std::vector<Vec2> corners;
+    for (int k = 0; k < 5; ++k) {
+      const double a = pi / 2 + 2 * pi * k / 5, b = a + pi / 5;
+      corners.emplace_back(1.5 * std::cos(a), 1.5 * std::sin(a));
+      corners.emplace_back(0.675 * std::cos(b), 0.675 * std::sin(b));
+    }
+    const double R = 0.8;
+    ex.truth = [R](const Vec2& p) { return Vec3(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R))); };
     ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
   } else if (name == "letter-u") {
     // A U-shaped sheet whose arms are folded along one line across the notch between them, the left

@@ -84,7 +84,7 @@ int point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p, double tol) {
   return inside ? 1 : -1;
 }
 
-bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol) {
+bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol, double clearance) {
   const double L = (b - a).norm();
   if (L <= tol) return false;
   const Vec2 dir = (b - a) / L;
@@ -92,6 +92,13 @@ bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b,
   bool proper = false;
   border_hits(poly, a, dir, L, tol, at, proper);
   if (!at.empty()) return false;  // crosses the border or touches it between its ends
+  if (clearance > 0) {
+    const double c = clearance * L;
+    for (const Vec2& p : poly) {
+      const double along = dir.dot(p - a);
+      if (along > c && along < L - c && std::abs(cross2(dir, p - a)) < c) return false;
+    }
+  }
   return point_in_polygon(poly, 0.5 * (a + b), tol) > 0;
 }
 

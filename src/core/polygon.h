@@ -16,8 +16,11 @@ int point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p, double tol);
 
 // Whether the segment a-b runs through the polygon's interior, touching the border only at its two
 // ends (which are border points). A segment along an edge, through a border vertex or out of the
-// sheet is not inside. `tol` is a length (relative tolerances multiply the pattern's size).
-bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol);
+// sheet is not inside. `tol` is a length (relative tolerances multiply the pattern's size). With
+// `clearance` > 0, a border vertex over the segment's middle (beyond `clearance` of its length from
+// either end) must also be at least `clearance` × its length away from it: a fold grazing a concave
+// corner would leave a nearly flat triangle, whose 3D shape its edge lengths barely fix.
+bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol, double clearance = 0);
 
 // Whether the segment a-b stays on the closed sheet (interior or border): the test of a straight
 // piece of a shortest path, which may run along edges and through reflex corners.

@@ -35,7 +35,8 @@ const char* to_string(SplitKind k) {
 
 namespace {
 
-constexpr double kSliver = 0.05;  // smallest side area / chord length² for an inexact split
+constexpr double kSliver = 0.05;     // smallest side area / chord length² for an inexact split
+constexpr double kClearance = 0.003;  // least distance / chord length from a chord to a concave corner
 
 // One end of a chord: boundary vertex `edge` (t == 0) or a point at share t along edge `edge`.
 struct ChordEnd {
@@ -150,7 +151,7 @@ class Builder {
   // A chord is a candidate only when its segment runs inside the region, touching the border only at
   // its ends. In a convex region that is: both sides have area.
   bool inside_chord(const ChordEnd& a, const ChordEnd& b, double area2) const {
-    if (!convex_) return segment_inside(P2_, end2(a), end2(b), tol_);
+    if (!convex_) return segment_inside(P2_, end2(a), end2(b), tol_, kClearance);
     double s1 = side_area2(a, b), s2 = side_area2(b, a);
     double eps = 1e-9 * area2;
     return s1 > eps && s2 > eps;

@@ -25,7 +25,14 @@ static void fold_example(benchmark::State& st, const char* name) {
 }
 static void BM_FoldStraight(benchmark::State& st) { fold_example(st, "cylinder"); }
 static void BM_FoldCurved(benchmark::State& st) { fold_example(st, "curved-fold"); }
+// Non-convex sheets: the star folded along its inner pentagon, and rolled on a cylinder.
+static void BM_FoldStar(benchmark::State& st) { fold_example(st, "star"); }
+static void BM_FoldStarCylinder(benchmark::State& st) { fold_example(st, "star-cylinder"); }
+static void BM_FoldLetterU(benchmark::State& st) { fold_example(st, "letter-u"); }
 BENCHMARK(BM_FoldStraight)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FoldStar)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FoldStarCylinder)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FoldLetterU)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldCurved)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
 
 // Curve solvers on the curved-fold scene: time and the summed E after the curved splits.

@@ -42,7 +42,8 @@ INSTANTIATE_TEST_SUITE_P(Isometries, ExactScenes,
                                            Case{"cylinder", 48}, Case{"cylinder", 200}, Case{"cone", 48},
                                            Case{"cone", 160}, Case{"l-bracket", 48}, Case{"l-bracket", 300},
                                            Case{"star", 48}, Case{"star", 300}, Case{"letter-u", 48},
-                                           Case{"letter-u", 300}),
+                                           Case{"letter-u", 300}, Case{"star-cylinder", 300},
+                                           Case{"star-cylinder", 1000}),
                          [](const auto& info) {
                            std::string s = std::string(info.param.name) + "_" + std::to_string(info.param.points);
                            for (char& ch : s)

@@ -11,9 +11,9 @@ file(GLOB PF_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.json)
 pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES ${PF_ASSET_FILES})
 
 add_library(paperfold_io STATIC io/files.cpp io/scene_json.cpp io/obj.cpp io/report.cpp io/fold_format.cpp io/fold_unfold.cpp
-  io/mesh_formats.cpp io/image.cpp)
+  io/mesh_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/image.cpp)
 target_include_directories(paperfold_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf paperfold_assets)
+target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf pf_pugixml paperfold_assets)
 
 add_library(paperfold_editor STATIC editor/editor.cpp editor/paper_drag.cpp editor/make_valid.cpp editor/gesture.cpp)
 target_include_directories(paperfold_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,12 +35,21 @@ double segment_distance(const Vec2& p, const Vec2& q, const Vec2& r) {
 // Where the border meets the open segment a-b (length L, direction dir): the shares along it (in
 // length units) of border vertices on it and of edges crossing it. `proper` is set when an edge
 // crosses it strictly (its ends on both sides by more than tol).
+// With `first_only`, it stops at the first hit.
 void border_hits(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& dir, double L, double tol,
-                 std::vector<double>& at, bool& proper) {
+                 std::vector<double>& at, bool& proper, bool first_only = false) {
   const size_t n = poly.size();
   proper = false;
+  const Vec2 b = a + L * dir;
+  const double lox = std::min(a.x(), b.x()) - tol, hix = std::max(a.x(), b.x()) + tol;
+  const double loy = std::min(a.y(), b.y()) - tol, hiy = std::max(a.y(), b.y()) + tol;
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
+    if (first_only && !at.empty()) return;
+    const Vec2 &p = poly[i], &q = poly[i + 1 == n ? 0 : i + 1];
+    // An edge wholly beside the segment's box can neither touch nor cross it.
+    if ((p.x() < lox && q.x() < lox) || (p.x() > hix && q.x() > hix) || (p.y() < loy && q.y() < loy) ||
+        (p.y() > hiy && q.y() > hiy))
+      continue;
     const double dp = cross2(dir, p - a), dq = cross2(dir, q - a);
     const double sp = dir.dot(p - a), sq = dir.dot(q - a);
     if (std::abs(dp) <= tol && sp > tol && sp < L - tol) at.push_back(sp);
@@ -90,7 +99,7 @@ bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b,
   const Vec2 dir = (b - a) / L;
   std::vector<double> at;
   bool proper = false;
-  border_hits(poly, a, dir, L, tol, at, proper);
+  border_hits(poly, a, dir, L, tol, at, proper, true);
   if (!at.empty()) return false;  // crosses the border or touches it between its ends
   if (clearance > 0) {
     const double c = clearance * L;

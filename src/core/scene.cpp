@@ -133,17 +133,31 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
   }
   convex = convex && std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;
   if (!convex) {
+    // Edge pairs whose x ranges overlap, found by sorting the edges by their left end (a sweep
+    // along x; quadratic only when every edge spans the pattern).
+    std::vector<int> order(n);
+    std::vector<double> lo(n), hi(n);
     for (int i = 0; i < n; ++i) {
-      for (int j = i + 2; j < n; ++j) {
-        if (i == 0 && j == n - 1) continue;  // neighbours through the wrap
-        if (segments_intersect(P[i], P[(i + 1) % n], P[j], P[(j + 1) % n], 0.0)) {
-          std::ostringstream s;
-          s << "the pattern intersects itself: edge " << i << "-" << (i + 1) % n << " crosses edge " << j << "-"
-            << (j + 1) % n;
-          v.errors.push_back(error("self_intersecting", s.str(), i));
-          return v;
-        }
+      order[i] = i;
+      lo[i] = std::min(P[i].x(), P[(i + 1) % n].x());
+      hi[i] = std::max(P[i].x(), P[(i + 1) % n].x());
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return lo[a] < lo[b]; });
+    int first_i = -1, first_j = -1;
+    for (int a = 0; a < n; ++a) {
+      for (int b = a + 1; b < n && lo[order[b]] <= hi[order[a]]; ++b) {
+        const int i = std::min(order[a], order[b]), j = std::max(order[a], order[b]);
+        if (j - i < 2 || (i == 0 && j == n - 1)) continue;  // neighbours share a point
+        if (!segments_intersect(P[i], P[(i + 1) % n], P[j], P[(j + 1) % n], 0.0)) continue;
+        if (first_i < 0 || i < first_i || (i == first_i && j < first_j)) first_i = i, first_j = j;
       }
+    }
+    if (first_i >= 0) {
+      std::ostringstream s;
+      s << "the pattern intersects itself: edge " << first_i << "-" << (first_i + 1) % n << " crosses edge " << first_j
+        << "-" << (first_j + 1) % n;
+      v.errors.push_back(error("self_intersecting", s.str(), first_i));
+      return v;
     }
   }
   // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge.

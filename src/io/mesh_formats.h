@@ -6,6 +6,7 @@
 
 #include "core/fold.h"
 #include "io/fold_format.h"
+#include "io/svg_format.h"  // mesh_to_svg, parse_svg_outline
 
 namespace paperfold::io {
 
@@ -30,7 +31,6 @@ struct RenderMesh {
 RenderMesh split_normals(const FoldMesh& mesh);
 
 std::string mesh_to_ply(const FoldMesh& mesh, const std::string& name);
-std::string mesh_to_svg(const FoldMesh& mesh, const SubdivisionTree& tree, bool labels);
 // Writes path (.obj) plus the .mtl and the texture next to it: `image` copied, or a grid .png.
 std::string write_textured_obj(const std::string& path, const FoldMesh& mesh, const std::string& name,
                                const std::string& image = {});
@@ -43,10 +43,6 @@ std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const
                             const std::string& name, const ExportOptions& options = {});
 const char* supported_mesh_extensions();  // "obj, glb, ply, fold, svg"
 bool can_write_mesh(const std::string& path);  // the extension is one of those
-
-// SVG pattern outline: the first <polygon> or <path> (M/L/H/V/Z with straight segments only) is the
-// pattern; the contour is the flat sheet. Other SVG content is ignored.
-SceneLoad parse_svg_outline(const std::string& text, const std::string& source = "svg");
 
 // Any scene file by extension: .json (scene), .fold, .svg.
 SceneLoad load_any_scene(const std::string& path);

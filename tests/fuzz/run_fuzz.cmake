@@ -2,6 +2,8 @@
 file(MAKE_DIRECTORY ${CORPUS})
 if(FUZZ_TARGET STREQUAL "fold_file")
   file(GLOB seeds ${SHARED}/*.fold)
+elseif(FUZZ_TARGET STREQUAL "svg_file")
+  file(GLOB seeds ${CMAKE_CURRENT_LIST_DIR}/svg_seeds/*.svg)
 else()
   file(GLOB seeds ${ASSETS}/*.json)
 endif()

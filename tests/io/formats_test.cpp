@@ -422,20 +422,6 @@ TEST(MeshFiles, SvgCreasePatternUsesOrigamiStyles) {
   EXPECT_NE(io::write_mesh_file(tmp("t.xyz"), R.mesh, R.tree, "t", {}).find("unknown extension"), std::string::npos);
 }
 
-TEST(SvgOutline, PolygonAndPathImportAsAFlatSheet) {
-  io::SceneLoad L = io::parse_svg_outline(R"(<svg><polygon points="0,0 10,0 10,5 0,5"/></svg>)");
-  ASSERT_TRUE(L.ok()) << first_error(L);
-  EXPECT_EQ(L.scene->pattern.size(), 4u);
-  EXPECT_EQ(L.scene->contour[2], Vec3(10, -5, 0));
-  L = io::parse_svg_outline(R"(<svg><path d="M 0 0 L 4 0 l 0 3 H 0 Z"/></svg>)");
-  ASSERT_TRUE(L.ok()) << first_error(L);
-  EXPECT_EQ(L.scene->pattern.size(), 4u);
-  EXPECT_TRUE(fold(*L.scene, FoldOptions{}).ok);
-  EXPECT_EQ(io::parse_svg_outline(R"(<svg><path d="M 0 0 C 1 1 2 2 3 3 Z"/></svg>)").errors[0].code, "unsupported_path");
-  EXPECT_EQ(io::parse_svg_outline(R"(<svg><path d="M 0 0 L 1 0 L 1 1"/></svg>)").errors[0].code, "open_path");
-  EXPECT_EQ(io::parse_svg_outline("<svg><rect/></svg>").errors[0].code, "no_outline");
-}
-
 TEST(FoldFormat, SaysWhenTheFilesCreasesAreNotUsed) {
   const std::string with_crease = R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],

@@ -1,0 +1,440 @@
+#include "io/svg_format.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/polygon.h"
+#include "io/svg_paths.h"
+
+namespace paperfold::io {
+namespace {
+
+using svg::Affine;
+using svg::Polyline;
+using svg::StrokeRole;
+
+constexpr int kMaxDepth = 200;
+
+// The stroke an element draws with: colour (as written) and opacity, inherited down the groups.
+struct Style {
+  std::string stroke;       // empty: not set
+  double stroke_opacity = 1;
+  double opacity = 1;       // group opacities multiply down the tree
+};
+
+// One drawn element, in document coordinates.
+struct Shape {
+  std::vector<Polyline> lines;
+  StrokeRole role = StrokeRole::Other;
+  bool stroked = false;     // it has a stroke colour
+  double opacity = 1;       // stroke-opacity × opacity
+  std::string where;        // "<line id="a"> (element 7)"
+};
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// "prop: value; prop: value" into pairs, in order.
+std::vector<std::pair<std::string, std::string>> declarations(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    const size_t colon = item.find(':');
+    if (colon == std::string::npos) continue;
+    out.emplace_back(trim(item.substr(0, colon)), trim(item.substr(colon + 1)));
+  }
+  return out;
+}
+
+// Class rules of every <style> block (".a, .b { ... }"); other selectors are left out.
+using ClassRules = std::map<std::string, std::vector<std::pair<std::string, std::string>>>;
+void read_css(const std::string& css_raw, ClassRules& rules) {
+  std::string css;
+  for (size_t i = 0; i < css_raw.size(); ++i) {  // drop comments
+    if (css_raw.compare(i, 2, "/*") == 0) {
+      const size_t e = css_raw.find("*/", i + 2);
+      if (e == std::string::npos) break;
+      i = e + 1;
+    } else {
+      css.push_back(css_raw[i]);
+    }
+  }
+  size_t i = 0;
+  while (true) {
+    const size_t open = css.find('{', i);
+    if (open == std::string::npos) break;
+    const size_t close = css.find('}', open);
+    if (close == std::string::npos) break;
+    const auto decls = declarations(css.substr(open + 1, close - open - 1));
+    std::istringstream sel(css.substr(i, open - i));
+    std::string one;
+    while (std::getline(sel, one, ',')) {
+      one = trim(one);
+      const size_t dot = one.rfind('.');
+      if (dot == std::string::npos || one.find_first_of(" >+~:[", dot) != std::string::npos) continue;
+      auto& r = rules[one.substr(dot + 1)];
+      r.insert(r.end(), decls.begin(), decls.end());
+    }
+    i = close + 1;
+  }
+}
+
+void apply(Style& s, const std::string& prop, const std::string& value) {
+  auto number = [&](double& out) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && std::isfinite(v)) out = std::clamp(*end == '%' ? v / 100 : v, 0.0, 1.0);
+  };
+  if (prop == "stroke") s.stroke = value;
+  else if (prop == "stroke-opacity") number(s.stroke_opacity);
+  else if (prop == "opacity") {
+    double o = 1;
+    number(o);
+    s.opacity *= o;
+  }
+}
+
+class Reader {
+ public:
+
+  // Fills shapes_ from the document; false with error_ set on bad content.
+  bool read(const pugi::xml_node& root) {
+    for (const auto& st : root.select_nodes("//*[local-name()='style']")) read_css(st.node().child_value(), rules_);
+    Style s;
+    return walk(root, Affine{}, s, 0);
+  }
+  std::vector<Shape> shapes_;
+  std::string code_, error_;
+
+ private:
+  ClassRules rules_;
+  int elements_ = 0;
+
+  static std::string local(const char* name) {
+    std::string n = name;
+    const size_t colon = n.find(':');
+    return colon == std::string::npos ? n : n.substr(colon + 1);
+  }
+  bool fail(const std::string& code, const std::string& msg) {
+    code_ = code;
+    error_ = msg;
+    return false;
+  }
+  static double num(const pugi::xml_node& n, const char* attr) { return std::strtod(n.attribute(attr).value(), nullptr); }
+
+  bool walk(const pugi::xml_node& node, const Affine& parent, const Style& inherited, int depth) {
+    if (depth > kMaxDepth) return fail("too_deep", "groups nested more than " + std::to_string(kMaxDepth) + " deep");
+    for (pugi::xml_node n = node.first_child(); n; n = n.next_sibling()) {
+      if (n.type() != pugi::node_element) continue;
+      const std::string tag = local(n.name());
+      static const std::set<std::string> skipped{"defs", "clipPath", "mask", "symbol", "marker", "pattern",
+                                                 "style", "metadata", "title", "desc", "text", "linearGradient",
+                                                 "radialGradient", "filter", "foreignObject"};
+      if (skipped.count(tag)) continue;
+      ++elements_;
+      std::string where = "<" + tag;
+      if (const char* id = n.attribute("id").value(); *id) where += std::string(" id=\"") + id + "\"";
+      where += "> (element " + std::to_string(elements_) + ")";
+      Affine M = parent;
+      Style s = inherited;
+      try {
+        if (auto t = n.attribute("transform")) M = parent * svg::parse_transform(t.value());
+      } catch (const svg::SyntaxError& e) {
+        return fail("malformed_transform", where + ": " + e.what());
+      }
+      for (const char* p : {"stroke", "stroke-opacity", "opacity"})
+        if (auto a = n.attribute(p)) apply(s, p, trim(a.value()));
+      std::istringstream classes(n.attribute("class").value());
+      for (std::string c; classes >> c;)
+        if (auto it = rules_.find(c); it != rules_.end())
+          for (const auto& [p, v] : it->second) apply(s, p, v);
+      for (const auto& [p, v] : declarations(n.attribute("style").value())) apply(s, p, v);
+      if (tag == "g" || tag == "svg" || tag == "a" || tag == "switch") {
+        if (!walk(n, M, s, depth + 1)) return false;
+        continue;
+      }
+      Shape shape;
+      shape.where = where;
+      try {
+        if (tag == "rect") {
+          const double x = num(n, "x"), y = num(n, "y"), w = num(n, "width"), h = num(n, "height");
+          if (w > 0 && h > 0) shape.lines.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}, true});
+        } else if (tag == "line") {
+          shape.lines.push_back({{{num(n, "x1"), num(n, "y1")}, {num(n, "x2"), num(n, "y2")}}, false});
+        } else if (tag == "polyline" || tag == "polygon") {
+          shape.lines.push_back({svg::parse_points(n.attribute("points").value()), tag == "polygon"});
+        } else if (tag == "path") {
+          shape.lines = svg::parse_path(n.attribute("d").value());
+        } else {
+          continue;  // circles, ellipses, images, uses: not crease-pattern strokes
+        }
+      } catch (const svg::SyntaxError& e) {
+        return fail("malformed_path", where + ": " + e.what());
+      }
+      for (auto& l : shape.lines)
+        for (Vec2& p : l.points) p = M(p);
+      shape.opacity = s.stroke_opacity * s.opacity;
+      if (const auto c = svg::parse_color(s.stroke)) {
+        shape.stroked = true;
+        shape.role = svg::classify(*c);
+      }
+      shapes_.push_back(std::move(shape));
+    }
+    return true;
+  }
+};
+
+std::string at(const Vec2& p) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "(" << p.x() << ", " << p.y() << ")";
+  return o.str();
+}
+
+// Chains the border segments into loops of points; an empty result with `error` set when the border
+// is open or branches.
+struct Border {
+  std::vector<std::vector<Vec2>> loops;
+  std::string code, error;
+};
+Border chain_border(const std::vector<Shape>& shapes) {
+  Border B;
+  std::vector<Vec2> node;
+  struct Seg {
+    int a, b, shape;
+  };
+  std::vector<std::array<Vec2, 2>> raw;
+  std::vector<int> raw_shape;
+  Eigen::AlignedBox2d box;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    if (shapes[k].role != StrokeRole::Border) continue;
+    for (const Polyline& l : shapes[k].lines) {
+      const size_t n = l.points.size();
+      for (size_t i = 0; i + 1 < n + (l.closed ? 1 : 0); ++i) {
+        raw.push_back({l.points[i], l.points[(i + 1) % n]});
+        raw_shape.push_back(int(k));
+        box.extend(l.points[i]);
+      }
+      for (const Vec2& p : l.points) box.extend(p);
+    }
+  }
+  if (raw.empty()) return B;
+  const double eps = std::max(1e-6 * box.diagonal().norm(), 1e-12);
+  // Points within eps are one node (a grid of 2 eps cells, neighbours searched).
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto key = [&](long long i, long long j) { return (i << 32) ^ (j & 0xffffffffLL); };
+  auto find_or_add = [&](const Vec2& p) {
+    const long long ci = (long long)std::floor((p.x() - box.min().x()) / (2 * eps));
+    const long long cj = (long long)std::floor((p.y() - box.min().y()) / (2 * eps));
+    for (long long di = -1; di <= 1; ++di)
+      for (long long dj = -1; dj <= 1; ++dj)
+        if (auto it = grid.find(key(ci + di, cj + dj)); it != grid.end())
+          for (int id : it->second)
+            if ((node[id] - p).norm() <= eps) return id;
+    node.push_back(p);
+    grid[key(ci, cj)].push_back(int(node.size()) - 1);
+    return int(node.size()) - 1;
+  };
+  std::vector<Seg> seg;
+  for (size_t s = 0; s < raw.size(); ++s) seg.push_back({find_or_add(raw[s][0]), find_or_add(raw[s][1]), raw_shape[s]});
+  // A stroke may end on another one's middle (a border drawn in pieces of different lengths): split
+  // segments at the nodes on them, so that every meeting is at a node.
+  std::set<std::pair<int, int>> edges;
+  std::map<std::pair<int, int>, int> edge_shape;
+  const bool split = double(seg.size()) * double(node.size()) <= 5e7;
+  for (const Seg& s : seg) {
+    if (s.a == s.b) continue;
+    std::vector<std::pair<double, int>> on{{0.0, s.a}, {1.0, s.b}};
+    if (split) {
+      const Vec2 A = node[s.a], D = node[s.b] - A;
+      const double len2 = D.squaredNorm();
+      for (int v = 0; v < int(node.size()); ++v) {
+        if (v == s.a || v == s.b) continue;
+        const double t = (node[v] - A).dot(D) / len2;
+        if (t <= 0 || t >= 1) continue;
+        if ((A + t * D - node[v]).norm() <= eps) on.push_back({t, v});
+      }
+      std::sort(on.begin(), on.end());
+    }
+    for (size_t i = 0; i + 1 < on.size(); ++i) {
+      const auto e = std::minmax(on[i].second, on[i + 1].second);
+      if (edges.insert(e).second) edge_shape[e] = s.shape;
+    }
+  }
+  std::vector<std::vector<int>> nb(node.size());
+  for (const auto& [u, v] : edges) nb[u].push_back(v), nb[v].push_back(u);
+  for (int v = 0; v < int(node.size()); ++v) {
+    if (nb[v].empty() || nb[v].size() == 2) continue;
+    auto stroke = [&](int w) { return shapes[edge_shape[std::minmax(v, w)]].where; };
+    if (nb[v].size() == 1) {
+      B.code = "open_border";
+      B.error = "the border is open: " + stroke(nb[v][0]) + " ends at " + at(node[v]) + " and no other black stroke goes on from there";
+    } else {
+      B.code = "branching_border";
+      B.error = "the border branches at " + at(node[v]) + ": " + std::to_string(nb[v].size()) + " black strokes meet there (" +
+                stroke(nb[v][0]) + ", " + stroke(nb[v][1]) + ", " + stroke(nb[v][2]) + (nb[v].size() > 3 ? ", ..." : "") + ")";
+    }
+    return B;
+  }
+  std::vector<char> seen(node.size(), 0);
+  for (int s = 0; s < int(node.size()); ++s) {
+    if (nb[s].empty() || seen[s]) continue;
+    std::vector<Vec2> loop;
+    int prev = -1, cur = s;
+    while (!seen[cur]) {
+      seen[cur] = 1;
+      loop.push_back(node[cur]);
+      const int next = nb[cur][0] == prev ? nb[cur][1] : nb[cur][0];
+      prev = cur;
+      cur = next;
+    }
+    B.loops.push_back(std::move(loop));
+  }
+  return B;
+}
+
+}  // namespace
+
+SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::string& source) {
+  SvgCreasePattern out;
+  SceneLoad& L = out.load;
+  auto fail = [&](const std::string& code, const std::string& msg) {
+    L.errors.push_back({Message::Severity::Error, code, source + ": " + msg, -1});
+    return out;
+  };
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
+  if (!parsed) return fail("malformed_svg", std::string("not well-formed XML at byte ") + std::to_string(parsed.offset) + ": " + parsed.description());
+  Reader R;
+  if (!R.read(doc)) return fail(R.code_, R.error_);
+  const Border border = chain_border(R.shapes_);
+  if (!border.code.empty()) return fail(border.code, border.error);
+  std::vector<Vec2> outline;
+  if (border.loops.size() > 1) {
+    int hole = -1;
+    for (size_t k = 0; k < border.loops.size() && hole < 0; ++k)
+      for (size_t o = 0; o < border.loops.size(); ++o)
+        if (o != k && point_in_polygon(border.loops[o], border.loops[k][0], 0.0) > 0) hole = int(k);
+    if (hole >= 0)
+      return fail("holes", "the black border has a loop inside another (through " + at(border.loops[hole][0]) +
+                               "): patterns with holes are not supported");
+    return fail("several_borders", "the black border has " + std::to_string(border.loops.size()) +
+                                       " loops side by side; only a sheet in one piece is supported");
+  }
+  if (border.loops.size() == 1) {
+    outline = border.loops[0];
+  } else {
+    // No black stroke: the first closed shape that is not a crease is the outline.
+    for (const Shape& s : R.shapes_) {
+      if (s.stroked && s.role != StrokeRole::Other) continue;
+      for (const Polyline& l : s.lines)
+        if (l.closed && l.points.size() >= 3 && outline.empty()) outline = l.points;
+    }
+    if (outline.empty())
+      return fail("no_outline", "no black border strokes, and no closed shape (polygon, rect or closed path) to take as the outline");
+  }
+  Scene s;
+  s.name = source;
+  for (const Vec2& p : outline) {
+    s.pattern.emplace_back(p.x(), -p.y());  // SVG y points down; the pattern's y points up
+    s.contour.emplace_back(p.x(), -p.y(), 0.0);
+  }
+  L.scene = std::move(s);
+  L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG crease pattern opens as a flat sheet", -1});
+  int cuts = 0;
+  for (const Shape& sh : R.shapes_) {
+    char a = 0;
+    switch (sh.role) {
+      case StrokeRole::Mountain: a = 'M'; break;
+      case StrokeRole::Valley: a = 'V'; break;
+      case StrokeRole::Undriven: a = 'U'; break;
+      case StrokeRole::Facet: a = 'F'; break;
+      case StrokeRole::Cut: ++cuts; continue;
+      default: continue;
+    }
+    for (const Polyline& l : sh.lines) {
+      SvgCrease c;
+      for (const Vec2& p : l.points) c.pattern.emplace_back(p.x(), -p.y());
+      if (l.closed && !l.points.empty()) c.pattern.emplace_back(l.points[0].x(), -l.points[0].y());
+      c.assignment = a;
+      c.angle_degrees = (a == 'M' || a == 'V') ? std::clamp(sh.opacity, 0.0, 1.0) * 180.0 : 0.0;
+      c.stroke = sh.where;
+      if (c.pattern.size() >= 2) out.creases.push_back(std::move(c));
+    }
+  }
+  if (cuts > 0)
+    L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
+                          source + ": " + std::to_string(cuts) + " green cut stroke" + (cuts == 1 ? " was" : "s were") + " ignored", -1});
+  return out;
+}
+
+SceneLoad parse_svg_outline(const std::string& text, const std::string& source) {
+  SvgCreasePattern P = parse_svg_crease_pattern(text, source);
+  int driven = 0;
+  for (const SvgCrease& c : P.creases) driven += c.assignment == 'M' || c.assignment == 'V' || c.assignment == 'U';
+  if (P.load.ok() && driven > 0)
+    P.load.warnings.push_back({Message::Severity::Warning, "unused_creases",
+                               "the file's " + std::to_string(driven) + " crease stroke" + (driven == 1 ? " was" : "s were") +
+                                   " not used: paperfold folds from the border",
+                               -1});
+  return std::move(P.load);
+}
+
+std::string mesh_to_svg(const FoldMesh& M, const SubdivisionTree& T, bool labels) {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : M.pattern) box.extend(p);
+  const double size = std::max(box.sizes().maxCoeff(), 1e-300);
+  const double W = 1000.0, margin = 20.0, k = (W - 2 * margin) / size;
+  const double H = box.sizes().y() * k + 2 * margin, Wd = box.sizes().x() * k + 2 * margin;
+  auto X = [&](const Vec2& p) { return margin + (p.x() - box.min().x()) * k; };
+  auto Y = [&](const Vec2& p) { return margin + (box.max().y() - p.y()) * k; };  // SVG y points down
+  std::ostringstream o;
+  o.precision(9);
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Wd
+    << "\" height=\"" << H << "\" viewBox=\"0 0 " << Wd << " " << H << "\">\n";
+  o << "<!-- paperfold crease pattern: border black, mountain red dash-dot, valley blue dashed; a crease's "
+       "stroke-opacity is its fold angle / 180 degrees (Origami Simulator's convention) -->\n";
+  const char* style[3] = {"stroke=\"#000000\" stroke-width=\"2\"",
+                          "stroke=\"#ff0000\" stroke-width=\"1.5\" stroke-dasharray=\"10 3 2 3\"",
+                          "stroke=\"#0000ff\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\""};
+  const char* group[3] = {"border", "mountain", "valley"};
+  for (int c = 0; c < 3; ++c) {
+    o << "<g id=\"" << group[c] << "\" fill=\"none\" " << style[c] << ">\n";
+    for (size_t e = 0; e < M.edges.size(); ++e) {
+      if (int(M.edge_class[e]) != c) continue;
+      const Vec2 &a = M.pattern[M.edges[e][0]], &b = M.pattern[M.edges[e][1]];
+      o << "<line x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"";
+      if (c > 0) {
+        const double share = std::clamp(std::abs(M.edge_dihedral[e]) / M_PI, 0.0, 1.0);
+        o << " stroke-opacity=\"" << std::round(share * 1e4) / 1e4 << "\"";
+      }
+      o << "/>\n";
+    }
+    o << "</g>\n";
+  }
+  if (labels) {
+    o << "<g id=\"labels\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#333333\">\n";
+    for (size_t e = 0; e < M.edges.size(); ++e) {
+      if (M.edge_class[e] != EdgeClass::Mountain && M.edge_class[e] != EdgeClass::Valley) continue;
+      const Vec2 m = 0.5 * (M.pattern[M.edges[e][0]] + M.pattern[M.edges[e][1]]);
+      const int s = M.edge_split[e];
+      o << "<text x=\"" << X(m) << "\" y=\"" << Y(m) << "\">" << std::lround(M.edge_dihedral[e] * 180 / M_PI) << "°";
+      if (s >= 0 && s < int(T.splits.size())) o << " L" << T.splits[s].level;
+      o << "</text>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace paperfold::io

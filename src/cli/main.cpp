@@ -26,9 +26,11 @@ void add_option_flags(CLI::App* cmd, paperfold::cli::OptionOverrides& overrides,
   for (size_t i = 0; i < fields.size(); ++i) {
     const auto& f = fields[i];
     std::string field = f.name;
-    cmd->add_option_function<std::string>(
-           "--" + flag_name(f.name), [&overrides, field](const std::string& v) { overrides[field] = v; }, f.help)
-        ->group("Fold options");
+    auto* o = cmd->add_option_function<std::string>(
+                     "--" + flag_name(f.name), [&overrides, field](const std::string& v) { overrides[field] = v; }, f.help)
+                  ->group("Fold options");
+    // A switch may stand alone (--ignore-creases) or take true/false.
+    if (f.type == paperfold::OptionField::Type::Bool) o->expected(0, 1)->default_str("true");
   }
 }
 

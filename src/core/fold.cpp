@@ -179,6 +179,23 @@ FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& o
     }
   }
   build_edges(M, fold_of_edge, options.flat_angle_degrees);
+  // Prescribed creases keep their assignment (a flat-folded crease's 180° is ambiguous in the
+  // geometry) and, where given, their angle; unassigned ones keep what the geometry says.
+  if (!T.prescribed.empty()) {
+    std::unordered_map<long long, const PrescribedEdge*> given;
+    for (const PrescribedEdge& e : T.prescribed) given[edge_key(e.a, e.b)] = &e;
+    for (size_t e = 0; e < M.edges.size(); ++e) {
+      const int a = M.vertex_point[M.edges[e][0]], b = M.vertex_point[M.edges[e][1]];
+      if (a < 0 || b < 0 || M.edge_split[e] < 0 || M.edge_class[e] == EdgeClass::Boundary) continue;
+      const auto it = given.find(edge_key(a, b));
+      if (it == given.end()) continue;
+      const PrescribedEdge& p = *it->second;
+      const double angle = std::isnan(p.angle) ? std::abs(M.edge_dihedral[e]) : std::abs(p.angle) * M_PI / 180.0;
+      if (p.assignment == 'M') M.edge_class[e] = EdgeClass::Mountain, M.edge_dihedral[e] = -angle;
+      else if (p.assignment == 'V') M.edge_class[e] = EdgeClass::Valley, M.edge_dihedral[e] = angle;
+      else if (p.assignment == 'F') M.edge_class[e] = EdgeClass::Flat;
+    }
+  }
   return M;
 }
 
@@ -276,8 +293,9 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   try {
     R.tree = build_subdivision(scene, options);
     R.mesh = mesh_at_level(R.tree, -1, options);
-    const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(),
-                                  [](const Split& s) { return s.kind != SplitKind::Straight; });
+    const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
+      return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked;
+    });
     if (bent && options.compare_straight) {
       // A bent fold has to earn its place: fold again with straight folds only and keep the run
       // whose edges keep their pattern lengths better (lower rms edge error).
@@ -298,7 +316,20 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   for (const auto& s : R.tree.splits) {
     if (s.kind == SplitKind::Straight) ++R.straight_folds;
     else if (s.kind == SplitKind::Curved) ++R.curved_folds;
-    else ++R.kinked_folds;
+    else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
+  }
+  std::vector<char> used(scene.creases.size(), 0);
+  for (const PrescribedEdge& e : R.tree.prescribed)
+    if (e.crease >= 0 && e.crease < int(used.size())) used[e.crease] = 1;
+  R.prescribed_creases = int(std::count(used.begin(), used.end(), 1));
+  // Anchors are mesh vertices: how far each is from its position (0 unless one could not be placed,
+  // then its distance to the nearest mesh vertex at its pattern point's place is not defined: NaN).
+  for (size_t k = 0; k < scene.anchors.size(); ++k) {
+    const int id = k < R.tree.anchor_point.size() ? R.tree.anchor_point[k] : -1;
+    double d = std::numeric_limits<double>::quiet_NaN();
+    for (size_t v = 0; v < R.mesh.vertex_point.size() && id >= 0; ++v)
+      if (R.mesh.vertex_point[v] == id) d = (R.mesh.position[v] - scene.anchors[k].position).norm();
+    R.anchor_error = std::isnan(d) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN() : std::max(R.anchor_error, d);
   }
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

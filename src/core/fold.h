@@ -46,6 +46,8 @@ struct FoldResult {
   FoldMesh mesh;                   // the full-depth mesh
   MeshStats stats;
   int straight_folds = 0, curved_folds = 0, kinked_folds = 0, depth = 0;
+  int prescribed_creases = 0;      // scene creases that became folds
+  double anchor_error = 0;         // largest distance from an anchor to its position; NaN if one was not placed
   double time_ms = 0;              // folding only
 };
 

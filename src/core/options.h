@@ -28,6 +28,8 @@ struct FoldOptions {
   // When bent folds were used, also fold with straight folds only and keep the result with the lower
   // rms edge error (the notes' advice: measure curved folds against a straight-only run).
   bool compare_straight = true;
+  // Fold from the border alone: the scene's prescribed creases and anchors are left out.
+  bool ignore_creases = false;
   // Keep a cubic (or kinked fold) only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
   double curved_min_gain = 0.1;
   // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.

@@ -12,6 +12,7 @@
 #include "core/curved_fold.h"
 #include "core/geometry.h"
 #include "core/polygon.h"
+#include "core/prescribed.h"
 #include "core/triangulation.h"
 
 namespace paperfold {
@@ -30,7 +31,14 @@ const char* to_string(StopReason r) {
   return "?";
 }
 const char* to_string(SplitKind k) {
-  return k == SplitKind::Straight ? "straight" : k == SplitKind::Curved ? "curved" : "kinked";
+  switch (k) {
+    case SplitKind::Straight: return "straight";
+    case SplitKind::Curved: return "curved";
+    case SplitKind::Kinked: return "kinked";
+    case SplitKind::Prescribed: return "prescribed";
+    case SplitKind::Anchored: return "anchored";
+  }
+  return "?";
 }
 
 namespace {
@@ -38,11 +46,7 @@ namespace {
 constexpr double kSliver = 0.05;     // smallest side area / chord length² for an inexact split
 constexpr double kClearance = 0.003;  // least distance / chord length from a chord to a concave corner
 
-// One end of a chord: boundary vertex `edge` (t == 0) or a point at share t along edge `edge`.
-struct ChordEnd {
-  int edge = 0;
-  double t = 0;
-};
+using ChordEnd = BorderEnd;  // one end of a chord on the region's boundary
 
 struct Chord {
   ChordEnd a, b;
@@ -52,7 +56,7 @@ struct Chord {
 
 class Builder {
  public:
-  Builder(const Scene& scene, const FoldOptions& o) : opt_(o) {
+  Builder(const Scene& scene, const FoldOptions& o) : scene_(scene), opt_(o) {
     const int n = int(scene.pattern.size());
     T_.pattern = scene.pattern;
     T_.position = scene.contour;
@@ -73,7 +77,9 @@ class Builder {
   }
 
   SubdivisionTree run() {
-    std::deque<int> queue{0};  // breadth first: the split budget is spent level by level
+    // Prescribed creases and anchors first; the recursion goes on from the regions they leave.
+    const std::vector<int> start = opt_.ignore_creases ? std::vector<int>{0} : apply_prescribed(T_, scene_, opt_);
+    std::deque<int> queue(start.begin(), start.end());  // breadth first: the split budget is spent level by level
     while (!queue.empty()) {
       int r = queue.front();
       queue.pop_front();
@@ -98,6 +104,7 @@ class Builder {
   }
 
  private:
+  const Scene& scene_;
   const FoldOptions& opt_;
   SubdivisionTree T_;
   double spacing_ = 1;
@@ -287,40 +294,6 @@ class Builder {
     return best;
   }
 
-  // Ids of the two sides: from a to b (inclusive) and from b to a, given the chord end ids.
-  void sides(const Region& R, const Chord& c, int ida, int idb, std::vector<int>& A, std::vector<char>& Af,
-             std::vector<int>& B, std::vector<char>& Bf) const {
-    const int m = int(R.boundary.size());
-    auto walk = [&](const ChordEnd& from, int idfrom, const ChordEnd& to, int idto, std::vector<int>& ids,
-                    std::vector<char>& flags) {
-      ids.clear();
-      flags.clear();
-      ids.push_back(idfrom);
-      flags.push_back(R.on_contour[from.edge]);
-      int idx = (from.edge + 1) % m;
-      // Walk boundary vertices after `from` up to and including to.edge.
-      while (true) {
-        if (to.t == 0 && idx == to.edge) break;
-        ids.push_back(R.boundary[idx]);
-        flags.push_back(R.on_contour[idx]);
-        if (idx == to.edge) break;
-        idx = (idx + 1) % m;
-      }
-      ids.push_back(idto);
-      flags.push_back(0);  // the fold back to `from`
-    };
-    walk(c.a, ida, c.b, idb, A, Af);
-    walk(c.b, idb, c.a, ida, B, Bf);
-  }
-
-  int end_id(const Region& R, const ChordEnd& e, int split_index) {
-    if (e.t == 0) return R.boundary[e.edge];
-    T_.pattern.push_back(end2(e));
-    T_.position.push_back(end3(e));
-    T_.point_split.push_back(split_index);
-    return int(T_.pattern.size()) - 1;
-  }
-
   // E over the edges of a polygon's constrained Delaunay triangulation (pattern and 3D points).
   static double polygon_error(const std::vector<Vec2>& p2, const std::vector<Vec3>& p3) {
     double e = 0;
@@ -331,57 +304,27 @@ class Builder {
     return e;
   }
 
-  // Splits region r along a chord with the given interior samples (3D) of the fold, in a->b order.
-  // samples3[k] lies at share sample_s[k] along the chord (in pattern space), in a->b order.
+  // Splits region r along chord c with interior samples (3D) of the fold at shares sample_s along it.
   void apply_split(int r, const Chord& c, SplitKind kind, const std::vector<double>& sample_s,
                    const std::vector<Vec3>& samples3, double before, double after, const Vec3& ca, const Vec3& cb) {
     const int split_index = int(T_.splits.size());
-    Region R = T_.regions[r];  // copy: the vector may grow
-    const int ida = end_id(R, c.a, split_index);
-    const int idb = end_id(R, c.b, split_index);
     Split S;
-    S.region = r;
-    S.level = R.level + 1;
     S.kind = kind;
     S.chord_error = c.rel_error;
     S.error_before = before;
     S.error_after = after;
     S.cubic_a = ca;
     S.cubic_b = cb;
-    S.polyline.push_back(ida);
-    const Vec2 A2 = T_.pattern[ida], B2 = T_.pattern[idb];
+    const Vec2 A2 = end2(c.a), B2 = end2(c.b);
+    std::vector<int> interior;
     for (size_t k = 0; k < samples3.size(); ++k) {
       const double s = sample_s[k];
       T_.pattern.push_back((1 - s) * A2 + s * B2);
       T_.position.push_back(samples3[k]);
       T_.point_split.push_back(split_index);
-      S.polyline.push_back(int(T_.pattern.size()) - 1);
+      interior.push_back(int(T_.pattern.size()) - 1);
     }
-    S.polyline.push_back(idb);
-    std::vector<int> A, B;
-    std::vector<char> Af, Bf;
-    sides(R, c, ida, idb, A, Af, B, Bf);
-    // Side A ends with b then folds back to a: insert the samples b->a; side B gets a->b.
-    for (int k = int(S.polyline.size()) - 2; k >= 1; --k) {
-      A.push_back(S.polyline[k]);
-      Af.push_back(0);
-    }
-    for (int k = 1; k + 1 < int(S.polyline.size()); ++k) {
-      B.push_back(S.polyline[k]);
-      Bf.push_back(0);
-    }
-    T_.splits.push_back(std::move(S));
-    for (int side = 0; side < 2; ++side) {
-      Region child;
-      child.boundary = side == 0 ? std::move(A) : std::move(B);
-      child.on_contour = side == 0 ? std::move(Af) : std::move(Bf);
-      child.level = R.level + 1;
-      child.parent = r;
-      T_.regions[r].children[side] = int(T_.regions.size());
-      T_.regions.push_back(std::move(child));
-    }
-    T_.regions[r].split = split_index;
-    T_.regions[r].stop = StopReason::Split;
+    split_region(T_, r, {c.a.edge, c.a.t}, {c.b.edge, c.b.t}, interior, std::move(S));
   }
 
   // Builds the curved-fold least-squares problem for chord c (vertex ends) with N-1 samples.
@@ -508,6 +451,56 @@ class Builder {
 };
 
 }  // namespace
+
+int split_region(SubdivisionTree& T, int r, BorderEnd a, BorderEnd b, const std::vector<int>& interior, Split S) {
+  const int split_index = int(T.splits.size());
+  const Region R = T.regions[r];  // copy: the vector grows
+  const int m = int(R.boundary.size());
+  auto end_id = [&](const BorderEnd& e) {
+    if (e.t == 0) return R.boundary[e.edge];
+    const int u = R.boundary[e.edge], v = R.boundary[(e.edge + 1) % m];
+    T.pattern.push_back((1 - e.t) * T.pattern[u] + e.t * T.pattern[v]);
+    T.position.push_back((1 - e.t) * T.position[u] + e.t * T.position[v]);
+    T.point_split.push_back(split_index);
+    return int(T.pattern.size()) - 1;
+  };
+  const int ida = end_id(a), idb = end_id(b);
+  S.region = r;
+  S.level = R.level + 1;
+  S.polyline = {ida};
+  S.polyline.insert(S.polyline.end(), interior.begin(), interior.end());
+  S.polyline.push_back(idb);
+  // The two sides: boundary from a to b then the fold back to a, and from b to a then the fold on to b.
+  auto walk = [&](const BorderEnd& from, int idfrom, const BorderEnd& to, int idto, std::vector<int>& ids,
+                  std::vector<char>& flags) {
+    ids = {idfrom};
+    flags = {R.on_contour[from.edge]};
+    for (int idx = (from.edge + 1) % m;; idx = (idx + 1) % m) {
+      if (to.t == 0 && idx == to.edge) break;
+      ids.push_back(R.boundary[idx]);
+      flags.push_back(R.on_contour[idx]);
+      if (idx == to.edge) break;
+    }
+    ids.push_back(idto);
+    flags.push_back(0);
+  };
+  Region A, B;
+  walk(a, ida, b, idb, A.boundary, A.on_contour);
+  walk(b, idb, a, ida, B.boundary, B.on_contour);
+  for (int k = int(interior.size()) - 1; k >= 0; --k) A.boundary.push_back(interior[k]), A.on_contour.push_back(0);
+  for (int id : interior) B.boundary.push_back(id), B.on_contour.push_back(0);
+  T.splits.push_back(std::move(S));
+  Region* sides[2] = {&A, &B};
+  for (int side = 0; side < 2; ++side) {
+    sides[side]->level = R.level + 1;
+    sides[side]->parent = r;
+    T.regions[r].children[side] = int(T.regions.size());
+    T.regions.push_back(std::move(*sides[side]));
+  }
+  T.regions[r].split = split_index;
+  T.regions[r].stop = StopReason::Split;
+  return split_index;
+}
 
 SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options) {
   return Builder(scene, options).run();

@@ -12,7 +12,9 @@ namespace paperfold {
 
 // Straight: the 3D fold is the chord. Curved: a cubic (paper §3.2). Kinked: two straight pieces
 // meeting at one free point (a straight pattern segment crossing one sharp crease).
-enum class SplitKind { Straight = 0, Curved = 1, Kinked = 2 };
+// Prescribed: a crease the scene gives (its polyline through the crease graph's points). Anchored: a
+// straight pattern segment through a free anchor, bent there (two straight 3D pieces).
+enum class SplitKind { Straight = 0, Curved = 1, Kinked = 2, Prescribed = 3, Anchored = 4 };
 
 // Why a region was not split further.
 enum class StopReason { Split = 0, Triangle, Planar, Small, NoGain, DepthLimit, SplitBudget, NoChord };
@@ -42,6 +44,14 @@ struct Split {
   Vec3 cubic_b = Vec3::Zero();
 };
 
+// A prescribed crease edge between two tree points, with the assignment and angle the scene gives.
+struct PrescribedEdge {
+  int a = -1, b = -1;
+  char assignment = 'U';
+  double angle = 0;   // degrees; NaN when not given
+  int crease = -1;    // index into scene.creases
+};
+
 struct SubdivisionTree {
   // Per point (parallel arrays): the first `contour_points` are the scene's points in input order;
   // later ones are chord ends on contour edges and curved-fold samples.
@@ -52,8 +62,22 @@ struct SubdivisionTree {
   std::vector<Region> regions;   // regions[0] is the whole pattern
   std::vector<Split> splits;
   int depth = 0;                 // deepest region level
-  std::vector<Message> messages; // budget or depth limits that were hit
+  std::vector<Message> messages; // budget or depth limits that were hit; prescribed creases not used
+  std::vector<PrescribedEdge> prescribed;  // the crease graph's edges that became folds
+  std::vector<int> anchor_point;           // per scene anchor: its tree point (-1 if not placed)
 };
+
+// One end of a fold on a region's boundary: vertex `edge` (t == 0) or the point at share t along
+// boundary edge `edge`.
+struct BorderEnd {
+  int edge = 0;
+  double t = 0;
+};
+
+// Splits leaf region r along a fold from end a to end b through the tree points `interior` (a->b
+// order). An end inside an edge becomes a new point, its 3D position interpolated along the edge.
+// S gives kind, errors and cubic; region, level and polyline are filled in. Returns the split index.
+int split_region(SubdivisionTree& T, int r, BorderEnd a, BorderEnd b, const std::vector<int>& interior, Split S);
 
 // Runs the recursion on a validated scene (see validate_scene).
 SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options);

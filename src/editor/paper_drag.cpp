@@ -73,7 +73,8 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
   };
   if (int(tree->pattern.size()) >= n && tree->contour_points == n) {
     for (const Split& s : tree->splits) {
-      if (s.kind != SplitKind::Straight || s.polyline.size() < 2) continue;
+      // Straight folds and straight prescribed creases are hinges.
+      if ((s.kind != SplitKind::Straight && s.kind != SplitKind::Prescribed) || s.polyline.size() != 2) continue;
       const double ka = key_of(s.polyline.front()), kb = key_of(s.polyline.back());
       if (ka < 0 || kb < 0) continue;
       add_hinge(ka, kb);

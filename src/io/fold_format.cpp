@@ -4,6 +4,8 @@
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -103,7 +105,7 @@ std::string read_faces(const json& frame, int nv, std::vector<std::vector<int>>&
 }  // namespace
 
 namespace {
-SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source) {
+SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source, FoldForm* form) {
   SceneLoad L;
   std::optional<json> parsed = parse_json(text, source, L.errors);
   if (!parsed) return L;
@@ -247,7 +249,8 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   }
   static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
   std::map<int, std::vector<int>> border;  // vertex -> border neighbours
-  int border_edges = 0, creases = 0;  // creases: the file's mountain and valley edges
+  int border_edges = 0;
+  std::vector<std::array<int, 3>> crease_edges;  // u, v, edge index: the interior M, V, F, U (and J) edges
   for (size_t e = 0; e < E.size(); ++e) {
     const json& ev = E[e];
     if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_integer() || !ev[1].is_number_integer()) {
@@ -269,8 +272,8 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       border[u].push_back(v);
       border[v].push_back(u);
       ++border_edges;
-    } else if (A[e] == "M" || A[e] == "m" || A[e] == "V" || A[e] == "v") {
-      ++creases;
+    } else if (A[e] != "C" && A[e] != "c") {
+      crease_edges.push_back({u, v, int(e)});
     }
   }
   if (border_edges == 0) {
@@ -336,21 +339,38 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   }
   if (folded < 0)
     L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; opened as a flat sheet", -1});
-  // Until prescribed creases land, say plainly that the file's own creases are not what folds it.
-  if (creases > 0)
-    L.warnings.push_back({Message::Severity::Warning, "unused_creases",
-                          "the file's " + std::to_string(creases) + " interior crease" + (creases == 1 ? " was" : "s were") +
-                              " not used: paperfold folds from the border",
-                          -1});
+  // The file's interior creases are prescribed creases (the FOLD angle: valley positive, degrees),
+  // and its folded frame's interior vertices anchors.
+  const json* angles = F.contains("edges_foldAngle") && F["edges_foldAngle"].is_array() ? &F["edges_foldAngle"] : nullptr;
+  std::set<int> on_border(loops[0].begin(), loops[0].end()), anchored;
+  for (const auto& [u, v, e] : crease_edges) {
+    Crease c;
+    c.pattern = {Vec2(flat_coords[u].x(), flat_coords[u].y()), Vec2(flat_coords[v].x(), flat_coords[v].y())};
+    const std::string a = A[e].get<std::string>();
+    c.assignment = char(std::toupper(static_cast<unsigned char>(a[0])));
+    if (c.assignment == 'J') c.assignment = 'F';
+    if (angles && (*angles)[e].is_number()) c.angle = std::abs((*angles)[e].get<double>());
+    s.creases.push_back(std::move(c));
+    for (int w : {u, v})
+      if (folded >= 0 && !on_border.count(w) && anchored.insert(w).second)
+        s.anchors.push_back({Vec2(flat_coords[w].x(), flat_coords[w].y()), folded_coords[w]});
+  }
+  if (form) {
+    form->flat.clear();
+    for (const Vec3& p : flat_coords) form->flat.emplace_back(p.x(), p.y());
+    form->folded = folded >= 0 ? folded_coords : flat_coords;
+    form->faces.clear();
+    if (F.contains("faces_vertices")) read_faces(F, nv, form->faces);
+  }
   L.scene = std::move(s);
   return L;
 }
 
 }  // namespace
 
-SceneLoad parse_fold(const std::string& text, const std::string& source) {
+SceneLoad parse_fold(const std::string& text, const std::string& source, FoldForm* form) {
   try {
-    return parse_fold_unguarded(text, source);
+    return parse_fold_unguarded(text, source, form);
   } catch (const nlohmann::json::exception& e) {
     // A field of an unexpected type that no check above names (found by fuzzing): still a message.
     SceneLoad L;

@@ -2,6 +2,7 @@
 // as a scene, export a fold mesh as a crease pattern frame with a folded-form child frame.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/fold.h"
 #include "io/scene_json.h"
@@ -10,8 +11,17 @@ namespace paperfold::io {
 
 // The border loop (edges "B", in order) of the flat frame is the pattern; the same vertices in the
 // folded frame (3D, in the key frame or in file_frames) are the contour. A file with only a flat frame
-// opens as a flat sheet. Problems are named with the field and index.
-SceneLoad parse_fold(const std::string& text, const std::string& source = "fold");
+// opens as a flat sheet. Its interior creases (M, V, F, U; J as F) are the scene's prescribed creases,
+// with |edges_foldAngle| as their angle, and the folded frame's interior vertices its anchors.
+// Problems are named with the field and index.
+// With `form`, also the file's own folded form: every vertex flat and folded, and the flat frame's
+// faces (to compare a fold with it).
+struct FoldForm {
+  std::vector<Vec2> flat;
+  std::vector<Vec3> folded;
+  std::vector<std::vector<int>> faces;
+};
+SceneLoad parse_fold(const std::string& text, const std::string& source = "fold", FoldForm* form = nullptr);
 
 struct FoldExportOptions {
   bool join_flat_edges = false;  // other triangulation edges as "J" (join) instead of "F" (flat)

@@ -1,5 +1,6 @@
 #include "io/report.h"
 
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,8 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["warnings"] = nlohmann::json::array();
   for (const auto& w : R.warnings) j["warnings"].push_back(w.text);
   j["kinked_folds"] = R.kinked_folds;
+  j["prescribed_creases"] = R.prescribed_creases;
+  j["anchor_error"] = std::isnan(R.anchor_error) ? nlohmann::json(nullptr) : nlohmann::json(R.anchor_error);
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

@@ -3,6 +3,8 @@
 #include "io/files.h"
 #include "io/json_read.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,6 +93,57 @@ bool read_point(const json& j, int dim, double* out) {
 
 }  // namespace
 
+namespace {
+
+// "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...] and
+// "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...]; the index is named in messages.
+bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
+  auto bad = [&](const std::string& what, int index) {
+    errors.push_back(file_error(source, "wrong_type", what, index));
+    return false;
+  };
+  if (j.contains("creases")) {
+    if (!j["creases"].is_array()) return bad("\"creases\" must be an array of {\"pattern\", \"assignment\", \"angle\"}", -1);
+    for (size_t c = 0; c < j["creases"].size(); ++c) {
+      const json& K = j["creases"][c];
+      const std::string at = "creases[" + std::to_string(c) + "]";
+      if (!K.is_object() || !K.contains("pattern") || !K["pattern"].is_array())
+        return bad(at + " must be an object with a \"pattern\" array of [x, y] points", int(c));
+      Crease crease;
+      for (size_t k = 0; k < K["pattern"].size(); ++k) {
+        double v[2];
+        if (!read_point(K["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", int(c));
+        crease.pattern.emplace_back(v[0], v[1]);
+      }
+      if (K.contains("assignment")) {
+        if (!K["assignment"].is_string() || K["assignment"].get<std::string>().size() != 1)
+          return bad(at + ".assignment must be \"M\", \"V\", \"F\" or \"U\"", int(c));
+        crease.assignment = char(std::toupper(static_cast<unsigned char>(K["assignment"].get<std::string>()[0])));
+      }
+      if (K.contains("angle")) {
+        if (!K["angle"].is_number()) return bad(at + ".angle must be a number (degrees)", int(c));
+        crease.angle = K["angle"].get<double>();
+      }
+      s.creases.push_back(std::move(crease));
+    }
+  }
+  if (j.contains("anchors")) {
+    if (!j["anchors"].is_array()) return bad("\"anchors\" must be an array of {\"pattern\", \"position\"}", -1);
+    for (size_t a = 0; a < j["anchors"].size(); ++a) {
+      const json& A = j["anchors"][a];
+      const std::string at = "anchors[" + std::to_string(a) + "]";
+      double p[2], x[3];
+      if (!A.is_object() || !A.contains("pattern") || !A.contains("position") || !read_point(A["pattern"], 2, p) ||
+          !read_point(A["position"], 3, x))
+        return bad(at + " must be {\"pattern\": [x, y], \"position\": [x, y, z]}", int(a));
+      s.anchors.push_back({Vec2(p[0], p[1]), Vec3(x[0], x[1], x[2])});
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 SceneLoad parse_scene_json(const std::string& text, const std::string& source, const FoldOptions& defaults) {
   SceneLoad L;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -141,6 +194,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
     }
     s.contour.emplace_back(v[0], v[1], v[2]);
   }
+  if (!read_creases_and_anchors(j, source, s, L.errors)) return L;
   if (j.contains("settings")) {
     const json& S = j["settings"];
     if (!S.is_object()) {
@@ -217,7 +271,29 @@ std::string scene_to_json(const Scene& s) {
     if (f.as_int && *f.as_int(cur) != *f.as_int(def)) settings[f.name] = *f.as_int(cur);
     if (f.as_bool && *f.as_bool(cur) != *f.as_bool(def)) settings[f.name] = *f.as_bool(cur);
   }
-  out << "  ],\n  \"settings\": " << settings.dump() << "\n}\n";
+  out << "  ],\n";
+  if (!s.creases.empty()) {
+    out << "  \"creases\": [\n";
+    for (size_t c = 0; c < s.creases.size(); ++c) {
+      const Crease& K = s.creases[c];
+      out << "    {\"pattern\": [";
+      for (size_t k = 0; k < K.pattern.size(); ++k) out << (k ? ", [" : "[") << K.pattern[k].x() << ", " << K.pattern[k].y() << "]";
+      out << "], \"assignment\": \"" << K.assignment << "\"";
+      if (!std::isnan(K.angle)) out << ", \"angle\": " << K.angle;
+      out << "}" << (c + 1 < s.creases.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  if (!s.anchors.empty()) {
+    out << "  \"anchors\": [\n";
+    for (size_t a = 0; a < s.anchors.size(); ++a) {
+      const Anchor& A = s.anchors[a];
+      out << "    {\"pattern\": [" << A.pattern.x() << ", " << A.pattern.y() << "], \"position\": [" << A.position.x()
+          << ", " << A.position.y() << ", " << A.position.z() << "]}" << (a + 1 < s.anchors.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  out << "  \"settings\": " << settings.dump() << "\n}\n";
   return out.str();
 }
 

@@ -117,7 +117,7 @@ TEST(Colours, LevelColoursAvoidTheColoursThatMeanSomethingElse) {
 
 namespace {
 
-TEST(Session, AFoldFilesUnusedCreasesAreSaidAndStayAfterTheFold) {
+TEST(Session, AFoldFilesWarningsAreSaidAndStayAfterTheFoldAndItsCreasesAreKept) {
   const auto path = std::filesystem::temp_directory_path() / ("pf_session_" + std::to_string(::getpid()) + ".fold");
   std::ofstream(path) << R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],
@@ -128,9 +128,10 @@ TEST(Session, AFoldFilesUnusedCreasesAreSaidAndStayAfterTheFold) {
   open_scene(a, path.string());
   settle(a);
   bool said = false;
-  for (const auto& m : a.messages)
-    said |= m.text == "the file's 1 interior crease was not used: paperfold folds from the border";
+  for (const auto& m : a.messages) said |= m.code == "flat_only";
   EXPECT_TRUE(said) << "the panel says it after the fold arrived";
+  ASSERT_EQ(a.scene.creases.size(), 1u);
+  EXPECT_EQ(a.result.prescribed_creases, 1);
   std::filesystem::remove(path);
 }
 

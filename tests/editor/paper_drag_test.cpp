@@ -56,7 +56,9 @@ TEST_P(PaperDragBattery, EveryFrameIsPaperAndTheDraggedSceneFoldsBack) {
     const ContourValidity v = contour_validity(s);
     EXPECT_LT(v.max_chord_stretch, 0.005) << "frame " << k;
     EXPECT_LT(v.max_edge_error, 0.003) << "frame " << k;  // the start contour's own (cone: 0.26 %)
-    if (c.pin) EXPECT_EQ(s.contour[idx[far]], scene.contour[far]) << "the pin stays exactly";
+    if (c.pin) {
+      EXPECT_EQ(s.contour[idx[far]], scene.contour[far]) << "the pin stays exactly";
+    }
     // Inserted points lie on the pattern's edges: existing points keep their order and pattern positions.
     for (size_t i = 0; i < scene.pattern.size(); ++i) EXPECT_EQ(s.pattern[idx[i]], scene.pattern[i]);
     for (size_t i = 1; i < idx.size(); ++i) EXPECT_LT(idx[i - 1], idx[i]);

@@ -422,20 +422,21 @@ TEST(MeshFiles, SvgCreasePatternUsesOrigamiStyles) {
   EXPECT_NE(io::write_mesh_file(tmp("t.xyz"), R.mesh, R.tree, "t", {}).find("unknown extension"), std::string::npos);
 }
 
-TEST(FoldFormat, SaysWhenTheFilesCreasesAreNotUsed) {
+TEST(FoldFormat, TheFilesCreasesArePrescribedCreases) {
   const std::string with_crease = R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","V"],
-    "faces_vertices": [[0,1,2],[0,2,3]]})";
+    "edges_foldAngle": [0, 0, 0, 0, 90], "faces_vertices": [[0,1,2],[0,2,3]]})";
   io::SceneLoad L = io::parse_fold(with_crease, "square.fold");
   ASSERT_TRUE(L.ok());
-  bool said = false;
-  for (const auto& w : L.warnings)
-    if (w.code == "unused_creases") {
-      said = true;
-      EXPECT_EQ(w.text, "the file's 1 interior crease was not used: paperfold folds from the border");
-    }
-  EXPECT_TRUE(said);
-  std::string flat_only = with_crease;
-  flat_only.replace(flat_only.find("\"V\""), 3, "\"F\"");
-  for (const auto& w : io::parse_fold(flat_only, "square.fold").warnings) EXPECT_NE(w.code, "unused_creases");
+  ASSERT_EQ(L.scene->creases.size(), 1u);
+  EXPECT_EQ(L.scene->creases[0].assignment, 'V');
+  EXPECT_EQ(L.scene->creases[0].angle, 90);
+  EXPECT_TRUE(L.scene->anchors.empty()) << "a flat-only file has no folded positions";
+  for (const auto& w : L.warnings) EXPECT_NE(w.code, "unused_creases");
+  const FoldResult R = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  EXPECT_EQ(R.prescribed_creases, 1);
+  int valleys = 0;
+  for (EdgeClass c : R.mesh.edge_class) valleys += c == EdgeClass::Valley;
+  EXPECT_EQ(valleys, 1) << "the valley is kept though the sheet lies flat";
 }

@@ -12,7 +12,8 @@ namespace paperfold {
 
 std::vector<std::string> example_names() {
   return {"flat-rigid", "oblique-fold", "accordion",  "cylinder",     "cone",      "curved-fold",
-          "compressed", "pinched-base", "l-bracket", "star",        "letter-u",  "star-cylinder"};
+          "compressed", "pinched-base", "l-bracket", "star",        "letter-u",  "star-cylinder",
+          "creased-accordion"};
 }
 
 std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n) {
@@ -228,6 +229,18 @@ ExampleScene make_example(const std::string& name, int n) {
       return Vec3(p.x(), p.y(), 0);
     };
     ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
+  } else if (name == "creased-accordion") {
+    // The accordion with its four creases prescribed (assignment and angle) and two anchors on its
+    // panels: the fields of a crease pattern, folding to the same sheet.
+    ex = make_example("accordion", n);
+    ex.scene.name = name;
+    const double turn[4] = {1.0, 1.2, 1.2, 1.0};  // radians, from the accordion's profile
+    const char assignment[4] = {'V', 'M', 'V', 'M'};
+    for (int k = 0; k < 4; ++k) {
+      const double x = 0.8 * (k + 1);
+      ex.scene.creases.push_back({{{x, 0}, {x, 1.5}}, assignment[k], turn[k] * 180 / pi});
+    }
+    for (const Vec2& p : {Vec2(0.4, 0.75), Vec2(2.0, 0.75)}) ex.scene.anchors.push_back({p, ex.truth(p)});
   } else if (name == "star-cylinder") {
     // The star (points 1.5 from its centre) rolled on a cylinder of radius 0.8: a curved non-convex
     // sheet whose rulings are cut by the notches between its points.

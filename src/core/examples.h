@@ -17,7 +17,8 @@ struct ExampleScene {
 };
 
 // Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base,
-// and the non-convex l-bracket, star, letter-u and star-cylinder.
+// the non-convex l-bracket, star, letter-u and star-cylinder, and creased-accordion (prescribed
+// creases and anchors).
 std::vector<std::string> example_names();
 // n = approximate number of contour points (crease ends and corners are always included).
 // Throws std::invalid_argument for an unknown name.

@@ -82,6 +82,11 @@ class Prescriber {
   double diag_ = 1, snap_ = 1e-6;
   std::vector<Node> node_;
   std::map<std::pair<int, int>, EdgeInfo> edges_;  // node pairs (low, high)
+  struct Line {
+    int a, b;                                  // the crease segment's end nodes
+    std::vector<std::pair<double, int>> on;    // nodes inside it, by share along it
+  };
+  std::vector<Line> lines_;
   int unused_ = 0;                                 // crease edges that could not become folds
 
   void warn(const std::string& code, const std::string& text, int index) {
@@ -136,6 +141,7 @@ class Prescriber {
       std::sort(on.begin(), on.end());
       for (size_t i = 0; i + 1 < on.size(); ++i)
         if (on[i].second != on[i + 1].second) edges_[std::minmax(on[i].second, on[i + 1].second)] = g.info;
+      lines_.push_back({g.a, g.b, std::vector<std::pair<double, int>>(on.begin() + 1, on.end() - 1)});
     }
   }
 
@@ -159,6 +165,19 @@ class Prescriber {
       }
       if (!N.known && N.anchor >= 0) N.known = true, N.x = S_.anchors[N.anchor].position;
     }
+    // A point inside a straight crease whose ends are known lies on it in 3D too (a straight fold):
+    // of the creases through it, the one whose ends keep their distance best places it.
+    std::vector<double> fit(node_.size(), kInf);
+    std::vector<Vec3> at(node_.size());
+    for (const Line& l : lines_) {
+      const Node &A = node_[l.a], &B = node_[l.b];
+      if (!A.known || !B.known) continue;
+      const double l2 = (A.p - B.p).norm(), err = std::abs((A.x - B.x).norm() - l2) / std::max(l2, 1e-300);
+      for (const auto& [t, v] : l.on)
+        if (!node_[v].known && err < fit[v]) fit[v] = err, at[v] = (1 - t) * A.x + t * B.x;
+    }
+    for (size_t v = 0; v < node_.size(); ++v)
+      if (fit[v] < kInf) node_[v].known = true, node_[v].x = at[v];
     std::vector<std::vector<std::pair<int, double>>> nb(node_.size());
     for (const auto& [e, info] : edges_) {
       const double w = 1.0 / std::max((node_[e.first].p - node_[e.second].p).norm(), 1e-300);
@@ -352,9 +371,12 @@ class Prescriber {
       const int m = int(B.size());
       double best = kInf;
       BorderEnd ends[2];
-      for (int s = 0; s < 180; ++s) {
-        const double th = std::numbers::pi * s / 180;
-        const Vec2 d(std::cos(th), std::sin(th));
+      // Directions: every degree, and towards each boundary point (an end there is exact in 3D).
+      std::vector<Vec2> dirs;
+      for (int s = 0; s < 180; ++s) dirs.emplace_back(std::cos(std::numbers::pi * s / 180), std::sin(std::numbers::pi * s / 180));
+      for (int id : B)
+        if ((T_.pattern[id] - A.pattern).norm() > snap_) dirs.push_back((T_.pattern[id] - A.pattern).normalized());
+      for (const Vec2& d : dirs) {
         BorderEnd e[2];
         double err = 0;
         bool ok = true;

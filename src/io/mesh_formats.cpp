@@ -337,7 +337,7 @@ SceneLoad load_any_scene(const std::string& path) {
     L.errors.push_back({Message::Severity::Error, "cannot_open", path + ": cannot open the file", -1});
     return L;
   }
-  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_outline(text, path);
+  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_scene(text, path);
   if (L.scene && (L.scene->name.empty() || L.scene->name == path))
     L.scene->name = std::filesystem::path(path).stem().string();
   return L;

@@ -6,7 +6,7 @@
 
 #include "core/fold.h"
 #include "io/fold_format.h"
-#include "io/svg_format.h"  // mesh_to_svg, parse_svg_outline
+#include "io/svg_format.h"  // mesh_to_svg, parse_svg_scene
 
 namespace paperfold::io {
 

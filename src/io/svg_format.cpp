@@ -377,15 +377,16 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
   return out;
 }
 
-SceneLoad parse_svg_outline(const std::string& text, const std::string& source) {
+SceneLoad parse_svg_scene(const std::string& text, const std::string& source) {
   SvgCreasePattern P = parse_svg_crease_pattern(text, source);
-  int driven = 0;
-  for (const SvgCrease& c : P.creases) driven += c.assignment == 'M' || c.assignment == 'V' || c.assignment == 'U';
-  if (P.load.ok() && driven > 0)
-    P.load.warnings.push_back({Message::Severity::Warning, "unused_creases",
-                               "the file's " + std::to_string(driven) + " crease stroke" + (driven == 1 ? " was" : "s were") +
-                                   " not used: paperfold folds from the border",
-                               -1});
+  if (P.load.ok())
+    for (const SvgCrease& c : P.creases) {
+      Crease k;
+      k.pattern = c.pattern;
+      k.assignment = c.assignment;
+      if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
+      P.load.scene->creases.push_back(std::move(k));
+    }
   return std::move(P.load);
 }
 

@@ -32,9 +32,9 @@ struct SvgCreasePattern {
 // closed shape (polygon, rect or closed path) as the outline.
 SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::string& source = "svg");
 
-// The pattern only (parse_svg_crease_pattern's load), with an `unused_creases` warning for the
-// creases it holds.
-SceneLoad parse_svg_outline(const std::string& text, const std::string& source = "svg");
+// The scene: parse_svg_crease_pattern's flat sheet with its M, V, U and F strokes as prescribed
+// creases (M and V with their angle).
+SceneLoad parse_svg_scene(const std::string& text, const std::string& source = "svg");
 
 // The crease pattern of a fold: its border black, mountains red and valleys blue, each crease with
 // stroke-opacity = |fold angle| / 180°; with `labels`, the angle and level next to each crease.

@@ -34,7 +34,7 @@ TEST_P(ExactScenes, InterpolatesContourAndMatchesTruth) {
   EXPECT_NEAR(R.stats.area_ratio, 1.0, 4e-3) << c.name;
   auto d = test_support::truth_distance(R.mesh, ex.truth);
   EXPECT_LT(d.max, 5e-3) << c.name << ": surface distance / diagonal";
-  EXPECT_GT(R.straight_folds + (std::string(c.name) == "flat-rigid" ? 1 : 0), 0) << c.name;
+  EXPECT_GT(R.straight_folds + R.prescribed_creases + (std::string(c.name) == "flat-rigid" ? 1 : 0), 0) << c.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Isometries, ExactScenes,
@@ -43,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Isometries, ExactScenes,
                                            Case{"cone", 160}, Case{"l-bracket", 48}, Case{"l-bracket", 300},
                                            Case{"star", 48}, Case{"star", 300}, Case{"letter-u", 48},
                                            Case{"letter-u", 300}, Case{"star-cylinder", 300},
-                                           Case{"star-cylinder", 1000}),
+                                           Case{"star-cylinder", 1000}, Case{"creased-accordion", 48}),
                          [](const auto& info) {
                            std::string s = std::string(info.param.name) + "_" + std::to_string(info.param.points);
                            for (char& ch : s)

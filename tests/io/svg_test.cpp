@@ -106,10 +106,20 @@ TEST(SvgCreasePattern, BlackStrokesInAnyPiecesChainIntoTheBorder) {
   EXPECT_EQ(P.creases[3].assignment, 'F');
   EXPECT_TRUE((P.creases[0].pattern[0] - Vec2(100, -65)).norm() < 1e-9);
   EXPECT_TRUE(fold(s, FoldOptions{}).ok);
-  // The outline alone says its creases were not used.
-  const io::SceneLoad L = io::parse_svg_outline("<svg>" + head + body + "</svg>", "t.svg");
+  // As a scene, the strokes are prescribed creases: the flat sheet keeps its mountain and valley.
+  const io::SceneLoad L = io::parse_svg_scene("<svg>" + head + body + "</svg>", "t.svg");
   ASSERT_TRUE(L.ok());
-  EXPECT_TRUE(std::any_of(L.warnings.begin(), L.warnings.end(), [](const Message& m) { return m.code == "unused_creases"; }));
+  ASSERT_EQ(L.scene->creases.size(), 4u);
+  EXPECT_EQ(L.scene->creases[0].angle, 90);
+  const FoldResult R = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  // The magenta one ends inside the sheet (x = 0.5 at y = 0.8 is in the left arm): not a fold, and said.
+  EXPECT_EQ(R.prescribed_creases, 3);
+  EXPECT_TRUE(std::any_of(R.warnings.begin(), R.warnings.end(), [](const Message& w) { return w.code == "creases_not_used"; }));
+  int m = 0, v = 0;
+  for (EdgeClass c : R.mesh.edge_class) m += c == EdgeClass::Mountain, v += c == EdgeClass::Valley;
+  EXPECT_EQ(m, 1);
+  EXPECT_EQ(v, 1);
 }
 
 TEST(SvgCreasePattern, ABlackRectIsABorderAndAPlainShapeIsAnOutline) {

@@ -31,6 +31,7 @@ constexpr OptionLabel kOptionLabels[] = {
     {"curved_folds", "curved folds (cubics)", false},
     {"kinked_folds", "kinked folds", false},
     {"compare_straight", "compare with straight only", false},
+    {"ignore_creases", "ignore creases (border only)", false},
     {"curved_min_gain", "curved fold min gain %", true},
     {"split_min_gain", "split min gain %", true},
     {"curve_solver", "curve solver", false},

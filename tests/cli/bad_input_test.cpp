@@ -20,6 +20,7 @@ struct Row {
   const char* extension;                 // ".json" or ".fold"
   int exit_code;                         // 2 refused, 0 folded
   const char* code;                      // message class expected on stderr
+  const char* args = "";                 // more arguments of `paperfold fold`
 };
 
 std::string points_json(const std::vector<std::array<double, 2>>& p, const std::vector<std::array<double, 3>>& c) {
@@ -31,6 +32,11 @@ std::string points_json(const std::vector<std::array<double, 2>>& p, const std::
   for (size_t i = 0; i < c.size(); ++i) o << (i ? "," : "") << "[" << c[i][0] << "," << c[i][1] << "," << c[i][2] << "]";
   o << "]}";
   return o.str();
+}
+// The unit square's scene with more fields (`extra`: JSON members without braces).
+std::string square_with(const std::string& extra) {
+  const std::string sq = points_json({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  return sq.substr(0, sq.size() - 1) + ", " + extra + "}";
 }
 std::string square(double scale = 1, bool clockwise = false) {
   std::vector<std::array<double, 2>> p{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -114,6 +120,19 @@ const std::vector<Row>& rows() {
           "faces_vertices": [[0,1,2,3],[4,5,6,7]]})"); }, ".fold", 2, "several_borders"},
       {"fold_sheet_with_a_hole", [] { return std::string(R"({"vertices_coords": [[0,0],[3,0],[3,3],[0,3],[1,1],[2,1],[2,2],[1,2]],
           "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[4,5],[5,6],[6,7],[7,4]], "edges_assignment": ["B","B","B","B","B","B","B","B"]})"); }, ".fold", 2, "holes"},
+      {"crease_leaving_the_sheet", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [3, 0.5]], "assignment": "V"}])"); }, ".json", 2, "crease_outside"},
+      {"crease_of_one_point", [] { return square_with(R"("creases": [{"pattern": [[0.5, 0.5]]}])"); }, ".json", 2, "bad_crease"},
+      {"crease_unknown_assignment", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [1, 0.5]], "assignment": "Q"}])"); }, ".json", 2, "unknown_assignment"},
+      {"creases_not_an_array", [] { return square_with(R"("creases": 5)"); }, ".json", 2, "wrong_type"},
+      {"crease_angle_not_a_number", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [1, 0.5]], "angle": "90"}])"); }, ".json", 2, "wrong_type"},
+      {"anchor_outside_the_sheet", [] { return square_with(R"("anchors": [{"pattern": [2, 0.5], "position": [2, 0.5, 0]}])"); }, ".json", 2, "anchor_outside"},
+      {"anchor_on_the_border", [] { return square_with(R"("anchors": [{"pattern": [1, 0.5], "position": [1, 0.5, 0]}])"); }, ".json", 2, "anchor_outside"},
+      {"anchor_without_position", [] { return square_with(R"("anchors": [{"pattern": [0.5, 0.5]}])"); }, ".json", 2, "wrong_type"},
+      {"anchor_lifted_off_a_flat_sheet", [] { return square_with(R"("anchors": [{"pattern": [0.5, 0.5], "position": [0.5, 0.5, 2]}])"); }, ".json", 0, "stretched_anchor"},
+      {"crease_ending_inside", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [0.5, 0.5]], "assignment": "M"}])"); }, ".json", 0, "creases_not_used"},
+      {"creases_crossing", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [1, 0.5]], "assignment": "V"}, {"pattern": [[0.5, 0], [0.5, 1]], "assignment": "M"}])"); }, ".json", 0, ""},
+      {"ignore_creases_not_a_switch", [] { return square(); }, ".json", 2, "bad_option", "--ignore-creases=maybe"},
+      {"ignore_creases_on_a_creased_scene", [] { return square_with(R"("creases": [{"pattern": [[0, 0.5], [1, 0.5]], "assignment": "V"}])"); }, ".json", 0, "", "--ignore-creases"},
       {"svg_open_border", [] { return std::string(R"(<svg><line id="top" stroke="#000" x1="0" y1="0" x2="4" y2="0"/><polyline stroke="#000" points="4,0 4,3 0,3"/></svg>)"); }, ".svg", 2, "open_border"},
       {"svg_branching_border", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="3"/><line stroke="#000" x1="4" y1="0" x2="6" y2="-1"/></svg>)"); }, ".svg", 2, "branching_border"},
       {"svg_sheet_with_a_hole", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="4"/><rect stroke="#000" x="1" y="1" width="1" height="1"/></svg>)"); }, ".svg", 2, "holes"},
@@ -160,7 +179,7 @@ TEST_P(BadInput, AnswersWithTheRightMessageAndWritesNothingElse) {
   const auto in = dir / (std::string("input") + row.extension);
   std::ofstream(in, std::ios::binary) << row.content();
   const auto [code, text] = run_paperfold(dir, "fold " + in.string() + " -o " + (dir / "out.obj").string() +
-                                                      " --report " + (dir / "report.json").string());
+                                                      " --report " + (dir / "report.json").string() + " " + row.args);
   EXPECT_EQ(code, row.exit_code) << row.name << ": " << text;
   if (*row.code) {
     EXPECT_NE(text.find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text;

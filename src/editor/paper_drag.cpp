@@ -184,6 +184,16 @@ void PaperDrag::rebuild() {
   for (int hi : order_)
     for (int p = 0; p < N; ++p)
       if (hinges_[hi].far[p]) chain_[p].push_back(hi);
+  // Anchors are points of the sheet: each turns with the innermost hinge whose far side holds it.
+  anchor_hinge_.assign(start_.anchors.size(), -1);
+  for (int hi : order_) {
+    const Hinge& h = hinges_[hi];
+    std::vector<Vec2> side;
+    for (int p = 0; p < N; ++p)
+      if (h.far[p]) side.push_back(border_[p].pattern);
+    for (size_t k = 0; k < start_.anchors.size(); ++k)
+      if (point_in_polygon(side, start_.anchors[k].pattern, 1e-12 * diag_) > 0) anchor_hinge_[k] = hi;  // outermost first: the last wins
+  }
   // Pins hold every hinge between them and the root piece.
   for (Hinge& h : hinges_) h.frozen = false;
   for (int pin : pinned_) {
@@ -293,7 +303,8 @@ void PaperDrag::add_crease_family(const Vec3& offset) {
 }
 
 void PaperDrag::forward(const std::vector<double>& theta, const Eigen::Matrix3d& Rg, const Vec3& tg,
-                        std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww) const {
+                        std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww,
+                        std::vector<Vec3>* anchors) const {
   // Each hinge's transform: its parent's, then the turn about its own press-time axis.
   const int H = int(hinges_.size());
   std::vector<Eigen::Matrix3d> L(H);
@@ -316,6 +327,14 @@ void PaperDrag::forward(const std::vector<double>& theta, const Eigen::Matrix3d&
   for (size_t p = 0; p < border_.size(); ++p) {
     const int hi = chain_[p].empty() ? -1 : chain_[p].back();
     x[p] = hi >= 0 ? Vec3(L[hi] * border_[p].position + o[hi]) : Vec3(L0 * border_[p].position + o0);
+  }
+  if (anchors) {
+    anchors->resize(start_.anchors.size());
+    for (size_t k = 0; k < start_.anchors.size(); ++k) {
+      const int hi = anchor_hinge_[k];
+      const Vec3& a = start_.anchors[k].position;
+      (*anchors)[k] = hi >= 0 ? Vec3(L[hi] * a + o[hi]) : Vec3(L0 * a + o0);
+    }
   }
 }
 
@@ -522,7 +541,8 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   for (int h = 0; h < H; ++h) hinges_[h].theta = best[h];
   Rg_ = bestR;
   tg_ = bestT;
-  forward(best, Rg_, tg_, x, wq, ww);
+  std::vector<Vec3> anchors;
+  forward(best, Rg_, tg_, x, wq, ww, &anchors);
   F.reach_error = (x[border_of_start_[grabbed_[0]]] - targets[0]).norm();
   // The border of the new sheet: the start points and the ends of turned hinges inside edges.
   std::vector<char> keep(border_.size(), 0);
@@ -536,6 +556,9 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   }
   F.scene.name = start_.name;
   F.scene.settings = start_.settings;
+  F.scene.creases = start_.creases;  // the pattern's creases stay; the anchors turn with their pieces
+  F.scene.anchors = start_.anchors;
+  for (size_t k = 0; k < anchors.size(); ++k) F.scene.anchors[k].position = anchors[k];
   F.index_of_start.assign(n, -1);
   for (size_t p = 0; p < border_.size(); ++p) {
     if (!keep[p]) continue;

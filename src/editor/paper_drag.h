@@ -8,7 +8,8 @@
 // previous frame). Where the grabbed piece itself must bend, the drag adds new creases across it (a
 // family of straight lines of the sheet, chosen from the drag's first direction); a rigid move of the
 // whole sheet is the last resort when nothing is pinned. The points where turned hinges meet the border
-// join the contour (pattern and 3D), between their neighbours.
+// join the contour (pattern and 3D), between their neighbours. The scene's prescribed creases are
+// hinges like its straight folds, and its anchors turn with the piece that holds them.
 #pragma once
 #include <set>
 #include <vector>
@@ -77,8 +78,10 @@ class PaperDrag {
   void rebuild();
   void add_crease_family(const Vec3& offset);
   // Positions of every border point for the current angles and rigid move; world hinge axes.
+  // With `anchors`, also the scene's anchors, each with its piece.
   void forward(const std::vector<double>& theta, const Eigen::Matrix3d& Rg, const Vec3& tg,
-               std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww) const;
+               std::vector<Vec3>& x, std::vector<Vec3>& wq, std::vector<Vec3>& ww,
+               std::vector<Vec3>* anchors = nullptr) const;
   double run(std::vector<double>& theta, Eigen::Matrix3d& Rg, Vec3& tg, const std::vector<Vec3>& targets,
              const std::vector<double>& theta_prev, int& iterations, int max_iterations) const;
 
@@ -93,6 +96,7 @@ class PaperDrag {
   std::vector<int> order_;                  // hinges, outermost first
   std::vector<std::vector<int>> chain_;     // per border position: its hinges, outermost first
   std::vector<int> motion_points_;           // start points weighed by the least-motion term
+  std::vector<int> anchor_hinge_;            // per scene anchor: the hinge it turns with (-1: root piece)
   int root_ = 0;                            // border position in the piece that stays (or moves rigidly)
   int rigid_dofs_ = 0;                      // 6: free sheet, 3: one pin (rotation about it), 0
   Vec3 rigid_center_ = Vec3::Zero();

@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"cylinder", {0, 1, 1}, 0.2, false}, Case{"cone", {1, 0, 0}, 0.1, true},
                       Case{"curved-fold", {0, 0, 1}, 0.1, false}, Case{"l-bracket", {0, 0, 1}, 0.2, false},
                       Case{"l-bracket", {1, 0, 1}, 0.15, true}, Case{"star", {0, 0, 1}, 0.2, false},
-                      Case{"letter-u", {0, 0, 1}, 0.2, true}),
+                      Case{"letter-u", {0, 0, 1}, 0.2, true}, Case{"creased-accordion", {0, 0, 1}, 0.3, false}),
     [](const auto& info) {
       std::string n = std::string(info.param.scene) + "_" + std::to_string(info.index);
       for (char& ch : n)
@@ -184,6 +184,28 @@ TEST(MakeValid, AValidContourStaysAndAStretchedOneBecomesASheet) {
     EXPECT_LT(F.stats.max_rel_edge_error, 0.01) << name;
     EXPECT_LT(F.stats.max_rel_edge_error, fold(bad, bad.settings).stats.max_rel_edge_error) << name;
   }
+}
+
+TEST(PaperDrag, PrescribedCreasesAreHingesAndAnchorsTurnWithTheirPieces) {
+  const Scene scene = make_example("creased-accordion", 48).scene;
+  const FoldResult base = fold(scene, scene.settings);
+  ASSERT_TRUE(base.ok);
+  DragGesture g = DragGesture::press_sheet(scene, &base.tree, {0}, 0, {}, DragMode::Paper);
+  g.move_by(Vec3(0, 0, 0.3 * diagonal(scene)));
+  const Scene& s = g.scene();
+  ASSERT_EQ(s.creases.size(), scene.creases.size());
+  ASSERT_EQ(s.anchors.size(), scene.anchors.size());
+  EXPECT_NE(s.anchors[0].position, scene.anchors[0].position) << "the anchor on the grabbed panel moved with it";
+  // No anchor is farther from a contour point than on the (convex) sheet, and the fold keeps them.
+  for (const Anchor& a : s.anchors)
+    for (size_t i = 0; i < s.pattern.size(); ++i)
+      EXPECT_LE((a.position - s.contour[i]).norm(), (a.pattern - s.pattern[i]).norm() * (1 + 1e-9) + 1e-12);
+  const FoldResult F = fold(s, s.settings);
+  ASSERT_TRUE(F.ok);
+  EXPECT_EQ(F.prescribed_creases, 4);
+  EXPECT_EQ(F.anchor_error, 0);
+  EXPECT_LT(F.stats.max_rel_edge_error, 0.01);
+  for (const Message& m : F.warnings) EXPECT_NE(m.code, "stretched_anchor") << m.text;
 }
 
 TEST(ContourValidity, ChordsAcrossANotchAreMeasuredOnTheSheet) {

@@ -313,12 +313,16 @@ void panel(App& a) {
     // Of what is shown: the level's mesh and folds when the recursion is cut.
     const MeshStats& s = a.shown_stats;
     const bool cut = a.stepper.level < a.stepper.depth;
-    int folds[3] = {0, 0, 0};
+    int folds[5] = {0, 0, 0, 0, 0};  // by SplitKind
     for (const Split& sp : a.result.tree.splits)
       if (!cut || sp.level <= a.stepper.level) ++folds[int(sp.kind)];
     if (cut) ImGui::Text("level %d of %d", a.stepper.level, a.result.depth);
     ImGui::TextWrapped("vertices %d, triangles %d", s.vertices, s.triangles);
-    ImGui::TextWrapped("folds: %d straight, %d curved, %d kinked; depth %d", folds[0], folds[1], folds[2], a.result.depth);
+    if (folds[3] + folds[4] > 0)
+      ImGui::TextWrapped("folds: %d prescribed, %d through anchors, %d straight, %d curved, %d kinked; depth %d", folds[3],
+                         folds[4], folds[0], folds[1], folds[2], a.result.depth);
+    else
+      ImGui::TextWrapped("folds: %d straight, %d curved, %d kinked; depth %d", folds[0], folds[1], folds[2], a.result.depth);
     ImGui::TextWrapped("edge error: mean %.3f %%, max %.3f %%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
     ImGui::TextWrapped("area ratio %.4f, fold %.2f ms", s.area_ratio, a.result.time_ms);
   }

@@ -89,8 +89,9 @@ class Prescriber {
   std::vector<Line> lines_;
   int unused_ = 0;                                 // crease edges that could not become folds
 
-  void warn(const std::string& code, const std::string& text, int index) {
-    T_.messages.push_back({Message::Severity::Warning, code, text, index});
+  // Named in the text (creases[i], anchors[k]); the message's index is for contour points, so none.
+  void warn(const std::string& code, const std::string& text) {
+    T_.messages.push_back({Message::Severity::Warning, code, text, -1});
   }
 
   int node_at(const Vec2& p) {
@@ -323,8 +324,7 @@ class Prescriber {
     if (unused_ > 0)
       warn("creases_not_used",
            std::to_string(unused_) + " prescribed crease segment" + (unused_ == 1 ? "" : "s") +
-               " could not become a fold (ending inside the sheet with no way on to the border)",
-           -1);
+               " could not become a fold (ending inside the sheet with no way on to the border)");
     return leaves;
   }
 
@@ -363,7 +363,7 @@ class Prescriber {
       for (size_t i = 0; i < leaves.size() && leaf < 0; ++i)
         if (point_in_polygon(region_polygon(T_, leaves[i]), A.pattern, snap_) > 0) leaf = int(i);
       if (leaf < 0) {
-        warn("anchor_not_used", "anchors[" + std::to_string(k) + "] at " + point_text(A.pattern) + " lies on a fold line, not on a crease point", int(k));
+        warn("anchor_not_used", "anchors[" + std::to_string(k) + "] at " + point_text(A.pattern) + " lies on a fold line, not on a crease point");
         continue;
       }
       const int r = leaves[leaf];
@@ -405,7 +405,7 @@ class Prescriber {
         if (ok && (e[0].edge != e[1].edge || e[0].t != e[1].t) && err < best) best = err, ends[0] = e[0], ends[1] = e[1];
       }
       if (best == kInf) {
-        warn("anchor_not_used", "anchors[" + std::to_string(k) + "] at " + point_text(A.pattern) + ": no line through it reaches the border", int(k));
+        warn("anchor_not_used", "anchors[" + std::to_string(k) + "] at " + point_text(A.pattern) + ": no line through it reaches the border");
         continue;
       }
       T_.pattern.push_back(A.pattern);
@@ -424,7 +424,7 @@ class Prescriber {
         s.precision(3);
         s << "anchors[" << k << "] at " << point_text(A.pattern) << ": no straight line of the sheet through it keeps its length (the best is off by "
           << 100 * std::sqrt(best / 2) << "%): the sheet stretches there";
-        warn("stretched_anchor", s.str(), int(k));
+        warn("stretched_anchor", s.str());
       }
     }
   }
@@ -444,7 +444,7 @@ class Prescriber {
       s.precision(3);
       s << "creases[" << worst_crease << "] changes length by " << 100 * worst
         << "% between its points in 3D: the sheet cannot have it as given";
-      warn("contradicted_crease", s.str(), worst_crease);
+      warn("contradicted_crease", s.str());
     }
     if (S_.anchors.empty()) return;
     const SheetDistance on_sheet(S_.pattern);
@@ -463,7 +463,7 @@ class Prescriber {
       s.precision(3);
       s << "anchors[" << wa << "] is " << 100 * stretch << "% farther from contour point " << wp
         << " in 3D than on the sheet: no isometric sheet has both";
-      warn("stretched_anchor", s.str(), wa);
+      warn("stretched_anchor", s.str());
     }
   }
 };

@@ -169,24 +169,24 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
     const Crease& K = scene.creases[c];
     const std::string at = "creases[" + std::to_string(c) + "]";
     if (K.pattern.size() < 2) {
-      v.errors.push_back(error("bad_crease", at + " has " + std::to_string(K.pattern.size()) + " points; a crease needs 2 or more", int(c)));
+      v.errors.push_back(error("bad_crease", at + " has " + std::to_string(K.pattern.size()) + " points; a crease needs 2 or more"));
       return v;
     }
     if (!std::strchr("MVFU", K.assignment) || K.assignment == 0) {
-      v.errors.push_back(error("unknown_assignment", at + ": assignment '" + std::string(1, K.assignment) + "' is not M, V, F or U", int(c)));
+      v.errors.push_back(error("unknown_assignment", at + ": assignment '" + std::string(1, K.assignment) + "' is not M, V, F or U"));
       return v;
     }
     for (size_t k = 0; k < K.pattern.size(); ++k) {
       const Vec2& p = K.pattern[k];
       if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
-        v.errors.push_back(error("non_finite", at + " point " + std::to_string(k) + " is not a finite number", int(c)));
+        v.errors.push_back(error("non_finite", at + " point " + std::to_string(k) + " is not a finite number"));
         return v;
       }
       if (point_in_polygon(P, p, on_tol) < 0 ||
           (k > 0 && !segment_on_sheet(P, K.pattern[k - 1], p, on_tol))) {
         std::ostringstream s;
         s << at << " leaves the sheet at point " << k << " (" << p.x() << ", " << p.y() << ")";
-        v.errors.push_back(error("crease_outside", s.str(), int(c)));
+        v.errors.push_back(error("crease_outside", s.str()));
         return v;
       }
     }
@@ -195,14 +195,14 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
     const Anchor& A = scene.anchors[a];
     const std::string at = "anchors[" + std::to_string(a) + "]";
     if (!A.pattern.allFinite() || !A.position.allFinite() || A.position.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-      v.errors.push_back(error("non_finite", at + " is not finite (or beyond 1e9)", int(a)));
+      v.errors.push_back(error("non_finite", at + " is not finite (or beyond 1e9)"));
       return v;
     }
     if (point_in_polygon(P, A.pattern, on_tol) <= 0) {
       std::ostringstream s;
       s << at << " at (" << A.pattern.x() << ", " << A.pattern.y() << ") is not inside the sheet"
         << " (an anchor on the border is a contour point)";
-      v.errors.push_back(error("anchor_outside", s.str(), int(a)));
+      v.errors.push_back(error("anchor_outside", s.str()));
       return v;
     }
   }

@@ -98,8 +98,8 @@ namespace {
 // "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...] and
 // "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...]; the index is named in messages.
 bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
-  auto bad = [&](const std::string& what, int index) {
-    errors.push_back(file_error(source, "wrong_type", what, index));
+  auto bad = [&](const std::string& what, int) {  // the index is named in the text, not a contour point
+    errors.push_back(file_error(source, "wrong_type", what, -1));
     return false;
   };
   if (j.contains("creases")) {
@@ -108,20 +108,20 @@ bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s
       const json& K = j["creases"][c];
       const std::string at = "creases[" + std::to_string(c) + "]";
       if (!K.is_object() || !K.contains("pattern") || !K["pattern"].is_array())
-        return bad(at + " must be an object with a \"pattern\" array of [x, y] points", int(c));
+        return bad(at + " must be an object with a \"pattern\" array of [x, y] points", -1);
       Crease crease;
       for (size_t k = 0; k < K["pattern"].size(); ++k) {
         double v[2];
-        if (!read_point(K["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", int(c));
+        if (!read_point(K["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", -1);
         crease.pattern.emplace_back(v[0], v[1]);
       }
       if (K.contains("assignment")) {
         if (!K["assignment"].is_string() || K["assignment"].get<std::string>().size() != 1)
-          return bad(at + ".assignment must be \"M\", \"V\", \"F\" or \"U\"", int(c));
+          return bad(at + ".assignment must be \"M\", \"V\", \"F\" or \"U\"", -1);
         crease.assignment = char(std::toupper(static_cast<unsigned char>(K["assignment"].get<std::string>()[0])));
       }
       if (K.contains("angle")) {
-        if (!K["angle"].is_number()) return bad(at + ".angle must be a number (degrees)", int(c));
+        if (!K["angle"].is_number()) return bad(at + ".angle must be a number (degrees)", -1);
         crease.angle = K["angle"].get<double>();
       }
       s.creases.push_back(std::move(crease));
@@ -135,7 +135,7 @@ bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s
       double p[2], x[3];
       if (!A.is_object() || !A.contains("pattern") || !A.contains("position") || !read_point(A["pattern"], 2, p) ||
           !read_point(A["position"], 3, x))
-        return bad(at + " must be {\"pattern\": [x, y], \"position\": [x, y, z]}", int(a));
+        return bad(at + " must be {\"pattern\": [x, y], \"position\": [x, y, z]}", -1);
       s.anchors.push_back({Vec2(p[0], p[1]), Vec3(x[0], x[1], x[2])});
     }
   }

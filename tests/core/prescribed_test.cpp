@@ -116,7 +116,7 @@ TEST(Prescribed, BadCreasesAndAnchorsAreRefusedWithTheirIndex) {
   Validation v = validate_scene(s, FoldOptions{});
   ASSERT_FALSE(v.ok());
   EXPECT_EQ(v.errors[0].code, "crease_outside");
-  EXPECT_EQ(v.errors[0].index, 1);
+  EXPECT_NE(v.errors[0].text.find("creases[1]"), std::string::npos) << v.errors[0].text;
   s.creases.pop_back();
   s.creases.push_back({{{0, 0}}, 'V', 90});
   EXPECT_EQ(validate_scene(s, FoldOptions{}).errors[0].code, "bad_crease");
@@ -127,7 +127,7 @@ TEST(Prescribed, BadCreasesAndAnchorsAreRefusedWithTheirIndex) {
   v = validate_scene(s, FoldOptions{});
   ASSERT_FALSE(v.ok());
   EXPECT_EQ(v.errors[0].code, "anchor_outside");
-  EXPECT_EQ(v.errors[0].index, 0);
+  EXPECT_NE(v.errors[0].text.find("anchors[0]"), std::string::npos) << v.errors[0].text;
 }
 
 TEST(Prescribed, IgnoreCreasesFoldsFromTheBorderAlone) {

@@ -165,7 +165,9 @@ void upload_mesh(App& a) {
 
 // Contour points and mismatched contour edges change every drag frame: a small buffer of their own.
 void upload_points(App& a) {
-  PointsKey key{a.scene.pattern, a.scene.contour, a.selection.points, a.pinned, a.hovered, a.flag_tolerance};
+  std::vector<Vec3> anchors;
+  for (const Anchor& k : a.scene.anchors) anchors.push_back(k.position);
+  PointsKey key{a.scene.pattern, a.scene.contour, anchors, a.selection.points, a.pinned, a.hovered, a.flag_tolerance};
   if (key == a.points_key) return;
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
@@ -177,6 +179,12 @@ void upload_points(App& a) {
     vec3 x = to_glm(a.scene.contour[i]);
     p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
     p2.insert(p2.end(), {float(a.scene.pattern[i].x()), float(a.scene.pattern[i].y()), 0.0f, c.r, c.g, c.b, c.a});
+  }
+  // Anchors (white): interior points of the sheet with a known 3D position; not draggable.
+  for (const Anchor& k : a.scene.anchors) {
+    const vec3 x = to_glm(k.position);
+    p3.insert(p3.end(), {x.x, x.y, x.z, kAnchor.r, kAnchor.g, kAnchor.b, 1.0f});
+    p2.insert(p2.end(), {float(k.pattern.x()), float(k.pattern.y()), 0.0f, kAnchor.r, kAnchor.g, kAnchor.b, 1.0f});
   }
   a.points3d.upload(p3);
   a.points2d.upload(p2);

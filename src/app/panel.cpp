@@ -274,6 +274,7 @@ void panel(App& a) {
       ImGui::TextDisabled("creases");
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
       ImGui::TextWrapped("pattern view: fold lines take a colour per level; thin grey ones are no crease; a light core marks a curved fold");
+      if (!a.scene.anchors.empty()) ImGui::TextWrapped("white points: the scene's %zu anchors", a.scene.anchors.size());
       ImGui::PopStyleColor();
     }
     ImGui::TextColored(ImVec4(kStretched.r, kStretched.g, kStretched.b, 1), "stretched contour edge:");

@@ -45,6 +45,7 @@ inline const glm::vec3 kHovered{0.0f, 0.75f, 0.85f};  // the point under the cur
 inline const glm::vec3 kSelected{0.15f, 0.8f, 0.25f};
 inline const glm::vec3 kPinned{0.1f, 0.1f, 0.1f};
 inline const glm::vec3 kPoint{0.95f, 0.55f, 0.1f};
+inline const glm::vec3 kAnchor{1.0f, 1.0f, 1.0f};     // the scene's anchors (interior points held in 3D)
 constexpr std::chrono::microseconds kFoldWait{4000};  // how long a frame waits for a fold it asked for
 
 struct Camera3D {
@@ -76,7 +77,7 @@ struct DragState {
 // What the point buffers were last built from; they are rebuilt only when it changes.
 struct PointsKey {
   std::vector<Vec2> pattern;
-  std::vector<Vec3> contour;
+  std::vector<Vec3> contour, anchors;
   std::set<int> selected, pinned;
   int hovered = -1;
   float flag_tolerance = 0;

@@ -152,6 +152,30 @@ TEST(Cli, ConvertFoldToScene) {
   EXPECT_FALSE(b.err.empty());
 }
 
+TEST(Cli, ConvertKeepsCreasesAndAnchorsAndIgnoreCreasesLeavesThemOut) {
+  // A creased scene through FOLD and back: its creases and anchors survive, and fold the same.
+  const std::string f = tmp("creased.fold"), s = tmp("creased.json");
+  ASSERT_EQ(run("fold " + asset("creased-accordion.json") + " -o " + f).code, 0);
+  CliRun c = run("convert " + f + " " + s);
+  ASSERT_EQ(c.code, 0) << c.err;
+  std::ifstream in(s);
+  const nlohmann::json scene = nlohmann::json::parse(in);
+  ASSERT_TRUE(scene.contains("creases"));
+  ASSERT_TRUE(scene.contains("anchors"));
+  int mv = 0;
+  for (const auto& k : scene["creases"]) mv += k["assignment"] == "M" || k["assignment"] == "V";
+  EXPECT_EQ(mv, 4);
+  CliRun r = run("fold " + s);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json rep = nlohmann::json::parse(r.out);
+  EXPECT_LT(rep["max_rel_edge_error"].get<double>(), 1e-9);
+  EXPECT_EQ(rep["anchor_error"].get<double>(), 0);
+  EXPECT_GE(rep["prescribed_creases"].get<int>(), 4);
+  CliRun b = run("fold " + s + " --ignore-creases");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(nlohmann::json::parse(b.out)["prescribed_creases"].get<int>(), 0);
+}
+
 TEST(Cli, DragWritesTheDraggedSceneAndItsReport) {
   const std::string out = tmp("dragged.json"), report = tmp("drag_report.json");
   CliRun r = run("drag " + asset("accordion.json") + " --point 0 --by=0,0,0.3 --steps 10 -o " + out + " --report " + report);

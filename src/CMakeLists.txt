@@ -1,6 +1,6 @@
 # Folder = target = dependency direction: core <- io <- editor <- render <- app; cli uses core + io.
 add_library(paperfold_core STATIC
-  core/options.cpp core/scene.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/curved_fold.cpp core/subdivision.cpp
+  core/options.cpp core/scene.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/crease_angles.cpp core/curved_fold.cpp core/subdivision.cpp
   core/triangulation_cgal.cpp core/fold.cpp core/examples.cpp)
 target_include_directories(paperfold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_core PUBLIC pf_eigen PRIVATE pf_cgal)

@@ -88,7 +88,9 @@ void upload_mesh(App& a) {
       push_line(l2, pu, pv, col);
     }
     if (a.show_folds2d && s >= 0 && s < int(splits.size())) {
-      if (crease[s]) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
+      // The scene's own creases in their mountain and valley colours; the method's folds by level.
+      if (splits[s].kind == SplitKind::Prescribed && is_crease) push_line(l2, pu, pv, vec4(c == EdgeClass::Mountain ? kMountain : kValley, 1));
+      else if (crease[s] && splits[s].kind != SplitKind::Prescribed) push_line(l2, pu, pv, vec4(level_color(splits[s].level), 1));
       else push_line(flat2, pu, pv, vec4(0.55f, 0.55f, 0.55f, 1));
       // A curved or kinked fold: a light core along its line, so it reads apart from a straight one.
       if (bent) push_line(curved2, pu, pv, vec4(0.97f, 0.97f, 0.97f, 1));

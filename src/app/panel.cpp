@@ -273,7 +273,7 @@ void panel(App& a) {
       ImGui::SameLine();
       ImGui::TextDisabled("creases");
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-      ImGui::TextWrapped("pattern view: fold lines take a colour per level; thin grey ones are no crease; a light core marks a curved fold");
+      ImGui::TextWrapped("pattern view: the scene's creases in mountain and valley colours; the method's fold lines take a colour per level; thin grey ones are no crease; a light core marks a curved fold");
       if (!a.scene.anchors.empty()) ImGui::TextWrapped("white points: the scene's %zu anchors", a.scene.anchors.size());
       ImGui::PopStyleColor();
     }
@@ -318,6 +318,9 @@ void panel(App& a) {
     for (const Split& sp : a.result.tree.splits)
       if (!cut || sp.level <= a.stepper.level) ++folds[int(sp.kind)];
     if (cut) ImGui::Text("level %d of %d", a.stepper.level, a.result.depth);
+    if (!a.scene.creases.empty() || !a.scene.anchors.empty())
+      ImGui::TextWrapped("scene: %zu creases (%d folded), %zu anchors%s", a.scene.creases.size(), a.result.prescribed_creases,
+                         a.scene.anchors.size(), a.options.ignore_creases ? " - ignored" : "");
     ImGui::TextWrapped("vertices %d, triangles %d", s.vertices, s.triangles);
     if (folds[3] + folds[4] > 0)
       ImGui::TextWrapped("folds: %d prescribed, %d through anchors, %d straight, %d curved, %d kinked; depth %d", folds[3],

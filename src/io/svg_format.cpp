@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/crease_angles.h"
 #include "core/polygon.h"
 #include "io/svg_paths.h"
 
@@ -387,6 +388,13 @@ SceneLoad parse_svg_scene(const std::string& text, const std::string& source) {
       if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
       P.load.scene->creases.push_back(std::move(k));
     }
+  // No 3D positions: the crease angles place the sheet where each crease is a hinge.
+  if (P.load.ok()) {
+    if (const std::string why = place_by_crease_angles(*P.load.scene); !why.empty())
+      P.load.warnings.push_back({Message::Severity::Warning, "needs_folded_positions",
+                                 source + ": opened flat: " + why + "; the angles alone do not place such a sheet (a FOLD file's folded frame gives the positions)",
+                                 -1});
+  }
   return std::move(P.load);
 }
 

@@ -32,8 +32,9 @@ struct SvgCreasePattern {
 // closed shape (polygon, rect or closed path) as the outline.
 SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::string& source = "svg");
 
-// The scene: parse_svg_crease_pattern's flat sheet with its M, V, U and F strokes as prescribed
-// creases (M and V with their angle).
+// The scene: parse_svg_crease_pattern's sheet with its M, V, U and F strokes as prescribed creases
+// (M and V with their angle), folded by those angles where every crease runs from border to border
+// (place_by_crease_angles); otherwise flat, with a `needs_folded_positions` warning saying why.
 SceneLoad parse_svg_scene(const std::string& text, const std::string& source = "svg");
 
 // The crease pattern of a fold: its border black, mountains red and valleys blue, each crease with

@@ -122,6 +122,26 @@ TEST(SvgCreasePattern, BlackStrokesInAnyPiecesChainIntoTheBorder) {
   EXPECT_EQ(v, 1);
 }
 
+TEST(SvgCreasePattern, TheAnglesPlaceASheetWhoseCreasesRunFromBorderToBorder) {
+  // A blue line at half opacity across a black square: a 90 degree valley, the far half turned up.
+  io::SceneLoad L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
+      <line stroke="#0000ff" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/></svg>)", "v.svg");
+  ASSERT_TRUE(L.ok()) << L.errors[0].text;
+  double top = 0;
+  for (const Vec3& x : L.scene->contour) top = std::max(top, x.z());
+  EXPECT_NEAR(top, 5, 1e-9);
+  const FoldResult R = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-12);
+  // Creases that meet inside the sheet: opened flat, and said.
+  L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
+      <line stroke="#0000ff" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/>
+      <line stroke="#ff0000" stroke-opacity="0.5" x1="0" y1="5" x2="10" y2="5"/></svg>)", "x.svg");
+  ASSERT_TRUE(L.ok());
+  for (const Vec3& x : L.scene->contour) EXPECT_EQ(x.z(), 0);
+  EXPECT_TRUE(std::any_of(L.warnings.begin(), L.warnings.end(), [](const Message& m) { return m.code == "needs_folded_positions"; }));
+}
+
 TEST(SvgCreasePattern, ABlackRectIsABorderAndAPlainShapeIsAnOutline) {
   io::SvgCreasePattern P = parse(R"(<rect x="0" y="0" width="10" height="5" stroke="#000" fill="none"/>
                                     <path stroke="#f00" d="M 0 0 L 10 5"/>)");

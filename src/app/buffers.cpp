@@ -169,7 +169,7 @@ void upload_mesh(App& a) {
 void upload_points(App& a) {
   std::vector<Vec3> anchors;
   for (const Anchor& k : a.scene.anchors) anchors.push_back(k.position);
-  PointsKey key{a.scene.pattern, a.scene.contour, anchors, a.selection.points, a.pinned, a.hovered, a.flag_tolerance};
+  PointsKey key{a.scene.pattern, a.scene.contour, anchors, a.selection.points, a.pinned, a.hovered, a.hovered_anchor, a.flag_tolerance};
   if (key == a.points_key) return;
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
@@ -182,11 +182,12 @@ void upload_points(App& a) {
     p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
     p2.insert(p2.end(), {float(a.scene.pattern[i].x()), float(a.scene.pattern[i].y()), 0.0f, c.r, c.g, c.b, c.a});
   }
-  // Anchors (white): interior points of the sheet with a known 3D position; not draggable.
-  for (const Anchor& k : a.scene.anchors) {
-    const vec3 x = to_glm(k.position);
-    p3.insert(p3.end(), {x.x, x.y, x.z, kAnchor.r, kAnchor.g, kAnchor.b, 1.0f});
-    p2.insert(p2.end(), {float(k.pattern.x()), float(k.pattern.y()), 0.0f, kAnchor.r, kAnchor.g, kAnchor.b, 1.0f});
+  // Anchors (white, cyan under the cursor): interior points of the sheet with a known 3D position.
+  for (size_t k = 0; k < a.scene.anchors.size(); ++k) {
+    const Anchor& A = a.scene.anchors[k];
+    const vec3 x = to_glm(A.position), c = int(k) == a.hovered_anchor ? kHovered : kAnchor;
+    p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, 1.0f});
+    p2.insert(p2.end(), {float(A.pattern.x()), float(A.pattern.y()), 0.0f, c.r, c.g, c.b, 1.0f});
   }
   a.points3d.upload(p3);
   a.points2d.upload(p2);

@@ -61,6 +61,9 @@ void handle_mouse(App& a) {
   int hover = -1;
   if (over != ViewId::None && a.drag.view == ViewId::None) hover = editor::pick_point(screen_points(a, over), Vec2(m.x, m.y), 9);
   if (hover != a.hovered) a.hovered = hover;
+  a.hovered_anchor = -1;
+  if (hover < 0 && over != ViewId::None && a.drag.view == ViewId::None)
+    a.hovered_anchor = editor::pick_point(anchor_screen_points(a, over), Vec2(m.x, m.y), 9);
 
   // Camera: right drag orbits (3D) or pans (2D); middle or shift+right pans; wheel zooms (in scroll callback).
   if (press_other && over != ViewId::None) {
@@ -85,6 +88,20 @@ void handle_mouse(App& a) {
     return;
   }
 
+  if (press_left && over != ViewId::None && hover < 0 && a.hovered_anchor >= 0) {
+    // An anchor drags alone, in every mode: its 3D position (sheet view) or its pattern position.
+    a.drag.view = over;
+    a.drag.start_selection = a.selection.points;
+    a.drag.start_pins = a.pinned;
+    if (over == ViewId::Sheet) {
+      const vec3 n = glm::normalize(eye3(a) - a.cam3.target);
+      a.drag.gesture.emplace(editor::DragGesture::press_anchor_sheet(a.scene, a.hovered_anchor, mouse_ray(a, m), Vec3(n.x, n.y, n.z)));
+    } else {
+      const vec2 at = to_pattern(a, m);
+      a.drag.gesture.emplace(editor::DragGesture::press_anchor_pattern(a.scene, a.hovered_anchor, Vec2(at.x, at.y)));
+    }
+    return;
+  }
   if (press_left && over != ViewId::None) {
     const int hit = hover;
     if (hit >= 0) {
@@ -142,6 +159,7 @@ void handle_mouse(App& a) {
   auto show = [&] {
     a.scene.pattern = g.scene().pattern;
     a.scene.contour = g.scene().contour;
+    a.scene.anchors = g.scene().anchors;
     const auto& idx = g.index_of_start();
     a.selection.points.clear();
     for (int i : a.drag.start_selection) a.selection.points.insert(idx[i]);
@@ -155,10 +173,10 @@ void handle_mouse(App& a) {
   if (release_left) {
     if (g.settle()) show();
     // In paper mode an edit of the pattern changes the sheet itself: the contour is then made valid.
-    if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper &&
+    if (g.view() == editor::DragGesture::View::Pattern && a.drag_mode == editor::DragMode::Paper && g.anchor() < 0 &&
         !g.release("").empty())
       make_contour_valid(a);
-    commit_edit(a, g.start(), g.view() == editor::DragGesture::View::Sheet ? "drag contour" : "drag pattern");
+    commit_edit(a, g.start(), g.anchor() >= 0 ? "drag anchor" : g.view() == editor::DragGesture::View::Sheet ? "drag contour" : "drag pattern");
     a.drag.gesture.reset();
     a.drag.view = ViewId::None;
     request_fold(a);  // full quality once the drag ends

@@ -219,7 +219,11 @@ void panel(App& a) {
     ImGui::TextWrapped("%zu selected, %zu pinned. Drag points; hold X, Y or Z to move along that axis.",
                        a.selection.points.size(), a.pinned.size());
     ImGui::PopStyleColor();
-    if (a.hovered >= 0 && a.hovered < int(a.scene.contour.size())) {
+    if (a.hovered_anchor >= 0 && a.hovered_anchor < int(a.scene.anchors.size())) {
+      const Anchor& k = a.scene.anchors[a.hovered_anchor];
+      ImGui::TextWrapped("anchor %d: pattern (%.4g, %.4g), 3D (%.4g, %.4g, %.4g)", a.hovered_anchor, k.pattern.x(), k.pattern.y(),
+                         k.position.x(), k.position.y(), k.position.z());
+    } else if (a.hovered >= 0 && a.hovered < int(a.scene.contour.size())) {
       const Vec2& p = a.scene.pattern[a.hovered];
       const Vec3& q = a.scene.contour[a.hovered];
       ImGui::TextWrapped("point %d: pattern (%.4g, %.4g), 3D (%.4g, %.4g, %.4g)", a.hovered, p.x(), p.y(), q.x(), q.y(), q.z());

@@ -80,6 +80,7 @@ struct PointsKey {
   std::vector<Vec3> contour, anchors;
   std::set<int> selected, pinned;
   int hovered = -1;
+  int hovered_anchor = -1;
   float flag_tolerance = 0;
   bool operator==(const PointsKey&) const = default;
 };
@@ -128,6 +129,7 @@ struct App {
   editor::DragMode drag_mode = editor::DragMode::Paper;
   std::set<int> pinned;
   int hovered = -1;
+  int hovered_anchor = -1;  // the anchor under the cursor (when no contour point is)
   DragState drag;
 
   Camera3D cam3;
@@ -193,6 +195,7 @@ void layout_views(App& a);
 void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {});
 glm::vec2 project(const glm::mat4& vp, const Rect& r, const glm::vec3& p);
 std::vector<Vec2> screen_points(const App& a, ViewId v);
+std::vector<Vec2> anchor_screen_points(const App& a, ViewId v);  // the scene's anchors, same view
 void ray3(const App& a, glm::vec2 m, glm::vec3& origin, glm::vec3& dir);
 glm::vec2 to_pattern(const App& a, glm::vec2 m);
 

@@ -214,6 +214,18 @@ std::vector<Vec2> screen_points(const App& a, ViewId v) {
   return s;
 }
 
+std::vector<Vec2> anchor_screen_points(const App& a, ViewId v) {
+  std::vector<Vec2> s;
+  const bool pattern = v == ViewId::Pattern;
+  const mat4 vp = pattern ? view_proj2(a, a.rect2.w / a.rect2.h) : view_proj3(a, a.rect3.w / a.rect3.h);
+  for (const Anchor& k : a.scene.anchors) {
+    const vec2 q = pattern ? project(vp, a.rect2, vec3(float(k.pattern.x()), float(k.pattern.y()), 0))
+                           : project(vp, a.rect3, to_glm(k.position));
+    s.emplace_back(q.x, q.y);
+  }
+  return s;
+}
+
 // Ray through a window pixel of the 3D view.
 void ray3(const App& a, vec2 m, vec3& origin, vec3& dir) {
   mat4 inv = glm::inverse(view_proj3(a, a.rect3.w / a.rect3.h));

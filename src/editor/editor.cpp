@@ -105,6 +105,17 @@ const char* to_string(DragMode m) {
 EditCommand diff_command(const std::string& label, const Scene& before, const Scene& after) {
   EditCommand c;
   c.label = label;
+  auto same = [](const std::vector<Anchor>& x, const std::vector<Anchor>& y) {
+    if (x.size() != y.size()) return false;
+    for (size_t k = 0; k < x.size(); ++k)
+      if (x[k].pattern != y[k].pattern || x[k].position != y[k].position) return false;
+    return true;
+  };
+  if (!same(before.anchors, after.anchors)) {
+    c.anchors = true;
+    c.anchors_before = before.anchors;
+    c.anchors_after = after.anchors;
+  }
   if (before.pattern.size() != after.pattern.size() || before.contour.size() != after.contour.size()) {
     c.whole = true;
     c.pattern_before = before.pattern;
@@ -136,6 +147,7 @@ void History::push(EditCommand c) {
 bool History::undo(Scene& s) {
   if (!can_undo()) return false;
   const EditCommand& c = commands_[--cursor_];
+  if (c.anchors) s.anchors = c.anchors_before;
   if (c.whole) {
     s.pattern = c.pattern_before;
     s.contour = c.contour_before;
@@ -151,6 +163,7 @@ bool History::undo(Scene& s) {
 bool History::redo(Scene& s) {
   if (!can_redo()) return false;
   const EditCommand& c = commands_[cursor_++];
+  if (c.anchors) s.anchors = c.anchors_after;
   if (c.whole) {
     s.pattern = c.pattern_after;
     s.contour = c.contour_after;

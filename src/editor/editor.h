@@ -48,7 +48,9 @@ struct EditCommand {
   std::vector<int> ids;
   std::vector<Vec2> pattern_before, pattern_after;
   std::vector<Vec3> contour_before, contour_after;
-  bool empty() const { return !whole && ids.empty(); }
+  bool anchors = false;  // the scene's anchors changed (they turn with a paper drag, or were dragged)
+  std::vector<Anchor> anchors_before, anchors_after;
+  bool empty() const { return !whole && ids.empty() && !anchors; }
 };
 
 // Builds the command that turns `before` into `after` (points that differ only, or whole lists when the

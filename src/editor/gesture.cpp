@@ -34,6 +34,25 @@ DragGesture DragGesture::press_pattern(const Scene& scene, std::vector<int> grab
   return g;
 }
 
+DragGesture DragGesture::press_anchor_sheet(const Scene& scene, int k, const Ray& ray, const Vec3& plane_normal) {
+  DragGesture g = press_sheet(scene, nullptr, {}, -1, {}, DragMode::Free, ray, plane_normal);
+  g.chain_.reset();
+  g.anchor_ = k;
+  g.plane_point_ = scene.anchors.at(k).position;
+  const double den = ray.direction.dot(g.plane_normal_);
+  g.start_hit_ = std::abs(den) > 1e-12
+                     ? Vec3(ray.origin + ray.direction * ((g.plane_point_ - ray.origin).dot(g.plane_normal_) / den))
+                     : g.plane_point_;
+  return g;
+}
+
+DragGesture DragGesture::press_anchor_pattern(const Scene& scene, int k, const Vec2& at) {
+  DragGesture g = press_pattern(scene, {}, at);
+  g.anchor_ = k;
+  scene.anchors.at(k);  // throws on a bad index, as press_anchor_sheet does
+  return g;
+}
+
 bool DragGesture::move(const Ray& ray, int axis) {
   const double den = ray.direction.dot(plane_normal_);
   if (std::abs(den) < 1e-6) return false;  // the ray runs along the drag plane
@@ -46,6 +65,12 @@ bool DragGesture::move(const Ray& ray, int axis) {
 bool DragGesture::move_by(const Vec3& offset) {
   if (view_ != View::Sheet || !offset.allFinite()) return false;
   offset_ = offset;
+  if (anchor_ >= 0) {
+    const Vec3 x = start_.anchors[anchor_].position + offset;
+    if (x == scene_.anchors[anchor_].position) return false;
+    scene_.anchors[anchor_].position = x;
+    return true;
+  }
   Scene next;
   if (paper_) {
     PaperFrame f = paper_->solve(offset);
@@ -70,6 +95,12 @@ bool DragGesture::settle(int frames) {
 
 bool DragGesture::move_to(const Vec2& at) {
   if (view_ != View::Pattern || !at.allFinite()) return false;
+  if (anchor_ >= 0) {
+    const Vec2 p = start_.anchors[anchor_].pattern + (at - start_at_);
+    if (p == scene_.anchors[anchor_].pattern) return false;
+    scene_.anchors[anchor_].pattern = p;
+    return true;
+  }
   Scene next = move_pattern(start_, grabbed_, at - start_at_);
   if (next.pattern == scene_.pattern) return false;
   scene_ = std::move(next);

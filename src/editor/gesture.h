@@ -31,6 +31,11 @@ class DragGesture {
                                  const Vec3& plane_normal = Vec3::UnitZ());
   // Press on pattern point `hit` of the 2D view at pattern position `at`.
   static DragGesture press_pattern(const Scene& scene, std::vector<int> grabbed, const Vec2& at);
+  // Press on anchor k: in the sheet view its 3D position follows the mouse on the drag plane (in every
+  // mode: the sheet refolds through it); in the pattern view its pattern position does.
+  static DragGesture press_anchor_sheet(const Scene& scene, int k, const Ray& ray, const Vec3& plane_normal);
+  static DragGesture press_anchor_pattern(const Scene& scene, int k, const Vec2& at);
+  int anchor() const { return anchor_; }  // the anchor dragged, -1 for contour points
 
   // Sheet view: the mouse ray; `axis` 0, 1 or 2 keeps the move along x, y or z. True when the scene changed.
   bool move(const Ray& ray, int axis = -1);
@@ -66,6 +71,7 @@ class DragGesture {
   Vec2 start_at_ = Vec2::Zero();
   double reach_error_ = 0;
   bool limited_ = false;
+  int anchor_ = -1;
   std::shared_ptr<ContourDrag> chain_;  // chain and free modes
   std::shared_ptr<PaperDrag> paper_;    // paper mode
 };

@@ -241,3 +241,25 @@ TEST(MakeValid, RefusesWhatCannotBeFolded) {
 }
 
 }  // namespace
+
+TEST(DragGesture, AnAnchorDragsLikeAPointAndUndoesAsOneCommand) {
+  const Scene scene = make_example("creased-accordion", 48).scene;
+  DragGesture g = DragGesture::press_anchor_sheet(scene, 1, {Vec3(2, 0.75, 5), Vec3(0, 0, -1)}, Vec3::UnitZ());
+  EXPECT_EQ(g.anchor(), 1);
+  ASSERT_TRUE(g.move_by(Vec3(0, 0, 0.1)));
+  EXPECT_EQ(g.scene().anchors[1].position, scene.anchors[1].position + Vec3(0, 0, 0.1));
+  EXPECT_EQ(g.scene().contour, scene.contour) << "the contour stays";
+  const EditCommand c = g.release("drag anchor");
+  ASSERT_FALSE(c.empty());
+  History h;
+  h.push(c);
+  Scene s = g.scene();
+  ASSERT_TRUE(h.undo(s));
+  EXPECT_EQ(s.anchors[1].position, scene.anchors[1].position);
+  ASSERT_TRUE(h.redo(s));
+  EXPECT_EQ(s.anchors[1].position, g.scene().anchors[1].position);
+  // In the pattern view its pattern position moves.
+  DragGesture p = DragGesture::press_anchor_pattern(scene, 0, Vec2(0.4, 0.75));
+  ASSERT_TRUE(p.move_to(Vec2(0.5, 0.7)));
+  EXPECT_TRUE((p.scene().anchors[0].pattern - Vec2(0.5, 0.7)).norm() < 1e-12);
+}

@@ -263,7 +263,8 @@ class Prescriber {
     work.push_back({0, all});
     const double tol = 1e-7 * diag_;
     while (!work.empty()) {
-      auto [r, E] = std::move(work.back());
+      const int r = work.back().first;
+      const std::vector<std::pair<int, int>> E = std::move(work.back().second);
       work.pop_back();
       if (E.empty()) {
         leaves.push_back(r);
@@ -396,6 +397,9 @@ class Prescriber {
           const int i = e[side].edge;
           if (e[side].t * (T_.pattern[B[(i + 1) % m]] - T_.pattern[B[i]]).norm() <= snap_) e[side].t = 0;
           else if ((1 - e[side].t) * (T_.pattern[B[(i + 1) % m]] - T_.pattern[B[i]]).norm() <= snap_) e[side] = {(i + 1) % m, 0};
+          // An end inside a fold edge would split it on one side only (the region beyond keeps the
+          // whole edge): ends lie on contour edges or at boundary points.
+          if (e[side].t != 0 && !T_.regions[r].on_contour[e[side].edge]) { ok = false; break; }
           const double t = e[side].t;
           const Vec2 p2 = (1 - t) * T_.pattern[B[e[side].edge]] + t * T_.pattern[B[(e[side].edge + 1) % m]];
           const Vec3 p3 = (1 - t) * T_.position[B[e[side].edge]] + t * T_.position[B[(e[side].edge + 1) % m]];

@@ -120,7 +120,7 @@ void save_scene(App& a) {
 }
 
 void open_scene(App& a, const std::string& path) {
-  io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold crease pattern, .svg outline
+  io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold or .svg crease pattern
   if (!L.ok()) {  // the current scene stays, and so do its warnings: the sheet still has them
     set_status(a, "could not open " + shown_path(path) + ": " + L.errors[0].text, true);
     return;

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   paperfold::cli::FoldArgs fold_args;
   std::vector<std::string> storage;
   auto* fold = app.add_subcommand("fold", "fold a scene headless: mesh files and a JSON report");
-  fold->add_option("scene", fold_args.scene, "")->description("scene: .json, .fold (crease pattern + folded frame) or .svg outline");
+  fold->add_option("scene", fold_args.scene, "")->description("scene: .json, .fold (crease pattern + folded frame) or .svg crease pattern");
   fold->add_option("-o,--output", fold_args.outputs, "mesh file to write, by extension: .obj .glb .ply .fold .svg; may be repeated");
   fold->add_flag("--textured", fold_args.export_options.obj_textured, "OBJ: also write .mtl and a grid .png, vt normalised");
   fold->add_option("--texture", fold_args.export_options.texture_image,
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   add_option_flags(fold, fold_args.overrides, storage);
 
   std::string conv_in, conv_out;
-  auto* convert = app.add_subcommand("convert", "convert a .fold or .svg outline into a scene .json");
+  auto* convert = app.add_subcommand("convert", "convert a .fold or .svg crease pattern into a scene .json");
   convert->add_option("input", conv_in, "input .fold, .svg or .json")->required();
   convert->add_option("output", conv_out, "scene .json to write")->required();
 

@@ -3,7 +3,8 @@
 // inextensible contour chain) and in paper mode (hinged isometric moves of the sheet). Each drag runs
 // 20 frames from press to release, exactly as the studio's gesture does; the dragged scene is then folded
 // with the default options.
-//   build/tests/drag_battery [points] [--rows]
+//   build/tests/drag_battery [points] [--rows] [--scenes a,b,...]   (e.g. the non-convex ones:
+//   --scenes l-bracket,star,letter-u,star-cylinder,creased-accordion)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 
 #include "core/examples.h"
 #include "core/fold.h"
+#include "core/polygon.h"
 #include "editor/gesture.h"
 #include "editor/make_valid.h"
 #include "editor/paper_drag.h"
@@ -79,7 +81,8 @@ Row run(const std::string& name, const Scene& scene, const FoldResult& base, con
     if ((scene.pattern[i] - scene.pattern[0]).norm() > (scene.pattern[far] - scene.pattern[0]).norm()) far = int(i);
   if (pinned) pins.insert(far);
   const Vec3 target = scene.contour[0] + offset;
-  if (pinned) r.reachable = (target - scene.contour[far]).norm() < 0.98 * (scene.pattern[far] - scene.pattern[0]).norm();
+  // Within the pin's reach: its distance on the sheet (round any notch) from the grabbed point.
+  if (pinned) r.reachable = (target - scene.contour[far]).norm() < 0.98 * SheetDistance(scene.pattern).between_vertices(far, 0);
   editor::DragGesture g = editor::DragGesture::press_sheet(scene, &base.tree, {0}, 0, pins, mode);
   const int steps = 20;
   std::vector<double> ms;
@@ -124,8 +127,19 @@ Row run(const std::string& name, const Scene& scene, const FoldResult& base, con
 int main(int argc, char** argv) {
   const int n = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 48;
   bool rows = false;
-  for (int i = 1; i < argc; ++i) rows |= std::strcmp(argv[i], "--rows") == 0;
-  const std::vector<std::string> scenes = {"flat-rigid", "oblique-fold", "accordion", "cylinder", "cone", "curved-fold"};
+  std::vector<std::string> scenes = {"flat-rigid", "oblique-fold", "accordion", "cylinder", "cone", "curved-fold"};
+  for (int i = 1; i < argc; ++i) {
+    rows |= std::strcmp(argv[i], "--rows") == 0;
+    if (std::strcmp(argv[i], "--scenes") == 0 && i + 1 < argc) {
+      scenes.clear();
+      std::string list = argv[++i];
+      for (size_t a = 0, b; a <= list.size(); a = b + 1) {
+        b = list.find(',', a);
+        if (b == std::string::npos) b = list.size();
+        if (b > a) scenes.push_back(list.substr(a, b - a));
+      }
+    }
+  }
   const std::vector<double> moves = {0.05, 0.10, 0.20, 0.30};
   std::vector<Row> all;
   for (const auto& name : scenes) {
@@ -156,8 +170,8 @@ int main(int argc, char** argv) {
                           r.solve_ms_max, r.jump, r.jump_frame, r.inserted);
           }
   }
-  std::printf("\nDrag battery, %d contour points: %zu drags per mode (6 scenes x 4 directions x 4 moves x pin or not), "
-              "20 frames each\n\n", n, all.size() / 3);
+  std::printf("\nDrag battery, %d contour points: %zu drags per mode (%zu scenes x 4 directions x 4 moves x pin or not), "
+              "20 frames each\n\n", n, all.size() / 3, scenes.size());
   std::printf("| mode | fold max edge error: median | worst | <= 1 %% | <= 2 %% | reachable targets reached (0.5 %%) | "
               "reach, median | worst | "
               "chord stretch, worst | contour edge, worst | solve ms/frame, median | worst frame | jump, worst |\n");

@@ -22,7 +22,7 @@ if(PAPERFOLD_SANITIZE)
 endif()
 if(PAPERFOLD_FUZZ)
   # Instrument the libraries for coverage and the sanitizers; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -182,7 +182,10 @@ class Reader {
         return fail("malformed_path", where + ": " + e.what());
       }
       for (auto& l : shape.lines)
-        for (Vec2& p : l.points) p = M(p);
+        for (Vec2& p : l.points) {
+          p = M(p);
+          if (!p.allFinite()) return fail("non_finite", where + ": a coordinate is not a finite number (after its transforms)");
+        }
       shape.opacity = s.stroke_opacity * s.opacity;
       if (const auto c = svg::parse_color(s.stroke)) {
         shape.stroked = true;

@@ -41,6 +41,7 @@ Unfolding unfold_faces(const std::vector<Vec3>& X, const std::vector<std::vector
     U.index = index;
     return U;
   };
+  if (nf == 0) return fail("bad_face", "faces_vertices is empty: there is nothing to lay flat", -1);
   Eigen::AlignedBox3d box;
   for (const Vec3& p : X) box.extend(p);
   const double tol = 1e-6 * std::max(box.diagonal().norm(), 1e-300);

@@ -140,6 +140,7 @@ const std::vector<Row>& rows() {
       {"svg_malformed_path", [] { return std::string(R"(<svg><path stroke="#000" d="M 0 0 L 1 Z"/></svg>)"); }, ".svg", 2, "malformed_path"},
       {"svg_malformed_transform", [] { return std::string(R"svg(<svg><g transform="spin(3)"><rect stroke="#000" width="1" height="1"/></g></svg>)svg"); }, ".svg", 2, "malformed_transform"},
       {"svg_coordinate_overflowing", [] { return std::string(R"svg(<svg><g transform="scale(1e300)"><rect stroke="#000" width="1e300" height="1"/></g></svg>)svg"); }, ".svg", 2, "non_finite"},
+      {"svg_creases_meeting_inside", [] { return std::string(R"(<svg><rect stroke="#000" width="10" height="10"/><line stroke="#00f" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/><line stroke="#f00" stroke-opacity="0.5" x1="0" y1="5" x2="10" y2="5"/></svg>)"); }, ".svg", 0, "needs_folded_positions"},
       {"svg_no_outline", [] { return std::string(R"(<svg><line stroke="#f00" x1="0" y1="0" x2="1" y2="1"/></svg>)"); }, ".svg", 2, "no_outline"},
       {"svg_border_in_pieces_with_curves", [] { return std::string(R"svg(<svg><style>.b{stroke:#000}</style><g transform="scale(2)"><path class="b" d="M 0 0 h 4 v 2"/><path class="b" d="M 4 2 C 4 3 0 3 0 2 L 0 0"/></g><line stroke="#f00" stroke-opacity="0.5" x1="2" y1="0" x2="2" y2="2"/></svg>)svg"); }, ".svg", 0, ""},
       {"fold_no_faces", [] { return replace(kFoldSquare, R"("faces_vertices": [[0,1,2],[0,2,3]])", R"("faces_vertices": [])"); }, ".fold", 0, ""},

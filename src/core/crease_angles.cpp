@@ -23,10 +23,8 @@ std::string point_text(const Vec2& p) {
 double border_key(const std::vector<Vec2>& P, const Vec2& p, double tol) {
   const int n = int(P.size());
   for (int i = 0; i < n; ++i) {
-    const Vec2 a = P[i], d = P[(i + 1) % n] - a;
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    if ((a + t * d - p).norm() <= tol) return t >= 1 ? (i + 1) % n : i + t;
+    double t = 0;
+    if (segment_distance(p, P[i], P[(i + 1) % n], &t) <= tol) return t >= 1 ? (i + 1) % n : i + t;
   }
   return -1;
 }

@@ -24,14 +24,6 @@ double orientation(const std::vector<Vec2>& poly) {
   return a >= 0 ? 1.0 : -1.0;
 }
 
-// Distance from p to the segment q-r.
-double segment_distance(const Vec2& p, const Vec2& q, const Vec2& r) {
-  const Vec2 d = r - q;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - q).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (q + t * d - p).norm();
-}
-
 // Where the border meets the open segment a-b (length L, direction dir): the shares along it (in
 // length units) of border vertices on it and of edges crossing it. `proper` is set when an edge
 // crosses it strictly (its ends on both sides by more than tol).
@@ -64,6 +56,14 @@ void border_hits(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& dir, 
 }
 
 }  // namespace
+
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  if (t_out) *t_out = t;
+  return (a + t * d - p).norm();
+}
 
 bool is_convex_polygon(const std::vector<Vec2>& poly, double tol) {
   const size_t n = poly.size();

@@ -7,6 +7,9 @@
 
 namespace paperfold {
 
+// Distance from p to the segment a-b; `t`, when given, gets the share along it of the nearest point.
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double* t = nullptr);
+
 // True when every turn of the closed polygon goes the same way, a point off its neighbours' line by
 // at most `tol` (a length) counting as collinear. Either orientation.
 bool is_convex_polygon(const std::vector<Vec2>& poly, double tol);

@@ -42,14 +42,6 @@ std::string point_text(const Vec2& p) {
   return s.str();
 }
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double* t_out = nullptr) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  if (t_out) *t_out = t;
-  return (a + t * d - p).norm();
-}
-
 std::vector<Vec2> region_polygon(const SubdivisionTree& T, int r) {
   std::vector<Vec2> poly;
   for (int id : T.regions[r].boundary) poly.push_back(T.pattern[id]);

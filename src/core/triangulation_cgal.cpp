@@ -45,14 +45,8 @@ using DT = CGAL::Delaunay_triangulation_2<K, DTds>;
 
 // How far p is outside a simple polygon (< 0 inside): the distance to its border, signed.
 double outside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
-  const size_t n = poly.size();
   double d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 a = poly[i], e = poly[(i + 1) % n] - a;
-    const double len2 = e.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-    d = std::min(d, (a + t * e - p).norm());
-  }
+  for (size_t i = 0; i < poly.size(); ++i) d = std::min(d, segment_distance(p, poly[i], poly[(i + 1) % poly.size()]));
   return point_in_polygon(poly, p, 0.0) > 0 ? -d : d;
 }
 

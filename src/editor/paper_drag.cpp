@@ -21,14 +21,6 @@ double diagonal(const std::vector<Vec2>& P) {
   return std::max(b.diagonal().norm(), 1e-300);
 }
 
-// Distance of p from segment [a, b] and the parameter of its foot.
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double& t) {
-  const Vec2 d = b - a;
-  const double l2 = d.squaredNorm();
-  t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
 // True when the open arc (lo, hi) of the cycle separates key a from key b (the chords cross).
 bool crosses(double lo, double hi, double a, double b) {
   auto inside = [&](double k) { return k > lo + kKeyEps && k < hi - kKeyEps; };
@@ -61,7 +53,7 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
     double bd = std::numeric_limits<double>::infinity(), bt = 0;
     for (int i = 0; i < n; ++i) {
       double t;
-      const double d = segment_distance(p, start_.pattern[i], start_.pattern[(i + 1) % n], t);
+      const double d = segment_distance(p, start_.pattern[i], start_.pattern[(i + 1) % n], &t);
       if (d < bd) bd = d, best = i, bt = t;
     }
     if (best < 0 || bd > 1e-9 * diag_) return -1;
@@ -103,7 +95,7 @@ void PaperDrag::add_hinge(double ka, double kb) {
   const Vec2 mid = 0.5 * (a2 + b2);
   for (int i = 0; i < n; ++i) {
     double t;
-    if (segment_distance(mid, start_.pattern[i], start_.pattern[(i + 1) % n], t) < 1e-9 * diag_) return;
+    if (segment_distance(mid, start_.pattern[i], start_.pattern[(i + 1) % n], &t) < 1e-9 * diag_) return;
   }
   for (const Hinge& h : hinges_)
     if (std::abs(h.key[0] - ka) < kKeyEps && std::abs(h.key[1] - kb) < kKeyEps) return;

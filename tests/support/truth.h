@@ -2,6 +2,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/fold.h"
 
@@ -17,6 +18,13 @@ struct TruthDistance {
 // with g at the same pattern coordinate. This covers both surfaces: every point of the true sheet is
 // g(u) for some u inside a triangle.
 TruthDistance truth_distance(const FoldMesh& mesh, const std::function<Vec3(const Vec2&)>& g);
+
+// The largest distance between the mesh and a piecewise-linear sheet (its faces over `flat` pattern
+// points, fanned into triangles, at `folded` 3D points) at the same pattern point, sampled over the
+// triangles of both, / the folded sheet's bounding-box diagonal. Compares a fold with a FOLD file's
+// own folded form.
+double form_distance(const FoldMesh& mesh, const std::vector<Vec2>& flat, const std::vector<Vec3>& folded,
+                     const std::vector<std::vector<int>>& faces);
 
 // Empty when the mesh is a consistently oriented manifold disk with Euler characteristic 1 and no
 // degenerate triangles; otherwise the first problem found.

@@ -82,6 +82,7 @@ RenderMesh split_normals(const FoldMesh& M) {
         Vec3 n = normal_of_group[g];
         R.normal.push_back(n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 0, 1));
         R.uv.push_back((M.pattern[v] - R.uv_offset) / R.uv_scale);
+        R.source_vertex.push_back(v);
       }
       out[k] = it->second;
     }
@@ -162,12 +163,19 @@ std::string write_textured_obj(const std::string& path, const FoldMesh& M, const
   o << "# paperfold fold mesh, textured: vt = (pattern - offset) / scale; pattern = vt * scale + offset\n";
   o << "# paperfold uv_offset " << R.uv_offset.x() << " " << R.uv_offset.y() << " uv_scale " << R.uv_scale << "\n";
   o << "mtllib " << stem << ".mtl\no " << (name.empty() ? "sheet" : name) << "\nusemtl paper\n";
-  for (const auto& x : R.position) o << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
-  for (const auto& u : R.uv) o << "vt " << u.x() << " " << u.y() << "\n";
+  // Positions and uv per mesh vertex (the pattern is continuous across creases); normals per corner group.
+  for (const auto& x : M.position) o << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
+  for (const auto& q : M.pattern) {
+    const Vec2 u = (q - R.uv_offset) / R.uv_scale;
+    o << "vt " << u.x() << " " << u.y() << "\n";
+  }
   for (const auto& n : R.normal) o << "vn " << n.x() << " " << n.y() << " " << n.z() << "\n";
   for (const auto& t : R.triangles) {
     o << "f";
-    for (int k : t) o << " " << k + 1 << "/" << k + 1 << "/" << k + 1;
+    for (int k : t) {
+      const int v = R.source_vertex[k] + 1;
+      o << " " << v << "/" << v << "/" << k + 1;
+    }
     o << "\n";
   }
   return write_file_atomic(path, o.str());
@@ -285,9 +293,21 @@ std::string write_glb(const std::string& path, const FoldMesh& M, const std::str
   prim.indices = 3;
   prim.material = 0;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Value welded_extras;
+  {  // which glTF vertices are one mesh vertex, for tools that weld them back (mesh extras: Blender
+     // shows them as the mesh's custom properties)
+    tinygltf::Value::Array welded;
+    welded.reserve(R.source_vertex.size());
+    for (int v : R.source_vertex) welded.emplace_back(v);
+    tinygltf::Value::Object extras;
+    extras["paperfold_welded_vertex"] = tinygltf::Value(std::move(welded));
+    extras["paperfold_vertex_count"] = tinygltf::Value(int(M.position.size()));
+    welded_extras = tinygltf::Value(std::move(extras));
+  }
   tinygltf::Mesh mesh;
   mesh.name = name.empty() ? "sheet" : name;
   mesh.primitives.push_back(prim);
+  mesh.extras = welded_extras;
   model.meshes.push_back(mesh);
   tinygltf::Node node;
   node.mesh = 0;

@@ -25,16 +25,21 @@ struct RenderMesh {
   std::vector<Vec3> position, normal;
   std::vector<Vec2> uv;
   std::vector<Tri> triangles;
+  std::vector<int> source_vertex;  // per render vertex: the FoldMesh vertex it is a copy of
   Vec2 uv_offset = Vec2::Zero();
   double uv_scale = 1;
 };
 RenderMesh split_normals(const FoldMesh& mesh);
+// Textured OBJ (Blender's conventions): one `v` and one `vt` per mesh vertex, so the sheet stays one
+// connected surface; one `vn` per vertex and smooth group, so creases stay sharp (`f v/vt/vn`).
 
 std::string mesh_to_ply(const FoldMesh& mesh, const std::string& name);
 // Writes path (.obj) plus the .mtl and the texture next to it: `image` copied, or a grid .png.
 std::string write_textured_obj(const std::string& path, const FoldMesh& mesh, const std::string& name,
                                const std::string& image = {});
-// glTF 2.0 binary; `image` (PNG or JPEG kept, others re-encoded as PNG) as the base colour texture.
+// glTF 2.0 binary, split along creases as glTF needs; the mesh's extras hold
+// `paperfold_welded_vertex` (per glTF vertex, its mesh vertex) and `paperfold_vertex_count`.
+// `image` (PNG or JPEG kept, others re-encoded as PNG) as the base colour texture.
 std::string write_glb(const std::string& path, const FoldMesh& mesh, const std::string& name,
                       const std::string& image = {});
 

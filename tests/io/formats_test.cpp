@@ -6,8 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "core/examples.h"
@@ -276,7 +281,7 @@ TEST(MeshFiles, TexturedObjCarriesTheUsersImage) {
   EXPECT_NE(io::write_mesh_file(tmp("other.obj"), R.mesh, R.tree, "tex", o).find("no-such-image.png"), std::string::npos);
 }
 
-TEST(MeshFiles, TexturedObjHasMaterialTextureSplitNormalsAndRecoverableUvs) {
+TEST(MeshFiles, TexturedObjIsOneWeldedSurfaceWithSharpCreaseNormalsAndRecoverableUvs) {
   FoldResult R = folded("accordion", 60);
   const std::string path = tmp("tex.obj");
   io::ExportOptions o;
@@ -286,13 +291,14 @@ TEST(MeshFiles, TexturedObjHasMaterialTextureSplitNormalsAndRecoverableUvs) {
   EXPECT_NE(obj.find("mtllib"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".mtl")));
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".png")));
-  // uv in [0,1], pattern = uv * scale + offset, and more vertices than the mesh (split at creases).
+  // Blender's conventions: one v and one vt per mesh vertex (v i is mesh vertex i), normals per corner
+  // group (more vn than v: split at creases), uv in [0,1] with pattern = uv * scale + offset.
   double ox = 0, oy = 0, s = 0;
   std::istringstream in(obj);
   std::string line;
-  std::vector<Vec3> v;
+  std::vector<Vec3> v, vn;
   std::vector<Vec2> vt;
-  size_t vn = 0;
+  std::vector<std::array<std::array<int, 3>, 3>> faces;
   while (std::getline(in, line)) {
     std::istringstream l(line);
     std::string tag;
@@ -303,20 +309,51 @@ TEST(MeshFiles, TexturedObjHasMaterialTextureSplitNormalsAndRecoverableUvs) {
     }
     if (tag == "v") { Vec3 p; l >> p.x() >> p.y() >> p.z(); v.push_back(p); }
     if (tag == "vt") { Vec2 p; l >> p.x() >> p.y(); vt.push_back(p); }
-    if (tag == "vn") ++vn;
+    if (tag == "vn") { Vec3 p; l >> p.x() >> p.y() >> p.z(); vn.push_back(p); }
+    if (tag == "f") {
+      std::array<std::array<int, 3>, 3> f{};
+      for (auto& c : f) {
+        std::string w;
+        l >> w;
+        ASSERT_EQ(std::sscanf(w.c_str(), "%d/%d/%d", &c[0], &c[1], &c[2]), 3) << w;
+      }
+      faces.push_back(f);
+    }
   }
   ASSERT_GT(s, 0);
-  EXPECT_GT(v.size(), R.mesh.position.size()) << "vertices are split along creases";
-  EXPECT_EQ(vn, v.size());
-  for (size_t i = 0; i < vt.size(); ++i) {
+  ASSERT_EQ(v.size(), R.mesh.position.size()) << "one v per mesh vertex";
+  ASSERT_EQ(vt.size(), R.mesh.pattern.size());
+  EXPECT_GT(vn.size(), v.size()) << "normals are split along creases";
+  for (size_t i = 0; i < v.size(); ++i) {
+    EXPECT_LT((v[i] - R.mesh.position[i]).norm(), 1e-9);
     EXPECT_GE(vt[i].minCoeff(), -1e-9);
     EXPECT_LE(vt[i].maxCoeff(), 1 + 1e-9);
-    const Vec2 pattern = vt[i] * s + Vec2(ox, oy);
-    bool found = false;
-    for (size_t k = 0; k < R.mesh.pattern.size() && !found; ++k)
-      found = (R.mesh.pattern[k] - pattern).norm() < 1e-6 && (R.mesh.position[k] - v[i]).norm() < 1e-6;
-    EXPECT_TRUE(found) << "vertex " << i << " maps back to a mesh vertex";
+    EXPECT_LT((vt[i] * s + Vec2(ox, oy) - R.mesh.pattern[i]).norm(), 1e-6);
   }
+  ASSERT_EQ(faces.size(), R.mesh.triangles.size());
+  // Faces are the mesh's triangles; across a crease the two faces' normals differ, across a flat edge not.
+  std::map<std::pair<int, int>, std::vector<int>> corner_normals;  // (face, vertex) -> vn
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(faces[f][k][0] - 1, R.mesh.triangles[f][k]);
+      EXPECT_EQ(faces[f][k][1], faces[f][k][0]);
+      corner_normals[{int(f), faces[f][k][0] - 1}].push_back(faces[f][k][2] - 1);
+    }
+  int sharp = 0;
+  for (size_t e = 0; e < R.mesh.edges.size(); ++e) {
+    std::vector<int> fs;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      const Tri& t = R.mesh.triangles[f];
+      if (std::count(t.begin(), t.end(), R.mesh.edges[e][0]) && std::count(t.begin(), t.end(), R.mesh.edges[e][1]))
+        fs.push_back(int(f));
+    }
+    if (fs.size() != 2) continue;
+    const int a = R.mesh.edges[e][0];
+    const bool same = corner_normals[{fs[0], a}][0] == corner_normals[{fs[1], a}][0];
+    if (R.mesh.edge_class[e] == EdgeClass::Flat) EXPECT_TRUE(same) << "edge " << e;
+    else { EXPECT_FALSE(same) << "crease edge " << e; ++sharp; }
+  }
+  EXPECT_GT(sharp, 0);
 }
 
 TEST(MeshFiles, GlbReadBackWithTinyGltf) {
@@ -341,6 +378,21 @@ TEST(MeshFiles, GlbReadBackWithTinyGltf) {
     EXPECT_LT(best, 1e-5);
   }
   EXPECT_EQ(model.accessors[prim.indices].count, R.mesh.triangles.size() * 3);
+  // The extras name each glTF vertex's mesh vertex, so tools can weld the split copies back.
+  const auto& extras = model.meshes[0].extras;
+  ASSERT_TRUE(extras.Has("paperfold_welded_vertex"));
+  const auto& welded = extras.Get("paperfold_welded_vertex");
+  ASSERT_EQ(welded.ArrayLen(), acc.count);
+  EXPECT_EQ(extras.Get("paperfold_vertex_count").GetNumberAsInt(), int(R.mesh.position.size()));
+  std::set<int> seen;
+  for (size_t i = 0; i < acc.count; ++i) {
+    const int w = welded.Get(int(i)).GetNumberAsInt();
+    ASSERT_GE(w, 0);
+    ASSERT_LT(w, int(R.mesh.position.size()));
+    seen.insert(w);
+    EXPECT_LT((R.mesh.position[w] - Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2])).norm(), 1e-5);
+  }
+  EXPECT_EQ(seen.size(), R.mesh.position.size()) << "every mesh vertex is written";
 }
 
 TEST(MeshFiles, GlbCarriesTheUsersImageAsTheBaseColourTexture) {

@@ -13,9 +13,15 @@ option(PAPERFOLD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PAPERFOLD_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(PAPERFOLD_BUILD_STUDIO "Build the GLFW/ImGui studio (needs GL)" ON)
 option(PAPERFOLD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PAPERFOLD_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
 option(PAPERFOLD_FUZZ "Build the libFuzzer targets (clang) and their bounded runs as tests" OFF)
 
 add_compile_options(-Wall -Wextra)
+# The static libraries also go into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(PAPERFOLD_SANITIZE OR PAPERFOLD_FUZZ)
+  set(PAPERFOLD_BUILD_PYTHON OFF)  # a sanitized module would need the runtime preloaded into python3
+endif()
 if(PAPERFOLD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -39,3 +39,13 @@ if(PAPERFOLD_BUILD_STUDIO)
   target_link_libraries(paperfold PRIVATE paperfold_app)
   target_compile_definitions(paperfold PRIVATE PAPERFOLD_HAS_STUDIO=1)
 endif()
+
+if(PAPERFOLD_BUILD_PYTHON)
+  # `import paperfold` with PYTHONPATH=build/python. NO_EXTRAS: no LTO or stripping (the libraries are not LTO objects).
+  pybind11_add_module(paperfold_python MODULE NO_EXTRAS python/module.cpp python/convert.cpp)
+  set_target_properties(paperfold_python PROPERTIES OUTPUT_NAME paperfold CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  target_include_directories(paperfold_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(paperfold_python PRIVATE paperfold_core paperfold_io paperfold_editor)
+  target_compile_definitions(paperfold_python PRIVATE PAPERFOLD_VERSION="${PROJECT_VERSION}")
+endif()

@@ -39,3 +39,11 @@ endif()
 if(PAPERFOLD_BUILD_STUDIO)
   include(${CMAKE_CURRENT_SOURCE_DIR}/studio_tests.cmake OPTIONAL)
 endif()
+
+if(PAPERFOLD_BUILD_PYTHON)
+  # The Python module, with Debian's pytest, against the CLI it wraps.
+  add_test(NAME python.module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PAPERFOLD_CLI=$<TARGET_FILE:paperfold>;PAPERFOLD_ASSETS=${PROJECT_SOURCE_DIR}/assets")
+endif()

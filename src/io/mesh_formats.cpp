@@ -70,7 +70,8 @@ RenderMesh split_normals(const FoldMesh& M) {
   }
   std::map<int, int> vertex_of_group;
   std::map<int, Vec3> normal_of_group;
-  for (size_t c = 0; c < F * 3; ++c) normal_of_group[find(int(c))] += fn[c / 3];
+  // try_emplace with zero: Eigen's default Vec3 is uninitialised (a found bug: garbage normals from reused heap).
+  for (size_t c = 0; c < F * 3; ++c) normal_of_group.try_emplace(find(int(c)), Vec3::Zero()).first->second += fn[c / 3];
   for (size_t f = 0; f < F; ++f) {
     Tri out;
     for (int k = 0; k < 3; ++k) {

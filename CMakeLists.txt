@@ -36,6 +36,7 @@ include(third_party/dependencies.cmake)
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(src)
+include(cmake/Install.cmake)
 
 if(PAPERFOLD_BUILD_TESTS OR PAPERFOLD_FUZZ)
   enable_testing()

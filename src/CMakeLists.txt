@@ -2,7 +2,9 @@
 add_library(paperfold_core STATIC
   core/options.cpp core/scene.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/crease_angles.cpp core/curved_fold.cpp core/subdivision.cpp
   core/triangulation_cgal.cpp core/fold.cpp core/examples.cpp)
-target_include_directories(paperfold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed as include/paperfold/core/*.h: <paperfold/core/fold.h> for users, "core/..." inside the headers.
+target_include_directories(paperfold_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/paperfold>)
 target_link_libraries(paperfold_core PUBLIC pf_eigen PRIVATE pf_cgal)
 target_compile_features(paperfold_core PUBLIC cxx_std_20)
 
@@ -12,7 +14,7 @@ pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES ${PF_AS
 
 add_library(paperfold_io STATIC io/files.cpp io/scene_json.cpp io/obj.cpp io/report.cpp io/fold_format.cpp io/fold_unfold.cpp
   io/mesh_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/image.cpp)
-target_include_directories(paperfold_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(paperfold_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf pf_pugixml paperfold_assets)
 
 add_library(paperfold_editor STATIC editor/editor.cpp editor/paper_drag.cpp editor/paper_drag_solver.cpp editor/make_valid.cpp editor/gesture.cpp editor/drag_run.cpp)

@@ -47,3 +47,12 @@ if(PAPERFOLD_BUILD_PYTHON)
   set_tests_properties(python.module PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PAPERFOLD_CLI=$<TARGET_FILE:paperfold>;PAPERFOLD_ASSETS=${PROJECT_SOURCE_DIR}/assets")
 endif()
+
+if(NOT PAPERFOLD_SANITIZE)
+  # The installed CMake package, used by an outside project (configured, built and run; ~1 min).
+  add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
+  if(PAPERFOLD_BUILD_PYTHON)
+    set_tests_properties(package.consumer PROPERTIES ENVIRONMENT "PYTHON3=${Python3_EXECUTABLE}")
+  endif()
+endif()

@@ -205,8 +205,10 @@ def test_scene_is_built_and_edited_from_arrays():
     with pytest.warns(paperfold.Warning, match="stretch"):
         f = paperfold.fold_scene(s)
     assert f.warnings and all(w.startswith("[") for w in f.warnings)
-    with pytest.raises(paperfold.Error):
+    with pytest.raises(paperfold.Error) as e:
         s.pattern = np.zeros((4, 3))
+    assert e.value.code == "bad_shape"
+    np.testing.assert_array_equal(s.pattern, base.pattern)  # the last good value kept
 
 
 def test_drag_is_the_cli_drag(tmp_path):

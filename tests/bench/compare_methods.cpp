@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
      << "- **paperfold**: `fold()` with the scene's settings (the defaults).\n"
      << "- **hole filling**: CGAL's `triangulate_hole_polyline`, `refine` and `fair` — the steps of "
         "`triangulate_refine_and_fair_hole`, run on the contour alone (there is no mesh around it).\n"
-     << "- **spring sheet**: the pattern meshed by CGAL (vertices about one contour spacing apart), stretch springs on "
+     << "- **spring sheet**: the pattern meshed by CGAL's Delaunay mesher (edges up to two contour spacings long), stretch springs on "
         "every edge and bending springs across every edge (stiffness 10⁻³ of stretch, flat rest length), the border "
         "pinned to the contour, relaxed by Newton's method (Eigen's sparse LDLT) from a harmonic start until the "
         "gradient vanishes.\n\n"
@@ -206,8 +206,11 @@ int main(int argc, char** argv) {
         "(`curved_folds = kinked_folds = false`). The paper reports curved folds about 10× slower.\n\n"
      << "| scene | points | straight only ms | with curved ms | ratio | straight only distance max | with curved distance max |\n|---|---|---|---|---|---|---|\n";
   for (const std::string name : {"curved-fold", "cone", "compressed", "pinched-base"}) {
+    size_t previous_points = 0;
     for (int n : {128, 512}) {
       ExampleScene ex = make_example(name, n);
+      if (ex.scene.pattern.size() == previous_points) continue;  // a fixed outline (pinched-base has 8 points)
+      previous_points = ex.scene.pattern.size();
       FoldOptions straight = ex.scene.settings, curved = ex.scene.settings;
       straight.curved_folds = straight.kinked_folds = false;
       straight.compare_straight = false;

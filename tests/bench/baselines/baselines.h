@@ -26,7 +26,7 @@ SheetMesh fill_hole(const Scene& scene);
 // flat), the border pinned to the contour, relaxed by Newton's method with Eigen's sparse LDLT from a
 // harmonic start until the gradient vanishes.
 struct SpringOptions {
-  double spacing = 1.0;
+  double spacing = 2.0;  // two contour spacings: about 600 vertices at 128 contour points
   double bending = 1e-3;  // bending stiffness / stretch stiffness (both per squared rest length)
   int max_iterations = 500;
 };

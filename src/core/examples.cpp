@@ -272,4 +272,53 @@ ExampleScene make_example(const std::string& name, int n) {
   return ex;
 }
 
+std::vector<std::string> animated_example_names() { return {"opening-fold", "rolling-cylinder", "opening-accordion"}; }
+
+AnimatedExample make_animated_example(const std::string& name, int n) {
+  const double pi = std::numbers::pi;
+  AnimatedExample ex;
+  std::vector<double> times;
+  std::vector<Vec2> pattern;
+  if (name == "opening-fold") {
+    // The square folded along the line through (-1,-0.4) and (1,0.5): 0°, 70°, 150° at 0, 0.5, 1 s.
+    const Vec2 a(-1, -0.4), b(1, 0.5), d = (b - a).normalized();
+    for (double deg : {0.0, 70.0, 150.0})
+      ex.truths.push_back([a, d, angle = deg * pi / 180](const Vec2& p) {
+        if (cross2(d, p - a) <= 0) return Vec3(p.x(), p.y(), 0);
+        return turn_about(p, a, d, -angle);
+      });
+    times = {0, 0.5, 1};
+    pattern = sample_boundary({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {a, b}, n);
+  } else if (name == "rolling-cylinder") {
+    // The 3 x 1.2 rectangle on cylinders of radius 3, 1.5 and 1 (nearly flat to 0.95 of a half turn).
+    for (double R : {3.0, 1.5, 1.0})
+      ex.truths.push_back([R](const Vec2& p) { return Vec3(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R))); });
+    times = {0, 1, 2};
+    pattern = sample_boundary({{0, 0}, {3, 0}, {3, 1.2}, {0, 1.2}}, {}, n);
+  } else if (name == "opening-accordion") {
+    // Four parallel folds, alternately ±40° then ±80°: the strip closing, from flat.
+    std::vector<Vec2> crease_ends;
+    for (int k = 1; k <= 4; ++k) crease_ends.push_back({0.6 * k, 0}), crease_ends.push_back({0.6 * k, 1});
+    for (double deg : {0.0, 40.0, 80.0})
+      ex.truths.push_back([angle = deg * pi / 180](const Vec2& p) {
+        Profile prof;
+        for (int k = 1; k <= 4; ++k) prof.knots.push_back(0.6 * k);
+        prof.angles = {0, angle, 0, angle, 0};
+        const Vec2 q = prof.at(p.x());
+        return Vec3(q.x(), p.y(), q.y());
+      });
+    times = {0, 1, 2};
+    pattern = sample_boundary({{0, 0}, {3, 0}, {3, 1}, {0, 1}}, crease_ends, n);
+  } else {
+    throw std::invalid_argument("unknown animated example '" + name + "'");
+  }
+  ex.scene = from_truth(name, pattern, ex.truths[0]);
+  for (size_t k = 0; k < times.size(); ++k) {
+    Keyframe key{times[k], {}};
+    for (const Vec2& p : pattern) key.contour.push_back(ex.truths[k](p));
+    ex.scene.keyframes.push_back(std::move(key));
+  }
+  return ex;
+}
+
 }  // namespace paperfold

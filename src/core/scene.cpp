@@ -206,6 +206,38 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
       return v;
     }
   }
+  // Keyframes: validated like the contour, the keyframe and point named.
+  if (!scene.keyframes.empty()) {
+    if (scene.keyframes.size() < 2) {
+      v.errors.push_back(error("bad_keyframes", "an animation needs at least 2 keyframes, not 1"));
+      return v;
+    }
+    for (size_t k = 0; k < scene.keyframes.size(); ++k) {
+      const Keyframe& K = scene.keyframes[k];
+      const std::string at = "keyframes[" + std::to_string(k) + "]";
+      if (!std::isfinite(K.time) || std::abs(K.time) > kMaxCoordinate) {
+        v.errors.push_back(error("non_finite", at + ".time is not a finite number"));
+        return v;
+      }
+      if (k > 0 && !(K.time > scene.keyframes[k - 1].time)) {
+        std::ostringstream s;
+        s << at << ".time " << K.time << " is not after keyframes[" << k - 1 << "].time " << scene.keyframes[k - 1].time
+          << " (times must increase)";
+        v.errors.push_back(error("keyframe_order", s.str()));
+        return v;
+      }
+      if (K.contour.size() != scene.pattern.size()) {
+        v.errors.push_back(error("count_mismatch", at + ".contour has " + std::to_string(K.contour.size()) +
+                                                       " points; the pattern has " + std::to_string(scene.pattern.size())));
+        return v;
+      }
+      for (size_t i = 0; i < K.contour.size(); ++i)
+        if (!K.contour[i].allFinite() || K.contour[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+          v.errors.push_back(error("non_finite", at + ".contour point " + std::to_string(i) + " is not finite (or beyond 1e9)", int(i)));
+          return v;
+        }
+    }
+  }
   // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge.
   int worst = -1;
   double worst_ratio = 0;

@@ -25,12 +25,18 @@ struct Anchor {
   Vec3 position = Vec3::Zero();
 };
 
+// A pose of the contour at a time (seconds): an animated scene's keyframe.
+struct Keyframe {
+  double time = 0;
+  std::vector<Vec3> contour;  // the pattern's point count
+};
 struct Scene {
   std::string name;
   std::vector<Vec2> pattern;
   std::vector<Vec3> contour;
   std::vector<Crease> creases;  // optional: splits taken first (paper §5)
   std::vector<Anchor> anchors;  // optional: interior points the sheet passes through
+  std::vector<Keyframe> keyframes;  // optional: 2 or more, increasing times (`contour` is the pose edited)
   FoldOptions settings;         // fold options stored with the scene ("settings" in JSON)
 };
 
@@ -43,7 +49,9 @@ struct Validation {
 // Checks everything the engine relies on; every message names the problem and the point/edge index.
 // Errors: fewer than 3 points, counts that differ, non-finite or huge numbers, repeated consecutive
 // pattern points, zero-area (collinear) pattern, self-intersecting pattern (the two edges named),
-// creases or anchors outside the sheet, with too few points or an unknown assignment (index named).
+// creases or anchors outside the sheet, with too few points or an unknown assignment (index named),
+// keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
+// and point named).
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
 

@@ -96,8 +96,9 @@ bool read_point(const json& j, int dim, double* out) {
 namespace {
 
 // "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...] and
-// "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...]; the index is named in messages.
-bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
+// "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...] and
+// "keyframes": [{"time": seconds, "contour": [[x, y, z], ...]}, ...]; the index is named in messages.
+bool read_creases_anchors_keyframes(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
   auto bad = [&](const std::string& what, int) {  // the index is named in the text, not a contour point
     errors.push_back(file_error(source, "wrong_type", what, -1));
     return false;
@@ -137,6 +138,23 @@ bool read_creases_and_anchors(const json& j, const std::string& source, Scene& s
           !read_point(A["position"], 3, x))
         return bad(at + " must be {\"pattern\": [x, y], \"position\": [x, y, z]}", -1);
       s.anchors.push_back({Vec2(p[0], p[1]), Vec3(x[0], x[1], x[2])});
+    }
+  }
+  if (j.contains("keyframes")) {
+    if (!j["keyframes"].is_array()) return bad("\"keyframes\" must be an array of {\"time\", \"contour\"}", -1);
+    for (size_t k = 0; k < j["keyframes"].size(); ++k) {
+      const json& K = j["keyframes"][k];
+      const std::string at = "keyframes[" + std::to_string(k) + "]";
+      if (!K.is_object() || !K.contains("time") || !K["time"].is_number() || !K.contains("contour") || !K["contour"].is_array())
+        return bad(at + " must be {\"time\": seconds, \"contour\": [[x, y, z], ...]}", -1);
+      Keyframe key;
+      key.time = K["time"].get<double>();
+      for (size_t i = 0; i < K["contour"].size(); ++i) {
+        double x[3];
+        if (!read_point(K["contour"][i], 3, x)) return bad(at + ".contour[" + std::to_string(i) + "] must be [x, y, z] numbers", -1);
+        key.contour.emplace_back(x[0], x[1], x[2]);
+      }
+      s.keyframes.push_back(std::move(key));
     }
   }
   return true;
@@ -194,7 +212,7 @@ SceneLoad parse_scene_json(const std::string& text, const std::string& source, c
     }
     s.contour.emplace_back(v[0], v[1], v[2]);
   }
-  if (!read_creases_and_anchors(j, source, s, L.errors)) return L;
+  if (!read_creases_anchors_keyframes(j, source, s, L.errors)) return L;
   if (j.contains("settings")) {
     const json& S = j["settings"];
     if (!S.is_object()) {
@@ -290,6 +308,17 @@ std::string scene_to_json(const Scene& s) {
       const Anchor& A = s.anchors[a];
       out << "    {\"pattern\": [" << A.pattern.x() << ", " << A.pattern.y() << "], \"position\": [" << A.position.x()
           << ", " << A.position.y() << ", " << A.position.z() << "]}" << (a + 1 < s.anchors.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  if (!s.keyframes.empty()) {
+    out << "  \"keyframes\": [\n";
+    for (size_t k = 0; k < s.keyframes.size(); ++k) {
+      const Keyframe& K = s.keyframes[k];
+      out << "    {\"time\": " << K.time << ", \"contour\": [";
+      for (size_t i = 0; i < K.contour.size(); ++i)
+        out << (i ? ", [" : "[") << K.contour[i].x() << ", " << K.contour[i].y() << ", " << K.contour[i].z() << "]";
+      out << "]}" << (k + 1 < s.keyframes.size() ? ",\n" : "\n");
     }
     out << "  ],\n";
   }

@@ -13,7 +13,7 @@ file(GLOB PF_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.json)
 pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES ${PF_ASSET_FILES})
 
 add_library(paperfold_io STATIC io/files.cpp io/scene_json.cpp io/obj.cpp io/report.cpp io/fold_format.cpp io/fold_unfold.cpp
-  io/mesh_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/image.cpp)
+  io/mesh_formats.cpp io/animation_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/image.cpp)
 target_include_directories(paperfold_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf pf_pugixml paperfold_assets)
 
@@ -35,7 +35,7 @@ if(PAPERFOLD_BUILD_STUDIO)
     PRIVATE pf_imgui pf_glfw pf_glm pf_stb paperfold_assets Threads::Threads)
 endif()
 
-add_executable(paperfold cli/main.cpp cli/commands.cpp cli/drag_command.cpp)
+add_executable(paperfold cli/main.cpp cli/commands.cpp cli/drag_command.cpp cli/animate_command.cpp)
 target_link_libraries(paperfold PRIVATE paperfold_core paperfold_io paperfold_editor pf_cli11 pf_json)
 if(PAPERFOLD_BUILD_STUDIO)
   target_link_libraries(paperfold PRIVATE paperfold_app)

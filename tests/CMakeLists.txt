@@ -8,7 +8,7 @@ add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invar
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(io_tests io/scene_json_test.cpp io/obj_test.cpp io/formats_test.cpp io/svg_test.cpp io/fold_creases_test.cpp io/image_test.cpp)
+add_executable(io_tests io/scene_json_test.cpp io/obj_test.cpp io/formats_test.cpp io/svg_test.cpp io/fold_creases_test.cpp io/image_test.cpp io/animation_formats_test.cpp)
 target_link_libraries(io_tests PRIVATE paperfold_io paperfold_testing pf_json pf_stb pf_tinygltf GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PAPERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -160,10 +161,13 @@ int run_convert(const std::string& in, const std::string& out) {
 int run_example(const std::string& name, int points, const std::string& out) {
   ExampleScene ex;
   try {
-    ex = make_example(name, points);
+    const auto animated = animated_example_names();
+    if (std::find(animated.begin(), animated.end(), name) != animated.end()) ex.scene = make_animated_example(name, points).scene;
+    else ex = make_example(name, points);
   } catch (const std::invalid_argument& e) {
     std::cerr << "paperfold: error [unknown_example]: " << e.what() << "; known:";
     for (const auto& n : example_names()) std::cerr << " " << n;
+    for (const auto& n : animated_example_names()) std::cerr << " " << n;
     std::cerr << "\n";
     return 2;
   }

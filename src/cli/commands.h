@@ -30,6 +30,16 @@ int run_convert(const std::string& in, const std::string& out);
 
 int run_example(const std::string& name, int points, const std::string& out);
 
+// `paperfold animate`: the scene's keyframes to frames of one mesh (glb, FOLD, OBJ sequence, report).
+struct AnimateArgs {
+  std::string scene;
+  std::vector<std::string> outputs;  // .glb, .fold, or frame_%04d.obj
+  std::string report;
+  double fps = 24;
+  OptionOverrides overrides;
+};
+int run_animate(const AnimateArgs& args);
+
 }  // namespace paperfold::cli
 
 namespace paperfold::cli {

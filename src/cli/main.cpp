@@ -82,6 +82,16 @@ int main(int argc, char** argv) {
   drag->add_option("-o,--output", drag_args.output, "dragged scene .json to write")->required();
   drag->add_option("--report", drag_args.report, "report JSON path (default: stdout)");
 
+  paperfold::cli::AnimateArgs animate_args;
+  std::vector<std::string> animate_storage;
+  auto* animate = app.add_subcommand("animate", "fold a scene's keyframes into an animation of one mesh");
+  animate->add_option("scene", animate_args.scene, "scene with \"keyframes\": .json")->required();
+  animate->add_option("-o,--output", animate_args.outputs,
+                      "file to write: .glb (morph targets and animation), .fold (a frame per frame) or DIR/frame_%04d.obj; may be repeated");
+  animate->add_option("--fps", animate_args.fps, "frames per second (default 24): round(duration x fps) + 1 frames");
+  animate->add_option("--report", animate_args.report, "report JSON path ('-' for stdout; stdout when no -o)");
+  add_option_flags(animate, animate_args.overrides, animate_storage);
+
 #ifdef PAPERFOLD_HAS_STUDIO
   paperfold::app::ViewArgs view_args;
   auto* view = app.add_subcommand("view", "open the studio window on a scene, render, save a screenshot, exit");
@@ -107,6 +117,7 @@ int main(int argc, char** argv) {
   if (convert->parsed()) return paperfold::cli::run_convert(conv_in, conv_out);
   if (example->parsed()) return paperfold::cli::run_example(ex_name, ex_points, ex_out);
   if (drag->parsed()) return paperfold::cli::run_drag(drag_args);
+  if (animate->parsed()) return paperfold::cli::run_animate(animate_args);
 #ifdef PAPERFOLD_HAS_STUDIO
   if (view->parsed()) return paperfold::app::run_view(view_args);
   return paperfold::app::run_studio(studio_scene);

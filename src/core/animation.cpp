@@ -97,8 +97,8 @@ std::vector<Vec2> piece_polygon(const Hinges& M, int p) {
   return poly;
 }
 
-// The keyframes' creases merged onto one set of chords: every straight fold that is a crease (not
-// flat) at its key, the sharpest first; a chord that crosses one already taken is left out (the check
+// The keyframes' creases merged onto one set of chords: every straight fold that turns at its key
+// (its two sides not coplanar), the sharpest first; a chord that crosses one already taken is left out (the check
 // at the keys says whether the sheet still meets them). Empty reason when that works.
 std::string merge_chords(const Scene& scene, const FoldOptions& options, std::vector<std::array<double, 2>>& chords,
                          std::vector<Message>& warnings) {
@@ -108,7 +108,9 @@ std::string merge_chords(const Scene& scene, const FoldOptions& options, std::ve
     double sharpness;
   };
   std::vector<Candidate> candidates;
-  const double flat = options.flat_angle_degrees * M_PI / 180;
+  // Folds between coplanar pieces need no hinge; a gentle one (a ruling of a wide cylinder, below the
+  // flat-angle class) does, or the pieces would not be planar.
+  constexpr double flat = 1e-6;
   for (size_t k = 0; k < scene.keyframes.size(); ++k) {
     Scene s = scene;
     s.contour = scene.keyframes[k].contour;

@@ -16,6 +16,7 @@
 #include "io/obj.h"
 
 #include <tiny_gltf.h>
+#include "io/gltf_model.h"
 
 namespace paperfold::io {
 namespace {
@@ -33,7 +34,7 @@ long long key(int a, int b) {
 
 }  // namespace
 
-RenderMesh split_normals(const FoldMesh& M) {
+RenderMesh split_normals(const FoldMesh& M, const std::vector<char>* sharp_edges) {
   RenderMesh R;
   Eigen::AlignedBox2d box;
   for (const auto& p : M.pattern) box.extend(p);
@@ -41,7 +42,8 @@ RenderMesh split_normals(const FoldMesh& M) {
   R.uv_scale = std::max(box.sizes().maxCoeff(), 1e-300);
   std::map<long long, bool> sharp;  // creases and border
   for (size_t e = 0; e < M.edges.size(); ++e)
-    sharp[key(M.edges[e][0], M.edges[e][1])] = M.edge_class[e] != EdgeClass::Flat;
+    sharp[key(M.edges[e][0], M.edges[e][1])] =
+        M.edge_class[e] != EdgeClass::Flat || (sharp_edges && (*sharp_edges)[e]);
   const size_t F = M.triangles.size();
   std::vector<Vec3> fn(F);
   for (size_t f = 0; f < F; ++f) {
@@ -208,12 +210,11 @@ std::string gltf_image(const std::string& image, std::string& mime, std::string&
 }
 }  // namespace
 
-std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name, const std::string& image) {
+std::string sheet_model(const FoldMesh& M, const RenderMesh& R, const std::string& name, const std::string& image,
+                        tinygltf::Model& model) {
   std::string image_mime, image_bytes;
   if (!image.empty())
     if (std::string e = gltf_image(image, image_mime, image_bytes); !e.empty()) return e;
-  const RenderMesh R = split_normals(M);
-  tinygltf::Model model;
   tinygltf::Buffer buffer;
   auto append = [&](const void* data, size_t bytes) {
     size_t offset = buffer.data.size();
@@ -324,10 +325,20 @@ std::string write_glb(const std::string& path, const FoldMesh& M, const std::str
   model.asset.extras = tinygltf::Value(tinygltf::Value::Object{
       {"paperfold_uv_offset", tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(R.uv_offset.x()), tinygltf::Value(R.uv_offset.y())})},
       {"paperfold_uv_scale", tinygltf::Value(R.uv_scale)}});
+  return {};
+}
+
+std::string write_model(const std::string& path, tinygltf::Model& model) {
   tinygltf::TinyGLTF gltf;
   std::ostringstream glb;
   if (!gltf.WriteGltfSceneToStream(&model, glb, false, true)) return "cannot encode " + path;
   return write_file_atomic(path, glb.str());
+}
+
+std::string write_glb(const std::string& path, const FoldMesh& M, const std::string& name, const std::string& image) {
+  tinygltf::Model model;
+  if (std::string e = sheet_model(M, split_normals(M), name, image, model); !e.empty()) return e;
+  return write_model(path, model);
 }
 
 const char* supported_mesh_extensions() { return "obj, glb, ply, fold, svg"; }

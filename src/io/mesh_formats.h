@@ -29,7 +29,8 @@ struct RenderMesh {
   Vec2 uv_offset = Vec2::Zero();
   double uv_scale = 1;
 };
-RenderMesh split_normals(const FoldMesh& mesh);
+// `sharp_edges` (per mesh edge, optional) adds sharp edges: an animation's hinges, flat in some frames.
+RenderMesh split_normals(const FoldMesh& mesh, const std::vector<char>* sharp_edges = nullptr);
 // Textured OBJ (Blender's conventions): one `v` and one `vt` per mesh vertex, so the sheet stays one
 // connected surface; one `vn` per vertex and smooth group, so creases stay sharp (`f v/vt/vn`).
 

@@ -2,6 +2,7 @@
 // cubic solvers. Run: build/tests/fold_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "core/animation.h"
 #include "core/examples.h"
 #include "core/fold.h"
 #include "editor/editor.h"
@@ -76,5 +77,25 @@ static void BM_DragSolver(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_DragSolver)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (issue 12's
+// target: under 1 s at 128 points). Keyframe times are scaled to span one second.
+static void animate_example(benchmark::State& st, const char* name) {
+  AnimatedExample ex = make_animated_example(name, int(st.range(0)));
+  const double span = ex.scene.keyframes.back().time - ex.scene.keyframes.front().time;
+  for (auto& k : ex.scene.keyframes) k.time /= span;
+  AnimatedFold A;
+  for (auto _ : st) {
+    A = animate(ex.scene, ex.scene.settings, {});
+    benchmark::DoNotOptimize(A.frames.data());
+  }
+  st.counters["frames"] = double(A.frames.size());
+  st.counters["hinges"] = A.hinges;
+  st.counters["max_edge_err"] = A.max_max_rel_edge_error;
+}
+static void BM_AnimateRollingCylinder(benchmark::State& st) { animate_example(st, "rolling-cylinder"); }
+static void BM_AnimateOpeningAccordion(benchmark::State& st) { animate_example(st, "opening-accordion"); }
+BENCHMARK(BM_AnimateRollingCylinder)->Arg(128)->Arg(512)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnimateOpeningAccordion)->Arg(128)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -248,5 +249,66 @@ TEST_P(DragBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Table, DragBadInput, ::testing::Range<size_t>(0, drag_rows().size()),
                          [](const auto& info) { return std::string(drag_rows()[info.param].name); });
+
+// `paperfold animate` rows: bad keyframes and arguments exit 2 with a [code] and write nothing.
+std::string keyed_square(const std::string& keyframes) {
+  return R"({"pattern": [[0,0],[1,0],[1,1],[0,1]], "contour": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "keyframes": )" + keyframes + "}";
+}
+const char* kFlatKey = R"([[0,0,0],[1,0,0],[1,1,0],[0,1,0]])";
+
+struct AnimateRow {
+  const char* name;
+  std::string scene;
+  const char* args;  // after `paperfold animate SCENE`
+  const char* code;
+};
+
+const std::vector<AnimateRow>& animate_rows() {
+  static const std::vector<AnimateRow> r = {
+      {"no_keyframes", square(), "-o out.glb", "no_keyframes"},
+      {"one_keyframe", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey + "}]"), "-o out.glb", "bad_keyframes"},
+      {"times_not_increasing",
+       keyed_square(std::string(R"([{"time": 1, "contour": )") + kFlatKey + R"(}, {"time": 1, "contour": )" + kFlatKey + "}]"),
+       "-o out.glb", "keyframe_order"},
+      {"keyframe_point_count", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey +
+                                            R"(}, {"time": 1, "contour": [[0,0,0],[1,0,0],[1,1,0]]}])"),
+       "-o out.glb", "count_mismatch"},
+      {"huge_keyframe_coordinate", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey +
+                                                R"(}, {"time": 1, "contour": [[0,0,0],[1,0,0],[1,1,1e300],[0,1,0]]}])"),
+       "-o out.glb", "non_finite"},
+      {"keyframes_not_an_array", keyed_square(R"("soon")"), "-o out.glb", "wrong_type"},
+      {"keyframe_without_time", keyed_square(std::string(R"([{"contour": )") + kFlatKey + "}]"), "-o out.glb", "wrong_type"},
+      {"zero_fps", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey + R"(}, {"time": 1, "contour": )" + kFlatKey + "}]"),
+       "--fps 0 -o out.glb", "bad_fps"},
+      {"plain_obj", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey + R"(}, {"time": 1, "contour": )" + kFlatKey + "}]"),
+       "-o out.obj", "unknown_extension"},
+      {"ply", keyed_square(std::string(R"([{"time": 0, "contour": )") + kFlatKey + R"(}, {"time": 1, "contour": )" + kFlatKey + "}]"),
+       "-o out.glb -o out.ply", "unknown_extension"},
+  };
+  return r;
+}
+
+class AnimateBadInput : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(AnimateBadInput, ExitsTwoWithItsCodeAndWritesNothing) {
+  const AnimateRow& row = animate_rows()[GetParam()];
+  const auto dir = fresh_dir(std::string("animate_") + row.name);
+  const auto in = dir / "input.json";
+  std::ofstream(in) << row.scene;
+  std::string args = row.args;
+  for (const char* f : {"out.glb", "out.obj", "out.ply"})
+    if (auto at = args.find(f); at != std::string::npos) args.replace(at, std::strlen(f), (dir / f).string());
+  const auto [code, text] = run_paperfold(dir, "animate " + in.string() + " " + args + " --report " + (dir / "report.json").string());
+  EXPECT_EQ(code, 2) << row.name << ": " << text;
+  EXPECT_NE(text.find(std::string("[") + row.code + "]"), std::string::npos) << row.name << ": " << text;
+  size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    files += e.path().filename() != "input.json" && e.path().filename() != "stderr.txt";
+  EXPECT_EQ(files, 0u) << row.name << ": nothing written";
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, AnimateBadInput, ::testing::Range<size_t>(0, animate_rows().size()),
+                         [](const auto& info) { return std::string(animate_rows()[info.param].name); });
 
 }  // namespace

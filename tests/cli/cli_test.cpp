@@ -252,3 +252,31 @@ TEST(Cli, MakeValidFoldsTheNearestSheetAndADragWithNoMoveWritesIt) {
   EXPECT_LT(nlohmann::json::parse(f.out)["max_rel_edge_error"].get<double>(), 0.01);
   for (const auto& x : {bad, valid, report}) std::remove(x.c_str());
 }
+
+TEST(Cli, AnimateWritesTheGlbFoldObjSequenceAndReport) {
+  const std::string scene = tmp("pf_anim.json");
+  ASSERT_EQ(run("example opening-fold -n 64 -o " + scene).code, 0);
+  const std::string frames = tmp("pf_anim_frames") + "/f_%03d.obj";
+  CliRun r = run("animate " + scene + " --fps 12 -o " + tmp("pf_anim.glb") + " -o " + tmp("pf_anim.fold") + " -o " + frames +
+                 " --report " + tmp("pf_anim_report.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(tmp("pf_anim_report.json"));
+  const auto j = nlohmann::ordered_json::parse(in);
+  const std::vector<std::string> keys = {"frames", "fps", "topology_changes", "max_mean_rel_edge_error",
+                                         "max_max_rel_edge_error", "max_vertex_step", "time_ms"};
+  std::vector<std::string> first;
+  for (auto it = j.begin(); it != j.end() && first.size() < keys.size(); ++it) first.push_back(it.key());
+  EXPECT_EQ(first, keys) << "the contract keys first, in order";
+  EXPECT_EQ(j["frames"].get<int>(), 13) << "round(1 s x 12) + 1";
+  EXPECT_EQ(j["topology_changes"].get<int>(), 0);
+  EXPECT_EQ(j["method"], "hinges");
+  EXPECT_LT(j["max_max_rel_edge_error"].get<double>(), 1e-9);
+  for (int k : {0, 12})
+    EXPECT_TRUE(std::filesystem::exists(tmp("pf_anim_frames") + "/f_" + (k ? "012" : "000") + ".obj"));
+  EXPECT_FALSE(std::filesystem::exists(tmp("pf_anim_frames") + "/f_013.obj"));
+  std::ifstream fold(tmp("pf_anim.fold"));
+  const auto f = nlohmann::json::parse(fold);
+  EXPECT_EQ(f["file_frames"].size(), 13u);
+  EXPECT_EQ(f["file_frames"][12]["vertices_coords"].size(), f["vertices_coords"].size());
+  std::filesystem::remove_all(tmp("pf_anim_frames"));
+}

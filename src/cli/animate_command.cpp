@@ -1,0 +1,73 @@
+// `paperfold animate SCENE [--fps F] -o OUT.glb [-o DIR/frame_%04d.obj] [-o OUT.fold] [--report R.json]`:
+// the scene's keyframes folded into frames of one mesh (core/animation), written as a glb with morph
+// targets and an animation, a FOLD file with a frame per frame, or an OBJ per frame.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/animation.h"
+#include "io/animation_formats.h"
+#include "io/files.h"
+#include "io/mesh_formats.h"  // load_any_scene
+
+namespace paperfold::cli {
+namespace {
+int refuse(const std::string& code, const std::string& text) {
+  std::cerr << "paperfold: error [" << code << "]: " << text << "\n";
+  return 2;
+}
+std::string extension_of(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  return e.empty() ? e : e.substr(1);
+}
+}  // namespace
+
+int run_animate(const AnimateArgs& a) {
+  // Every argument is checked before the scene is read and before anything is written.
+  if (!(a.fps > 0 && a.fps <= 1000)) return refuse("bad_fps", "--fps must be in (0, 1000], not " + std::to_string(a.fps));
+  for (const auto& out : a.outputs) {
+    const std::string ext = extension_of(out);
+    if (ext == "glb" || ext == "fold") continue;
+    if (ext == "obj" && io::is_frame_pattern(out)) continue;
+    if (ext == "obj")
+      return refuse("unknown_extension", "an OBJ sequence needs one frame number field, as in frames/frame_%04d.obj, not '" + out + "'");
+    return refuse("unknown_extension", "animate writes .glb, .fold or a frame_%04d.obj sequence, not '" + out + "'");
+  }
+  io::SceneLoad L = io::load_any_scene(a.scene);
+  for (const auto& m : L.warnings) std::cerr << "paperfold: warning [" << m.code << "]: " << m.text << "\n";
+  if (!L.ok()) {
+    for (const auto& m : L.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";
+    return 2;
+  }
+  FoldOptions options = L.scene->settings;
+  if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) return refuse("bad_option", bad);
+  AnimationOptions ao;
+  ao.fps = a.fps;
+  const AnimatedFold A = animate(*L.scene, options, ao);
+  if (!A.ok) {
+    for (const auto& m : A.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";
+    return 2;
+  }
+  for (const auto& m : A.warnings) std::cerr << "paperfold: warning [" << m.code << "]: " << m.text << "\n";
+  for (const auto& out : a.outputs) {
+    const std::string ext = extension_of(out);
+    std::string e;
+    if (ext == "glb") e = io::write_animated_glb(out, A, L.scene->name, a.fps);
+    else if (ext == "fold") e = io::write_file_atomic(out, io::animated_fold_text(A, L.scene->name));
+    else e = io::write_obj_sequence(out, A, L.scene->name);
+    if (!e.empty()) {
+      std::cerr << "paperfold: error [write_failed]: " << e << "\n";
+      return 1;
+    }
+  }
+  const std::string report = io::animation_report_json(A, a.fps);
+  if (a.report.empty() || a.report == "-") {
+    if (a.report == "-" || a.outputs.empty()) std::cout << report;
+  } else if (std::string e = io::write_file_atomic(a.report, report); !e.empty()) {
+    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace paperfold::cli

@@ -29,7 +29,7 @@ if(PAPERFOLD_BUILD_STUDIO)
   target_include_directories(paperfold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(paperfold_render PUBLIC pf_gl PRIVATE paperfold_shaders)
   add_library(paperfold_app STATIC app/session.cpp app/views.cpp app/buffers.cpp app/input.cpp app/panel.cpp
-    app/screenshot.cpp app/window.cpp app/view_command.cpp app/worker.cpp)
+    app/screenshot.cpp app/window.cpp app/view_command.cpp app/worker.cpp app/timeline.cpp)
   target_include_directories(paperfold_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(paperfold_app PUBLIC paperfold_core paperfold_io paperfold_editor paperfold_render
     PRIVATE pf_imgui pf_glfw pf_glm pf_stb paperfold_assets Threads::Threads)

@@ -1,5 +1,6 @@
 // The studio: GLFW window, Dear ImGui panels, the 2D pattern and 3D sheet views, the main loop.
 #pragma once
+#include <limits>
 #include <string>
 
 namespace paperfold::app {
@@ -16,6 +17,7 @@ struct ViewArgs {
   bool show_error = false;  // the per-edge length error colour map instead of paper, creases and folds
   bool wireframe = false;
   std::string texture;      // image on the sheet (empty: the grid only)
+  double time = std::numeric_limits<double>::quiet_NaN();  // an animated scene's frame at this time (s)
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

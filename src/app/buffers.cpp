@@ -40,7 +40,7 @@ void push_line(std::vector<float>& v, const vec3& p, const vec3& q, const vec4& 
 void upload_mesh(App& a) {
   const FoldMesh& M = shown_mesh(a);
   const int level = a.stepper.level;
-  const auto& splits = a.result.tree.splits;
+  const auto& splits = shown_tree(a).splits;
   // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
   std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
   std::vector<float> l2, flat2, curved2;
@@ -138,7 +138,7 @@ void upload_mesh(App& a) {
   // non-convex) instead of the mesh, whose long thin triangles are what a software rasteriser is
   // slowest at.
   if (!a.show_error) {
-    const auto& T = a.result.tree;
+    const auto& T = shown_tree(a);
     const int n = T.contour_points;
     std::vector<Vec2> corner;
     for (int i = 0; i < n; ++i) {
@@ -169,7 +169,13 @@ void upload_mesh(App& a) {
 void upload_points(App& a) {
   std::vector<Vec3> anchors;
   for (const Anchor& k : a.scene.anchors) anchors.push_back(k.position);
-  PointsKey key{a.scene.pattern, a.scene.contour, anchors, a.selection.points, a.pinned, a.hovered, a.hovered_anchor, a.flag_tolerance};
+  // The contour where it is shown: the edited pose, or an animation frame's.
+  std::vector<Vec3> contour = a.scene.contour;
+  const Timeline& T = a.timeline;
+  const bool frame = T.showing && T.animation && T.animation->contour_vertex.size() == contour.size();
+  if (frame)
+    for (size_t i = 0; i < contour.size(); ++i) contour[i] = T.frame.position[T.animation->contour_vertex[i]];
+  PointsKey key{a.scene.pattern, contour, anchors, a.selection.points, a.pinned, a.hovered, a.hovered_anchor, a.flag_tolerance};
   if (key == a.points_key) return;
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
@@ -178,7 +184,7 @@ void upload_points(App& a) {
     if (a.pinned.count(int(i))) c = vec4(kPinned, 1);
     if (a.selection.contains(int(i))) c = vec4(kSelected, 1);
     if (int(i) == a.hovered) c = vec4(kHovered, 1);
-    vec3 x = to_glm(a.scene.contour[i]);
+    vec3 x = to_glm(contour[i]);
     p3.insert(p3.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
     p2.insert(p2.end(), {float(a.scene.pattern[i].x()), float(a.scene.pattern[i].y()), 0.0f, c.r, c.g, c.b, c.a});
   }
@@ -194,7 +200,7 @@ void upload_points(App& a) {
   // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
   std::vector<float> f3, f2;
   const vec4 magenta(kStretched, 1);
-  for (int e : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
+  for (int e : frame ? std::vector<int>{} : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
     size_t j = (e + 1) % a.scene.contour.size();
     push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
     push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),

@@ -168,6 +168,8 @@ void handle_mouse(App& a) {
   };
   if (changed) {
     show();
+    if (a.timeline.record) timeline_record(a);
+    else timeline_edited(a);
     request_fold(a, true);
   }
   if (release_left) {

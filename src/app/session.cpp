@@ -20,6 +20,7 @@ using glm::vec3;
 using glm::vec4;
 
 const FoldMesh& shown_mesh(const App& a) {
+  if (a.timeline.showing && a.timeline.animation) return a.timeline.frame;
   return (a.stepper.level < a.stepper.depth && !a.level_mesh.triangles.empty()) ? a.level_mesh : a.result.mesh;
 }
 
@@ -42,6 +43,7 @@ std::uint64_t request_fold(App& a, bool draft) {
 
 void set_scene(App& a, const Scene& s, const std::string& path) {
   a.scene = s;
+  a.timeline = {};
   a.options = s.settings;
   a.scene_path = path;
   std::snprintf(a.path_buffer, sizeof a.path_buffer, "%s", path.c_str());

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "app/worker.h"
+#include "core/animation.h"
 #include "editor/editor.h"
 #include "editor/gesture.h"
 #include "render/render.h"
@@ -85,6 +86,20 @@ struct PointsKey {
   bool operator==(const PointsKey&) const = default;
 };
 
+// The animation timeline: the scene's keyframes folded (core/animation) and the frame at `time` shown
+// in place of the fold while `showing`. Any edit of the contour shows the fold again; "Set key" stores it.
+struct Timeline {
+  bool showing = false;       // the views show the frame at `time`
+  double time = 0;
+  bool playing = false, loop = true;
+  bool record = false;        // each drag frame becomes a key, 1/24 s apart
+  float fps = 24;
+  std::optional<AnimatedFold> animation;  // of the current keyframes (reset when they change)
+  FoldMesh frame;             // the shown frame
+  std::vector<Vec2> key_pattern;  // the pattern the keyframes were made for (empty: the scene's)
+  std::string error;          // why the keyframes do not animate
+};
+
 struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
@@ -96,6 +111,7 @@ struct App {
   PointsKey points_key;         // inputs of the point buffers last uploaded
 
   Scene scene;                 // what the user edits
+  Timeline timeline;
   std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
   bool fold_requested = false;  // a fold was asked for since the last frame was drawn
   std::string scene_path;      // where Save writes
@@ -211,6 +227,14 @@ void handle_mouse(App& a);
 void on_scroll(GLFWwindow* w, double dx, double dy);
 void keys(App& a);
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+
+// timeline.cpp: keyframes, scrubbing, playing, recording drags and exporting the animation.
+const SubdivisionTree& shown_tree(const App& a);
+void timeline_panel(App& a);
+void timeline_tick(App& a, double dt);
+void timeline_show(App& a, double t);     // shows the frame at t (folding the keyframes if needed)
+void timeline_record(App& a);             // a drag frame: a key at the current time, then 1/fps on
+void timeline_edited(App& a);             // the contour changed: the fold is shown again
 
 // panel.cpp: the ImGui panel and the unsaved-changes prompt.
 void option_widgets(App& a);

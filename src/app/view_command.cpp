@@ -3,6 +3,7 @@
 #include "app/studio.h"
 #include "editor/gesture.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <unordered_map>
@@ -154,6 +155,19 @@ int run_view(const ViewArgs& args) {
     collect(a);
     a.stepper.level = std::min(args.level, a.stepper.depth);
     a.mesh_dirty = true;
+  }
+  if (!std::isnan(args.time)) {  // the animation's frame at that time
+    if (a.scene.keyframes.size() < 2) {
+      std::cerr << "paperfold: error [no_keyframes]: --time needs a scene with \"keyframes\"\n";
+      close_window(a);
+      return 2;
+    }
+    timeline_show(a, args.time);
+    if (!a.timeline.showing) {
+      std::cerr << "paperfold: error [bad_keyframes]: " << a.timeline.error << "\n";
+      close_window(a);
+      return 2;
+    }
   }
   frame_all(a);
   a.cam3.yaw = chosen.yaw;

@@ -96,6 +96,7 @@ void frame(App& a) {
   const int level_before = a.stepper.level;
   double now = glfwGetTime();
   a.stepper.tick(now - a.last_time);
+  timeline_tick(a, now - a.last_time);
   a.last_time = now;
   panel(a);
   unsaved_prompt(a);

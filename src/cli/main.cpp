@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   view->add_flag("--error", view_args.show_error, "show the per-edge length error colour map");
   view->add_flag("--wireframe", view_args.wireframe, "show every mesh edge");
   view->add_option("--texture", view_args.texture, "image on the sheet, through the pattern coordinates");
+  view->add_option("--time", view_args.time, "an animated scene's frame at this time, in seconds");
 #endif
 
   try {

@@ -377,6 +377,7 @@ bool animate_hinges(const Scene& scene, const FoldOptions& options, AnimatedFold
     A.frames.push_back(std::move(x));
   }
   A.hinges = int(M.hinges.size());
+  for (int i = 0; i < n; ++i) A.contour_vertex.push_back(position_of(i));  // border position b is mesh vertex b
   A.hinge_edge.assign(mesh.edges.size(), 0);
   for (size_t e = 0; e < mesh.edges.size(); ++e) A.hinge_edge[e] = mesh.edge_split[e] >= 0;
   A.method = "hinges";
@@ -450,6 +451,7 @@ void animate_points(const Scene& scene, const FoldOptions& options, AnimatedFold
     }
     A.frames.push_back(x);
   }
+  for (int i = 0; i < n; ++i) A.contour_vertex.push_back(i);
   A.hinge_edge.assign(M.edges.size(), 0);
   for (size_t e = 0; e < M.edges.size(); ++e) A.hinge_edge[e] = M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley;
 }

@@ -28,6 +28,7 @@ struct AnimatedFold {
   FoldResult base;              // the one topology: its mesh (frame 0's positions) and tree
   std::vector<double> times;    // per frame, seconds
   std::vector<std::vector<Vec3>> frames;  // per frame, every mesh vertex's position
+  std::vector<int> contour_vertex;  // per contour point of the input scene: its vertex in base.mesh
   std::vector<char> hinge_edge;  // per mesh edge: on a hinge (a crease in some frame: always sharp)
   std::string method;           // "hinges" or "points"
   std::string fallback_reason;  // why the hinges were not used ("" for hinges)

@@ -90,6 +90,15 @@ void build_edges(FoldMesh& M, const std::unordered_map<long long, int>& fold_of_
 
 }  // namespace
 
+void reposition(FoldMesh& M, const std::vector<Vec3>& positions, double flat_angle_degrees) {
+  std::unordered_map<long long, int> fold_of_edge;
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (M.edge_split[e] >= 0) fold_of_edge[edge_key(M.edges[e][0], M.edges[e][1])] = M.edge_split[e];
+  M.position = positions;
+  M.edges.clear();
+  build_edges(M, fold_of_edge, flat_angle_degrees);
+}
+
 FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& options) {
   FoldMesh M;
   std::vector<int> regions = regions_at_level(T, level);

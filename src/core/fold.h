@@ -59,4 +59,8 @@ FoldMesh mesh_at_level(const SubdivisionTree& tree, int level, const FoldOptions
 
 MeshStats compute_stats(const FoldMesh& mesh);
 
+// The same mesh at new vertex positions (an animation frame): lengths, errors, dihedral angles and
+// classes recomputed, fold membership kept.
+void reposition(FoldMesh& mesh, const std::vector<Vec3>& positions, double flat_angle_degrees);
+
 }  // namespace paperfold

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -286,4 +287,22 @@ TEST(Studio, AHoveredPointIsCyanNotTheLevelsYellow) {
     }
   EXPECT_GT(cyan, 10) << "the hovered point is drawn in the hover colour";
   EXPECT_EQ(yellowish, 0);
+}
+
+TEST(View, AnAnimatedSceneShowsItsFrameAtTheGivenTime) {
+  Image start = view("rolling-cylinder.json", "--camera iso --time 0", "roll0.png");
+  Image end = view("rolling-cylinder.json", "--camera iso --time 2", "roll2.png");
+  ASSERT_EQ(start.rgb.size(), end.rgb.size());
+  ASSERT_GT(start.w, 0);
+  long diff = 0;
+  for (int y = 0; y < start.h; ++y)
+    for (int x = kPanel + (start.w - kPanel) / 2 + 4; x < start.w; ++x)
+      diff += std::memcmp(start.at(x, y), end.at(x, y), 3) != 0;
+  EXPECT_GT(diff, 2000) << "the sheet view shows the sheet rolled tighter at 2 s";
+  EXPECT_GT(count_in_sheet_view(end, paper), 1000) << "the frame is drawn as paper";
+  const BinaryRun r = run_binary("view " + std::string(PAPERFOLD_ASSETS) + "/accordion.json --time 1 --screenshot " +
+                                     tmp("never.png"), "notime");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("[no_keyframes]"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp("never.png")));
 }

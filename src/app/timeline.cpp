@@ -96,8 +96,25 @@ void timeline_show(App& a, double t) {
     T.showing = false;
     return;
   }
-  if (T.frame.triangles.size() != T.animation->base.mesh.triangles.size() || !T.showing) T.frame = T.animation->base.mesh;
-  reposition(T.frame, frame_at(*T.animation, T.time), a.options.flat_angle_degrees);
+  const AnimatedFold& A = *T.animation;
+  const std::vector<Vec3> x = frame_at(A, T.time);
+  const int level = a.stepper.level;
+  if (level >= 0 && a.stepper.level < a.stepper.depth && level < A.base.depth) {
+    // A level of the recursion on this frame: the level's mesh, its points where the frame has them.
+    T.frame = mesh_at_level(A.base.tree, level, a.options);
+    std::vector<int> vertex_of_point(A.base.tree.pattern.size(), -1);
+    for (size_t v = 0; v < A.base.mesh.vertex_point.size(); ++v)
+      if (A.base.mesh.vertex_point[v] >= 0) vertex_of_point[A.base.mesh.vertex_point[v]] = int(v);
+    std::vector<Vec3> y = T.frame.position;
+    for (size_t v = 0; v < y.size(); ++v) {
+      const int p = T.frame.vertex_point[v];
+      if (p >= 0 && vertex_of_point[p] >= 0) y[v] = x[vertex_of_point[p]];
+    }
+    reposition(T.frame, y, a.options.flat_angle_degrees);
+  } else {
+    if (T.frame.triangles.size() != A.base.mesh.triangles.size() || !T.showing) T.frame = A.base.mesh;
+    reposition(T.frame, x, a.options.flat_angle_degrees);
+  }
   T.showing = true;
   a.mesh_dirty = true;
 }

@@ -102,7 +102,10 @@ void frame(App& a) {
   unsaved_prompt(a);
   keys(a);
   handle_mouse(a);
-  if (a.stepper.level != level_before) request_fold(a);  // reuses the tree; cuts at the new level
+  if (a.stepper.level != level_before) {
+    request_fold(a);  // reuses the tree; cuts at the new level
+    if (a.timeline.showing) timeline_show(a, a.timeline.time);  // the level on the animation's frame
+  }
   // A fold asked for in this frame that is done within a few milliseconds (a drag's draft, usually)
   // is shown in this frame: an edit reaches the screen one frame later instead of two. A longer fold
   // keeps running on the worker and the frame goes on with the mesh it has.

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/animation.h"
+#include "editor/make_valid.h"
 #include "io/animation_formats.h"
 #include "io/files.h"
 #include "io/mesh_formats.h"  // load_any_scene
@@ -43,6 +44,13 @@ int run_animate(const AnimateArgs& a) {
   if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) return refuse("bad_option", bad);
   AnimationOptions ao;
   ao.fps = a.fps;
+  ao.make_valid = [](const Scene& frame) {  // the drag's hinge solver, as `fold --make-valid`
+    editor::MakeValidResult mv = editor::make_valid(frame);
+    std::vector<Vec3> out;
+    if (mv.ok)
+      for (size_t i = 0; i < frame.contour.size(); ++i) out.push_back(mv.scene.contour[mv.index_of_start[i]]);
+    return out;
+  };
   const AnimatedFold A = animate(*L.scene, options, ao);
   if (!A.ok) {
     for (const auto& m : A.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";

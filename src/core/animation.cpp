@@ -101,7 +101,7 @@ std::vector<Vec2> piece_polygon(const Hinges& M, int p) {
 // (its two sides not coplanar), the sharpest first; a chord that crosses one already taken is left out (the check
 // at the keys says whether the sheet still meets them). Empty reason when that works.
 std::string merge_chords(const Scene& scene, const FoldOptions& options, std::vector<std::array<double, 2>>& chords,
-                         std::vector<Message>& warnings) {
+                         std::vector<Message>& warnings, std::vector<std::array<double, 2>>* every = nullptr) {
   const double diag = diagonal(scene.pattern);
   struct Candidate {
     std::array<double, 2> keys;
@@ -137,6 +137,7 @@ std::string merge_chords(const Scene& scene, const FoldOptions& options, std::ve
                               border_key(scene.pattern, R.tree.pattern[sp.polyline[1]])};
       if (c[0] > c[1]) std::swap(c[0], c[1]);
       candidates.push_back({c, sharp[i]});
+      if (every) every->push_back(c);
     }
     for (const Region& r : R.tree.regions)
       if (r.stop == StopReason::DepthLimit || r.stop == StopReason::SplitBudget)
@@ -245,9 +246,10 @@ void finish_stats(AnimatedFold& A) {
 }
 
 // The frames of the hinge path; false (with the reason) where the keyframes do not share hinges.
-bool animate_hinges(const Scene& scene, const FoldOptions& options, AnimatedFold& A) {
+bool animate_hinges(const Scene& scene, const FoldOptions& options, AnimatedFold& A,
+                    std::vector<std::array<double, 2>>& every_crease) {
   std::vector<std::array<double, 2>> chords;
-  std::string why = merge_chords(scene, options, chords, A.warnings);
+  std::string why = merge_chords(scene, options, chords, A.warnings, &every_crease);
   if (!why.empty()) return A.fallback_reason = why, false;
   // The border: the contour points and every chord end, in border order.
   const int n = int(scene.pattern.size());
@@ -385,9 +387,18 @@ bool animate_hinges(const Scene& scene, const FoldOptions& options, AnimatedFold
 }
 
 // The fallback: contour points interpolated, keyframe 0's mesh relaxed towards its pattern lengths.
-void animate_points(const Scene& scene, const FoldOptions& options, AnimatedFold& A) {
+// The mesh holds every keyframe's creases (`creases`: border keys), crossing or not, as prescribed
+// creases of keyframe 0's fold: one topology that can bend along each of them.
+void animate_points(const Scene& scene, const FoldOptions& options, const AnimationOptions& ao,
+                    const std::vector<std::array<double, 2>>& creases, AnimatedFold& A) {
   Scene s = scene;
   s.contour = scene.keyframes[0].contour;
+  for (const auto& c : creases) {
+    const Vec2 a = along(scene.pattern, c[0]), b = along(scene.pattern, c[1]);
+    bool same = false;
+    for (const auto& k : s.creases) same |= k.pattern.size() == 2 && (k.pattern[0] - a).norm() + (k.pattern[1] - b).norm() < 1e-9;
+    if (!same) s.creases.push_back({{a, b}, 'U', std::nan("")});
+  }
   Scene flat = s;
   flat.keyframes.clear();
   A.base = fold(flat, options);
@@ -420,6 +431,18 @@ void animate_points(const Scene& scene, const FoldOptions& options, AnimatedFold
       for (const auto& k : scene.keyframes) X.push_back(k.contour[i]);
       contour[i] = hermite(T, X, t);
     }
+    if (ao.make_valid) {  // the nearest contour a simple sheet has
+      Scene frame = scene;
+      frame.keyframes.clear();
+      frame.contour = contour;
+      std::vector<Vec3> valid = ao.make_valid(frame);
+      if (valid.size() == contour.size()) {
+        double moved = 0;
+        for (int i = 0; i < n; ++i) moved = std::max(moved, (valid[i] - contour[i]).norm());
+        A.made_valid_frames += moved > 1e-9 * diag;
+        contour = std::move(valid);
+      }
+    }
     for (int v = 0; v < V; ++v)
       if (key[v] >= 0) x[v] = along(contour, key[v]);
     // Gauss–Newton on Σ ((|xa − xb| − L̄) / L̄)², from the previous frame.
@@ -445,9 +468,25 @@ void animate_points(const Scene& scene, const FoldOptions& options, AnimatedFold
       if (!analysed) solver.analyzePattern(H), analysed = true;
       solver.factorize(H);
       const Eigen::VectorXd step = solver.solve(-(Jm.transpose() * r));
-      for (int v = 0; v < V; ++v)
-        if (dof[v] >= 0) x[v] += step.segment<3>(3 * dof[v]);
-      if (step.lpNorm<Eigen::Infinity>() < 1e-12 * diag) break;
+      // Backtracking: a step is taken only where it lowers the sum of squares.
+      auto cost = [&](const std::vector<Vec3>& y) {
+        double c = 0;
+        for (size_t e = 0; e < M.edges.size(); ++e) {
+          const double L = M.edge_pattern_length[e];
+          const double q = ((y[M.edges[e][0]] - y[M.edges[e][1]]).norm() - L) / L;
+          c += q * q;
+        }
+        return c;
+      };
+      const double before = r.squaredNorm();
+      bool taken = false;
+      for (double h = 1; h > 1e-3 && !taken; h *= 0.5) {
+        std::vector<Vec3> y = x;
+        for (int v = 0; v < V; ++v)
+          if (dof[v] >= 0) y[v] += h * step.segment<3>(3 * dof[v]);
+        if (cost(y) < before) x = std::move(y), taken = true;
+      }
+      if (!taken || step.lpNorm<Eigen::Infinity>() < 1e-12 * diag) break;
     }
     A.frames.push_back(x);
   }
@@ -484,12 +523,14 @@ AnimatedFold animate(const Scene& scene, const FoldOptions& options, const Anima
                           "anchors hold one position, not one per keyframe: the animation leaves them out", -1});
   Scene s = scene;
   s.anchors.clear();
-  if (!animate_hinges(s, options, A)) {
+  std::vector<std::array<double, 2>> every_crease;
+  if (!animate_hinges(s, options, A, every_crease)) {
     A.frames.clear();
     A.warnings.push_back({Message::Severity::Warning, "interpolated_points",
                           "the keyframes share no hinges (" + A.fallback_reason +
                               "): contour points are interpolated and the sheet relaxed each frame", -1});
-    animate_points(s, options, A);
+    animate_points(s, options, animation, every_crease, A);
+    A.interpolated_frames = int(A.frames.size());
     if (!A.base.ok) return A.errors = A.base.errors, A;
   }
   finish_stats(A);

@@ -10,6 +10,7 @@
 // points are interpolated instead (Catmull–Rom) and the rest of keyframe 0's mesh relaxed towards its
 // pattern lengths each frame, warm-started from the frame before ("points").
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ namespace paperfold {
 
 struct AnimationOptions {
   double fps = 24;
+  // Where the keyframes share no hinges: each interpolated contour is first moved to the nearest one a
+  // simple sheet has (the editor's make_valid; the core has no drag solver, so the caller passes it).
+  // Returns the contour (the scene's point count) or an empty vector to keep the interpolated one.
+  std::function<std::vector<Vec3>(const Scene&)> make_valid;
 };
 
 struct AnimatedFold {
@@ -34,6 +39,8 @@ struct AnimatedFold {
   std::string fallback_reason;  // why the hinges were not used ("" for hinges)
   int hinges = 0;
   int topology_changes = 0;     // one mesh for the whole sequence: 0
+  int interpolated_frames = 0;  // frames made from interpolated points ("points"), not hinges
+  int made_valid_frames = 0;    // of those, frames whose contour make_valid moved
   double max_mean_rel_edge_error = 0, max_max_rel_edge_error = 0;  // over frames
   double max_vertex_step = 0;   // largest frame-to-frame vertex move / pattern diagonal
   double median_vertex_step = 0;

@@ -161,6 +161,8 @@ std::string animation_report_json(const AnimatedFold& a, double fps) {
   r["method"] = a.method;
   r["fallback_reason"] = a.fallback_reason;
   r["hinges"] = a.hinges;
+  r["interpolated_frames"] = a.interpolated_frames;
+  r["made_valid_frames"] = a.made_valid_frames;
   r["median_vertex_step"] = a.median_vertex_step;
   r["vertices"] = a.base.mesh.position.size();
   r["triangles"] = a.base.mesh.triangles.size();

@@ -20,7 +20,7 @@ std::string frame_path(const std::string& pattern, int frame);
 // One OBJ per frame (v, vt, f as the fold's OBJ) at frame_path(pattern, k).
 std::string write_obj_sequence(const std::string& pattern, const AnimatedFold& a, const std::string& name);
 // frames, fps, topology_changes, max_mean_rel_edge_error, max_max_rel_edge_error, max_vertex_step,
-// time_ms; then method, fallback_reason, hinges, median_vertex_step, vertices, triangles, warnings.
+// time_ms; then method, fallback_reason, hinges, interpolated_frames, made_valid_frames, median_vertex_step, vertices, triangles, warnings.
 std::string animation_report_json(const AnimatedFold& a, double fps);
 
 }  // namespace paperfold::io

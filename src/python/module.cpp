@@ -3,11 +3,17 @@
 // released; bad input raises paperfold.Error with the CLI's "[code]: text".
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 
+#include "core/animation.h"
 #include "core/examples.h"
 #include "core/fold.h"
 #include "editor/drag_run.h"
+#include "editor/make_valid.h"
+#include "io/animation_formats.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "io/mesh_formats.h"
 #include "io/report.h"
@@ -165,6 +171,48 @@ py::tuple drag(const Scene& scene, const py::object& points, const py::object& t
   return py::make_tuple(run.scene, report);
 }
 
+// An animation: the keyframes folded into frames of one mesh (core/animation), as `paperfold animate`.
+struct Animation {
+  std::shared_ptr<const AnimatedFold> result;
+  double fps = 24;
+  std::string name;
+};
+
+Animation animate_scene(const Scene& scene, double fps, const py::kwargs& options) {
+  const FoldOptions o = options_from(scene.settings, options);
+  AnimationOptions ao;
+  ao.fps = fps;
+  ao.make_valid = [](const Scene& frame) {
+    editor::MakeValidResult mv = editor::make_valid(frame);
+    std::vector<Vec3> out;
+    if (mv.ok)
+      for (size_t i = 0; i < frame.contour.size(); ++i) out.push_back(mv.scene.contour[mv.index_of_start[i]]);
+    return out;
+  };
+  auto result = std::make_shared<AnimatedFold>();
+  {
+    py::gil_scoped_release release;
+    *result = animate(scene, o, ao);
+  }
+  if (!result->ok) raise_error(result->errors);
+  warn(result->warnings);
+  return {std::move(result), fps, scene.name};
+}
+
+void save_animation(const Animation& a, const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".glb" && ext != ".fold" && !(ext == ".obj" && io::is_frame_pattern(path)))
+    raise_error("unknown_extension", "animate writes .glb, .fold or a frame_%04d.obj sequence, not '" + path + "'");
+  std::string e;
+  {
+    py::gil_scoped_release release;
+    if (ext == ".glb") e = io::write_animated_glb(path, *a.result, a.name, a.fps);
+    else if (ext == ".fold") e = io::write_file_atomic(path, io::animated_fold_text(*a.result, a.name));
+    else e = io::write_obj_sequence(path, *a.result, a.name);
+  }
+  if (!e.empty()) raise_os_error("[write_failed]: " + e);
+}
+
 }  // namespace
 }  // namespace paperfold::python
 
@@ -194,6 +242,20 @@ PYBIND11_MODULE(paperfold, m) {
                     [](Scene& s, const py::dict& d) { s.settings = options_from(FoldOptions{}, py::kwargs(d)); })
       .def_property_readonly("creases", &creases_of, "[{'pattern': (k, 2), 'assignment': 'M'|'V'|'F'|'U', 'angle': degrees or nan}]")
       .def_property_readonly("anchors", &anchors_of, "[{'pattern': (u, v), 'position': (x, y, z)}]")
+      .def_property("keyframes", [](const Scene& s) {
+             py::list out;
+             for (const auto& k : s.keyframes) out.append(py::make_tuple(k.time, array_of(k.contour)));
+             return out;
+           },
+           [](Scene& s, const py::iterable& keys) {
+             std::vector<Keyframe> out;
+             for (const auto& k : keys) {
+               const auto pair = k.cast<py::tuple>();
+               if (pair.size() != 2) raise_error("bad_keyframes", "a keyframe is (time, contour (n, 3))");
+               out.push_back({pair[0].cast<double>(), points3(pair[1], "keyframe contour")});
+             }
+             s.keyframes = std::move(out);
+           }, "[(time, contour (n, 3)), ...]: an animated scene's keyframes")
       .def("save", [](const Scene& s, const std::string& path) {
              if (std::string e = io::save_scene_file(path, s); !e.empty()) raise_os_error("[write_failed]: " + e);
            }, py::arg("path"), "Writes the scene as .json.")
@@ -236,6 +298,27 @@ PYBIND11_MODULE(paperfold, m) {
                std::to_string(f.result->depth) + ">";
       });
 
+  py::class_<Animation>(m, "Animation", "Frames of one mesh: paperfold.animate(scene).")
+      .def_property_readonly("times", [](const Animation& a) { return py::array_t<double>(py::ssize_t(a.result->times.size()), a.result->times.data()); })
+      .def_property_readonly("frames", [](const Animation& a) {
+        const auto& F = a.result->frames;
+        const py::ssize_t m = F.empty() ? 0 : py::ssize_t(F[0].size());
+        py::array_t<double> out({py::ssize_t(F.size()), m, py::ssize_t(3)});
+        auto w = out.mutable_unchecked<3>();
+        for (size_t f = 0; f < F.size(); ++f)
+          for (py::ssize_t v = 0; v < m; ++v)
+            for (int c = 0; c < 3; ++c) w(py::ssize_t(f), v, c) = F[f][size_t(v)][c];
+        return out;
+      }, "(frames, m, 3): every mesh vertex's position per frame")
+      .def_property_readonly("uv", [](const Animation& a) { return array_of(a.result->base.mesh.pattern); })
+      .def_property_readonly("triangles", [](const Animation& a) { return index_array(a.result->base.mesh.triangles); })
+      .def_property_readonly("report", [](const Animation& a) {
+        return py::module_::import("json").attr("loads")(io::animation_report_json(*a.result, a.fps));
+      }, "the `paperfold animate` report (dict)")
+      .def("save", &save_animation, py::arg("path"), "Writes .glb, .fold or a frame_%04d.obj sequence, as `animate -o`.");
+
+  m.def("animate", &animate_scene, py::arg("scene"), py::kw_only(), py::arg("fps") = 24.0,
+        "Folds a scene's keyframes into frames of one mesh, as `paperfold animate`; keyword FoldOptions.");
   m.def("fold", [](const py::object& pattern, const py::object& contour, const py::kwargs& options) {
           return fold_now(scene_from(pattern, contour), options_from(FoldOptions{}, options));
         }, py::arg("pattern"), py::arg("contour"),
@@ -246,12 +329,18 @@ PYBIND11_MODULE(paperfold, m) {
   m.def("load", &load, py::arg("path"), "Reads a scene: .json, .fold or .svg.");
   m.def("example", [](const std::string& name, int points) {
           try {
+            const auto animated = animated_example_names();
+            if (std::find(animated.begin(), animated.end(), name) != animated.end()) return make_animated_example(name, points).scene;
             return make_example(name, points).scene;
           } catch (const std::invalid_argument& e) {
             raise_error("unknown_example", e.what());
           }
         }, py::arg("name"), py::arg("points") = 48, "A built-in example scene (paperfold.example_names()).");
-  m.def("example_names", &example_names);
+  m.def("example_names", [] {
+    auto names = example_names();
+    for (const auto& n : animated_example_names()) names.push_back(n);
+    return names;
+  });
   m.def("drag", &drag, py::arg("scene"), py::arg("points"), py::kw_only(), py::arg("to") = py::none(),
         py::arg("by") = py::none(), py::arg("pins") = std::vector<int>{}, py::arg("mode") = "paper", py::arg("steps") = 20,
         "The studio's drag, as `paperfold drag`: returns (dragged Scene, report dict).");

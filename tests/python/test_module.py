@@ -254,3 +254,44 @@ def test_the_gil_is_released_while_folding():
     assert span["end"] - span["start"] > 0.02, "the fold is long enough to see"
     # Python ran in this thread while the fold ran in the other one.
     assert len(inside) >= 5, (len(inside), span["end"] - span["start"])
+
+
+def test_animate_is_the_cli_animate(tmp_path):
+    scene = paperfold.example("opening-accordion", 64)
+    assert len(scene.keyframes) == 3
+    path = str(tmp_path / "s.json")
+    scene.save(path)
+    a = paperfold.animate(paperfold.load(path), fps=12)
+    n_frames = round((scene.keyframes[-1][0] - scene.keyframes[0][0]) * 12) + 1
+    assert a.frames.shape == (n_frames, len(a.uv), 3)
+    np.testing.assert_allclose(a.times, np.arange(n_frames) / 12.0 + scene.keyframes[0][0])
+    cli = json.loads(subprocess.run([CLI, "animate", path, "--fps", "12", "--report", "-"], check=True,
+                                    capture_output=True, text=True).stdout)
+    ours = a.report
+    assert list(ours) == list(cli)
+    for k in ["frames", "fps", "topology_changes", "method", "hinges", "vertices", "triangles"]:
+        assert ours[k] == cli[k], k
+    assert ours["max_max_rel_edge_error"] < 1e-9  # every frame an exact sheet
+    # Edge lengths of every frame are the pattern's.
+    t = a.triangles
+    for f in a.frames[:: max(1, n_frames // 4)]:
+        for i, j in [(0, 1), (1, 2), (2, 0)]:
+            L = np.linalg.norm(f[t[:, i]] - f[t[:, j]], axis=1)
+            Lbar = np.linalg.norm(a.uv[t[:, i]] - a.uv[t[:, j]], axis=1)
+            np.testing.assert_allclose(L, Lbar, rtol=1e-9, atol=1e-12)
+    a.save(str(tmp_path / "a.glb"))
+    a.save(str(tmp_path / "a.fold"))
+    a.save(str(tmp_path / "seq" / "f_%03d.obj"))
+    assert (tmp_path / "seq" / f"f_{n_frames - 1:03d}.obj").exists()
+    with pytest.raises(paperfold.Error) as e:
+        a.save(str(tmp_path / "a.obj"))
+    assert e.value.code == "unknown_extension"
+    # Keyframes are edited as (time, contour) pairs; bad ones raise the CLI's codes.
+    keys = scene.keyframes
+    scene.keyframes = [keys[0], (keys[0][0], keys[1][1])]
+    with pytest.raises(paperfold.Error) as e:
+        paperfold.animate(scene)
+    assert e.value.code == "keyframe_order"
+    with pytest.raises(paperfold.Error) as e:
+        paperfold.animate(paperfold.example("accordion", 32))
+    assert e.value.code == "no_keyframes"

@@ -231,7 +231,12 @@ void panel(App& a) {
       ImGui::TextDisabled("hover a point for its index and position");
     }
   }
-  if (ImGui::CollapsingHeader("Animation", a.scene.keyframes.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) timeline_panel(a);
+  {
+    const std::string title = a.scene.keyframes.empty() ? std::string("Animation")
+                                                         : "Animation: " + std::to_string(a.scene.keyframes.size()) + " keyframes";
+    if (ImGui::CollapsingHeader((title + "###animation").c_str(), a.scene.keyframes.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+      timeline_panel(a);
+  }
   if (ImGui::CollapsingHeader("Levels", ImGuiTreeNodeFlags_DefaultOpen)) {
     int level = a.stepper.level;
     if (ImGui::SliderInt("level", &level, 0, std::max(0, a.stepper.depth))) a.stepper.level = level;

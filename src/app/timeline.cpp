@@ -145,8 +145,7 @@ void timeline_record(App& a) {
 void timeline_panel(App& a) {
   Timeline& T = a.timeline;
   const auto& keys = a.scene.keyframes;
-  ImGui::TextDisabled("%zu keyframe%s%s", keys.size(), keys.size() == 1 ? "" : "s",
-                      keys.size() >= 2 ? "" : " (2 or more animate)");
+  if (keys.size() < 2) ImGui::TextDisabled("%zu keyframe%s (2 or more animate)", keys.size(), keys.size() == 1 ? "" : "s");
   if (keys.size() >= 2) {
     float t = float(T.time);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);

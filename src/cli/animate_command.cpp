@@ -44,13 +44,7 @@ int run_animate(const AnimateArgs& a) {
   if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) return refuse("bad_option", bad);
   AnimationOptions ao;
   ao.fps = a.fps;
-  ao.make_valid = [](const Scene& frame) {  // the drag's hinge solver, as `fold --make-valid`
-    editor::MakeValidResult mv = editor::make_valid(frame);
-    std::vector<Vec3> out;
-    if (mv.ok)
-      for (size_t i = 0; i < frame.contour.size(); ++i) out.push_back(mv.scene.contour[mv.index_of_start[i]]);
-    return out;
-  };
+  ao.make_valid = editor::valid_contour;  // the drag's hinge solver, as `fold --make-valid`
   const AnimatedFold A = animate(*L.scene, options, ao);
   if (!A.ok) {
     for (const auto& m : A.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";
@@ -69,13 +63,7 @@ int run_animate(const AnimateArgs& a) {
     }
   }
   const std::string report = io::animation_report_json(A, a.fps);
-  if (a.report.empty() || a.report == "-") {
-    if (a.report == "-" || a.outputs.empty()) std::cout << report;
-  } else if (std::string e = io::write_file_atomic(a.report, report); !e.empty()) {
-    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
-    return 1;
-  }
-  return 0;
+  return emit_report(a.report, report, !a.outputs.empty());
 }
 
 }  // namespace paperfold::cli

@@ -53,6 +53,16 @@ void print_messages(const std::vector<Message>& ms, const char* severity) {
 }
 }  // namespace
 
+int emit_report(const std::string& path, const std::string& report, bool wrote_outputs) {
+  if (path.empty() || path == "-") {
+    if (path == "-" || !wrote_outputs) std::cout << report;
+  } else if (std::string e = io::write_file_atomic(path, report); !e.empty()) {
+    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 int run_fold(const FoldArgs& a) {
   Scene scene;
   if (a.scene.empty()) {
@@ -130,13 +140,7 @@ int run_fold(const FoldArgs& a) {
     j["make_valid"] = made_valid;
     report = j.dump(2) + "\n";
   }
-  if (a.report.empty() || a.report == "-") {
-    if (a.report == "-" || a.outputs.empty()) std::cout << report;
-  } else if (std::string e = io::write_file_atomic(a.report, report); !e.empty()) {
-    std::cerr << "paperfold: error [write_failed]: " << e << "\n";
-    return 1;
-  }
-  return 0;
+  return emit_report(a.report, report, !a.outputs.empty());
 }
 
 int run_convert(const std::string& in, const std::string& out) {

@@ -14,6 +14,10 @@ using OptionOverrides = std::map<std::string, std::string>;
 // Applies overrides; returns an empty string or a message naming the bad flag.
 std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& options);
 
+// Writes a report: to `path`, or stdout for "-" (and for an empty path when nothing else was written).
+// Returns the exit code (1 when the file cannot be written).
+int emit_report(const std::string& path, const std::string& report, bool wrote_outputs);
+
 struct FoldArgs {
   std::string scene;  // path, or empty for the embedded default
   std::vector<std::string> outputs;

@@ -104,4 +104,12 @@ MakeValidResult make_valid(const Scene& scene) {
   return out;
 }
 
+std::vector<Vec3> valid_contour(const Scene& scene) {
+  const MakeValidResult mv = make_valid(scene);
+  std::vector<Vec3> out;
+  if (mv.ok)
+    for (size_t i = 0; i < scene.contour.size(); ++i) out.push_back(mv.scene.contour[mv.index_of_start[i]]);
+  return out;
+}
+
 }  // namespace paperfold::editor

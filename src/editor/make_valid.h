@@ -23,6 +23,9 @@ struct MakeValidResult {
   int max_move_point = -1;
 };
 MakeValidResult make_valid(const Scene& scene);
+// make_valid's contour at the scene's own points (the points it inserts left out); empty when it fails.
+// An animation's in-between frames are made valid with it.
+std::vector<Vec3> valid_contour(const Scene& scene);
 
 // How far a contour is from the border of an isometric sheet of its pattern. Chord lengths on the
 // sheet are shortest paths inside the pattern (d̄ij, the straight length on a convex one).

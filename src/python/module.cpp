@@ -182,13 +182,7 @@ Animation animate_scene(const Scene& scene, double fps, const py::kwargs& option
   const FoldOptions o = options_from(scene.settings, options);
   AnimationOptions ao;
   ao.fps = fps;
-  ao.make_valid = [](const Scene& frame) {
-    editor::MakeValidResult mv = editor::make_valid(frame);
-    std::vector<Vec3> out;
-    if (mv.ok)
-      for (size_t i = 0; i < frame.contour.size(); ++i) out.push_back(mv.scene.contour[mv.index_of_start[i]]);
-    return out;
-  };
+  ao.make_valid = editor::valid_contour;  // the drag's hinge solver, as `fold --make-valid`
   auto result = std::make_shared<AnimatedFold>();
   {
     py::gil_scoped_release release;

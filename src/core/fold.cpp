@@ -1,4 +1,5 @@
 #include "core/fold.h"
+#include "core/self_intersection.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -343,6 +344,16 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
+  {  // a sheet that passes through itself is named, not hidden
+    SelfIntersections si = find_self_intersections(R.mesh);
+    R.self_intersections = si.pairs;
+    R.self_intersecting_triangles = std::move(si.triangles);
+    if (si.pairs > 0)
+      R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",
+                            "the folded sheet passes through itself: " + std::to_string(si.pairs) +
+                                " pairs of triangles intersect (" + std::to_string(R.self_intersecting_triangles.size()) +
+                                " triangles)", -1});
+  }
   if (options.distortion_warning > 0 && R.stats.max_rel_edge_error > options.distortion_warning) {
     int reported = -1;  // a stretched contour edge is already its own warning
     for (const auto& w : R.warnings)

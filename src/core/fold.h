@@ -48,6 +48,8 @@ struct FoldResult {
   int straight_folds = 0, curved_folds = 0, kinked_folds = 0, depth = 0;
   int prescribed_creases = 0;      // scene creases that became folds
   double anchor_error = 0;         // largest distance from an anchor to its position; NaN if one was not placed
+  int self_intersections = 0;      // pairs of mesh triangles that pass through each other (find_self_intersections)
+  std::vector<int> self_intersecting_triangles;
   double time_ms = 0;              // folding only
 };
 

@@ -1,5 +1,7 @@
 #include "io/report.h"
 
+#include "core/self_intersection.h"
+
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,7 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["kinked_folds"] = R.kinked_folds;
   j["prescribed_creases"] = R.prescribed_creases;
   j["anchor_error"] = std::isnan(R.anchor_error) ? nlohmann::json(nullptr) : nlohmann::json(R.anchor_error);
+  j["self_intersections"] = &mesh == &R.mesh ? R.self_intersections : find_self_intersections(mesh).pairs;
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

@@ -5,6 +5,7 @@
 #include "core/animation.h"
 #include "core/examples.h"
 #include "core/fold.h"
+#include "core/self_intersection.h"
 #include "editor/editor.h"
 
 using namespace paperfold;
@@ -77,6 +78,19 @@ static void BM_DragSolver(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_DragSolver)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// The self-intersection check alone on the fold's mesh (issue 11's target: under 10 % of the fold).
+static void BM_SelfIntersections(benchmark::State& st) {
+  const FoldResult R = fold(make_example("cylinder", int(st.range(0))).scene, {});
+  SelfIntersections si;
+  for (auto _ : st) {
+    si = find_self_intersections(R.mesh);
+    benchmark::DoNotOptimize(si.pairs);
+  }
+  st.counters["triangles"] = double(R.mesh.triangles.size());
+  st.counters["fold_ms"] = R.time_ms;
+}
+BENCHMARK(BM_SelfIntersections)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (issue 12's
 // target: under 1 s at 128 points). Keyframe times are scaled to span one second.

@@ -175,7 +175,11 @@ void upload_points(App& a) {
   const bool frame = T.showing && T.animation && T.animation->contour_vertex.size() == contour.size();
   if (frame)
     for (size_t i = 0; i < contour.size(); ++i) contour[i] = T.frame.position[T.animation->contour_vertex[i]];
-  PointsKey key{a.scene.pattern, contour, anchors, a.selection.points, a.pinned, a.hovered, a.hovered_anchor, a.flag_tolerance};
+  // Triangles where the sheet passes through itself (the full fold's, when it is the one shown).
+  const FoldMesh& shown = shown_mesh(a);
+  const bool full = a.have_result && &shown == &a.result.mesh;
+  PointsKey key{a.scene.pattern, contour, anchors, a.selection.points, a.pinned, a.hovered, a.hovered_anchor, a.flag_tolerance,
+                full ? a.result.self_intersecting_triangles : std::vector<int>{}};
   if (key == a.points_key) return;
   a.points_key = std::move(key);
   std::vector<float> p3, p2;
@@ -205,6 +209,17 @@ void upload_points(App& a) {
     push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
     push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),
               vec3(float(a.scene.pattern[j].x()), float(a.scene.pattern[j].y()), 0), magenta);
+  }
+  const vec4 brown(kCrossing, 1);
+  for (int t : a.points_key.crossing) {
+    if (t < 0 || t >= int(shown.triangles.size())) continue;
+    const Tri& T = shown.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int u = T[k], v = T[(k + 1) % 3];
+      push_line(f3, to_glm(shown.position[u]), to_glm(shown.position[v]), brown);
+      push_line(f2, vec3(float(shown.pattern[u].x()), float(shown.pattern[u].y()), 0),
+                vec3(float(shown.pattern[v].x()), float(shown.pattern[v].y()), 0), brown);
+    }
   }
   a.flagged3d.upload(f3);
   a.flagged2d.upload(f2);

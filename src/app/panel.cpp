@@ -287,6 +287,9 @@ void panel(App& a) {
       if (!a.scene.anchors.empty()) ImGui::TextWrapped("white points: the scene's %zu anchors", a.scene.anchors.size());
       ImGui::PopStyleColor();
     }
+    if (a.have_result && a.result.self_intersections > 0)
+      ImGui::TextColored(ImVec4(kCrossing.r, kCrossing.g, kCrossing.b, 1), "passes through itself: %d triangle pairs",
+                         a.result.self_intersections);
     ImGui::TextColored(ImVec4(kStretched.r, kStretched.g, kStretched.b, 1), "stretched contour edge:");
     float flag_pct = 100 * a.flag_tolerance;
     if (ImGui::SliderFloat("off by more than", &flag_pct, 0.1f, 20.0f, "%.1f %%", ImGuiSliderFlags_Logarithmic))

@@ -47,6 +47,7 @@ inline const glm::vec3 kSelected{0.15f, 0.8f, 0.25f};
 inline const glm::vec3 kPinned{0.1f, 0.1f, 0.1f};
 inline const glm::vec3 kPoint{0.95f, 0.55f, 0.1f};
 inline const glm::vec3 kAnchor{1.0f, 1.0f, 1.0f};     // the scene's anchors (interior points held in 3D)
+inline const glm::vec3 kCrossing{0.55f, 0.27f, 0.07f};  // triangles where the sheet passes through itself
 constexpr std::chrono::microseconds kFoldWait{4000};  // how long a frame waits for a fold it asked for
 
 struct Camera3D {
@@ -83,6 +84,7 @@ struct PointsKey {
   int hovered = -1;
   int hovered_anchor = -1;
   float flag_tolerance = 0;
+  std::vector<int> crossing;  // the shown mesh's self-intersecting triangles
   bool operator==(const PointsKey&) const = default;
 };
 

@@ -344,8 +344,8 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
-  {  // a sheet that passes through itself is named, not hidden
-    SelfIntersections si = find_self_intersections(R.mesh);
+  if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden
+    SelfIntersections si = find_self_intersections(R.mesh, &R.tree);
     R.self_intersections = si.pairs;
     R.self_intersecting_triangles = std::move(si.triangles);
     if (si.pairs > 0)

@@ -23,6 +23,8 @@ const OptionField kFields[] = {
      OptionField::Type::Bool, 0, 1, PF_B(compare_straight)},
     {"ignore_creases", "Fold from the border alone, leaving out the scene's prescribed creases and anchors.",
      OptionField::Type::Bool, 0, 1, PF_B(ignore_creases)},
+    {"check_self_intersections", "Look for triangles where the folded sheet passes through itself (report and warning).",
+     OptionField::Type::Bool, 0, 1, PF_B(check_self_intersections)},
     {"curved_min_gain", "Keep a cubic only if it lowers E by this share against the straight chord.",
      OptionField::Type::Double, 0, 1, PF_D(curved_min_gain)},
     {"split_min_gain", "Keep a compressed straight split only if it lowers the region's E by this share.",

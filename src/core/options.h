@@ -30,6 +30,9 @@ struct FoldOptions {
   bool compare_straight = true;
   // Fold from the border alone: the scene's prescribed creases and anchors are left out.
   bool ignore_creases = false;
+  // Find the triangles where the folded sheet passes through itself (FoldResult::self_intersections,
+  // a warning). The studio leaves it out of its drafts while a drag is in progress.
+  bool check_self_intersections = true;
   // Keep a cubic (or kinked fold) only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
   double curved_min_gain = 0.1;
   // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.

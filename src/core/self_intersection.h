@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/fold.h"
+#include "core/subdivision.h"
 
 namespace paperfold {
 
@@ -14,6 +15,9 @@ struct SelfIntersections {
   std::vector<int> triangles; // every triangle of `pairs`, ascending
 };
 
-SelfIntersections find_self_intersections(const FoldMesh& mesh);
+// With `tree` (the mesh's subdivision), pairs inside one rigid region (stopped as planar or a
+// triangle: its triangulation mapped by a rigid motion cannot overlap itself) are not tested, which
+// keeps the check cheap on sheets of long, coplanar triangles.
+SelfIntersections find_self_intersections(const FoldMesh& mesh, const SubdivisionTree* tree = nullptr);
 
 }  // namespace paperfold

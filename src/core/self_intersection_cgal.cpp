@@ -18,8 +18,14 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, const Tri*, CGAL::Box_intersection_d::ID_FROM_HANDLE>;
 }  // namespace
 
-SelfIntersections find_self_intersections(const FoldMesh& M) {
+SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTree* tree) {
   SelfIntersections out;
+  auto rigid = [&](int t) {
+    if (!tree || t >= int(M.triangle_region.size())) return false;
+    const int r = M.triangle_region[t];
+    if (r < 0 || r >= int(tree->regions.size())) return false;
+    return tree->regions[r].stop == StopReason::Planar || tree->regions[r].stop == StopReason::Triangle;
+  };
   std::vector<Box> boxes;
   boxes.reserve(M.triangles.size());
   auto point = [&](int v) { return K::Point_3(M.position[v].x(), M.position[v].y(), M.position[v].z()); };
@@ -36,11 +42,14 @@ SelfIntersections find_self_intersections(const FoldMesh& M) {
         ++out.neighbour_pairs;  // counted, not tested: neighbours around a shared vertex
         return;
       }
+    const int ia = int(&A - M.triangles.data()), ib = int(&B - M.triangles.data());
+    if (M.triangle_region.size() == M.triangles.size() && M.triangle_region[ia] == M.triangle_region[ib] && rigid(ia))
+      return;  // one rigid piece: its triangles tile it
     const K::Triangle_3 ta(point(A[0]), point(A[1]), point(A[2])), tb(point(B[0]), point(B[1]), point(B[2]));
     if (ta.is_degenerate() || tb.is_degenerate() || !CGAL::do_intersect(ta, tb)) return;
     ++out.pairs;
-    faces.insert(int(&A - M.triangles.data()));
-    faces.insert(int(&B - M.triangles.data()));
+    faces.insert(ia);
+    faces.insert(ib);
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
   out.triangles.assign(faces.begin(), faces.end());

@@ -26,7 +26,7 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["kinked_folds"] = R.kinked_folds;
   j["prescribed_creases"] = R.prescribed_creases;
   j["anchor_error"] = std::isnan(R.anchor_error) ? nlohmann::json(nullptr) : nlohmann::json(R.anchor_error);
-  j["self_intersections"] = &mesh == &R.mesh ? R.self_intersections : find_self_intersections(mesh).pairs;
+  j["self_intersections"] = &mesh == &R.mesh ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

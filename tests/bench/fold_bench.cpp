@@ -80,17 +80,23 @@ static void BM_DragSolver(benchmark::State& st) {
 BENCHMARK(BM_DragSolver)->Arg(256)->Unit(benchmark::kMicrosecond);
 
 // The self-intersection check alone on the fold's mesh (issue 11's target: under 10 % of the fold).
-static void BM_SelfIntersections(benchmark::State& st) {
-  const FoldResult R = fold(make_example("cylinder", int(st.range(0))).scene, {});
+static void self_intersections_of(benchmark::State& st, const char* name) {
+  const FoldResult R = fold(make_example(name, int(st.range(0))).scene, {});
   SelfIntersections si;
   for (auto _ : st) {
-    si = find_self_intersections(R.mesh);
+    si = find_self_intersections(R.mesh, &R.tree);
     benchmark::DoNotOptimize(si.pairs);
   }
   st.counters["triangles"] = double(R.mesh.triangles.size());
   st.counters["fold_ms"] = R.time_ms;
+  st.counters["pairs"] = si.pairs;
 }
+static void BM_SelfIntersections(benchmark::State& st) { self_intersections_of(st, "cylinder"); }
+static void BM_SelfIntersectionsLetterU(benchmark::State& st) { self_intersections_of(st, "letter-u"); }
+static void BM_SelfIntersectionsCurved(benchmark::State& st) { self_intersections_of(st, "curved-fold"); }
 BENCHMARK(BM_SelfIntersections)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfIntersectionsLetterU)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfIntersectionsCurved)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (issue 12's
 // target: under 1 s at 128 points). Keyframe times are scaled to span one second.

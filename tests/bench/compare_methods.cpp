@@ -59,7 +59,9 @@ Run timed(const std::function<SheetMesh()>& make) {
 
 SheetMesh as_sheet(const FoldMesh& m) { return {m.position, m.pattern, m.triangles}; }
 
-SheetMesh paperfold_sheet(const Scene& s, const FoldOptions& o) {
+// The fold alone: like the other methods, without the self-intersection check (fold()'s default).
+SheetMesh paperfold_sheet(const Scene& s, FoldOptions o) {
+  o.check_self_intersections = false;
   FoldResult R = fold(s, o);
   return R.ok ? as_sheet(R.mesh) : SheetMesh{};
 }
@@ -123,7 +125,9 @@ int main(int argc, char** argv) {
      << "Written by `build/tests/compare_methods` (" << date << ", one run on " << std::thread::hardware_concurrency()
      << " cores, Release build). Every method gets the same contour of a ground-truth folded sheet, an exact isometry "
         "of the pattern (`core/examples`).\n\n"
-     << "- **paperfold**: `fold()` with the scene's settings (the defaults).\n"
+     << "- **paperfold**: `fold()` with the scene's settings (the defaults), without its self-intersection check "
+        "(`check_self_intersections = false`; the other methods check nothing either). The check costs 0.35 ms on the "
+        "1,024-point cylinder and much more on strongly compressed sheets: see the README's speed table.\n"
      << "- **hole filling**: CGAL's `triangulate_hole_polyline`, `refine` and `fair` — the steps of "
         "`triangulate_refine_and_fair_hole`, run on the contour alone (there is no mesh around it).\n"
      << "- **spring sheet**: the pattern meshed by CGAL's Delaunay mesher (edges up to two contour spacings long), stretch springs on "

@@ -14,6 +14,13 @@
 namespace paperfold {
 namespace {
 
+// The animation's own folds: their trees and meshes are used, not their self-intersection check
+// (the frames are not the keyframes' meshes).
+FoldOptions inner_options(FoldOptions o) {
+  o.check_self_intersections = false;
+  return o;
+}
+
 double diagonal(const std::vector<Vec2>& P) {
   Eigen::AlignedBox2d box;
   for (const auto& p : P) box.extend(p);
@@ -116,7 +123,7 @@ std::string merge_chords(const Scene& scene, const FoldOptions& options, std::ve
     s.contour = scene.keyframes[k].contour;
     s.keyframes.clear();
     s.anchors.clear();
-    FoldResult R = fold(s, options);
+    FoldResult R = fold(s, inner_options(options));
     if (!R.ok) return "keyframe " + std::to_string(k) + " does not fold: " + (R.errors.empty() ? "" : R.errors[0].text);
     for (const auto& w : R.warnings)
       if (w.code == "distorted") {
@@ -355,7 +362,7 @@ bool animate_hinges(const Scene& scene, const FoldOptions& options, AnimatedFold
   }
   Scene flat = s;
   flat.keyframes.clear();
-  A.base = fold(flat, options);
+  A.base = fold(flat, inner_options(options));
   if (!A.base.ok) return A.fallback_reason = "the hinged sheet does not fold", false;
   A.scene = s;
   const FoldMesh& mesh = A.base.mesh;
@@ -401,7 +408,7 @@ void animate_points(const Scene& scene, const FoldOptions& options, const Animat
   }
   Scene flat = s;
   flat.keyframes.clear();
-  A.base = fold(flat, options);
+  A.base = fold(flat, inner_options(options));
   A.scene = s;
   A.method = "points";
   if (!A.base.ok) return;

@@ -55,7 +55,9 @@ DragRun run_drag(const Scene& scene, const DragRequest& a) {
     if (std::find(grabbed.begin(), grabbed.end(), i) == grabbed.end()) grabbed.push_back(i);
 
   // The sheet a paper drag moves is the scene's fold, as in the studio.
-  const FoldResult base = fold(scene, scene.settings);
+  FoldOptions base_options = scene.settings;
+  base_options.check_self_intersections = false;  // only the tree is used
+  const FoldResult base = fold(scene, base_options);
   if (!base.ok) return run.errors = base.errors, run;
   const Vec3 offset = a.by ? *a.by : Vec3(*a.to - scene.contour[grabbed[0]]);
   std::vector<double> ms;

@@ -69,6 +69,7 @@ MakeValidResult make_valid(const Scene& scene) {
   // straight), laid on the flat pattern.
   FoldOptions o = scene.settings;
   o.curved_folds = o.kinked_folds = false;
+  o.check_self_intersections = false;  // only the folds are used
   const FoldResult R = fold(scene, o);
   if (!R.ok) {
     out.errors = R.errors;

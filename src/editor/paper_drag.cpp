@@ -41,6 +41,7 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
   if (!tree) {
     FoldOptions o = start_.settings;
     o.curved_folds = o.kinked_folds = false;
+    o.check_self_intersections = false;  // only the tree is used
     FoldResult r = fold(start_, o);
     if (r.ok) own = std::move(r.tree);
     tree = &own;

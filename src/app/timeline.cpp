@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include "app/studio.h"
-#include "core/polygon.h"
 #include "io/animation_formats.h"
 
 namespace paperfold::app {
@@ -14,23 +13,8 @@ namespace {
 // Keyframes made for another pattern (a paper drag inserts border points): each keyframe's contour at
 // the new pattern's points, along the old outline.
 void conform_keyframes(App& a, const std::vector<Vec2>& key_pattern) {
-  const auto& P = key_pattern;
-  const int m = int(P.size());
-  if (a.scene.keyframes.empty() || P == a.scene.pattern || m < 3) return;
-  for (auto& key : a.scene.keyframes) {
-    std::vector<Vec3> c;
-    for (const Vec2& p : a.scene.pattern) {
-      double best = 1e300, t = 0;
-      int edge = 0;
-      for (int i = 0; i < m; ++i) {
-        double s = 0;
-        const double d = segment_distance(p, P[i], P[(i + 1) % m], &s);
-        if (d < best) best = d, edge = i, t = s;
-      }
-      c.push_back((1 - t) * key.contour[edge] + t * key.contour[(edge + 1) % m]);
-    }
-    key.contour = std::move(c);
-  }
+  if (a.scene.keyframes.empty() || key_pattern == a.scene.pattern || key_pattern.size() < 3) return;
+  for (auto& key : a.scene.keyframes) key.contour = resample_contour(key_pattern, key.contour, a.scene.pattern);
 }
 
 std::vector<Vec2>& key_pattern_of(App& a) {

@@ -550,6 +550,14 @@ AnimatedFold animate(const Scene& scene, const FoldOptions& options, const Anima
   return A;
 }
 
+std::vector<Vec3> resample_contour(const std::vector<Vec2>& pattern, const std::vector<Vec3>& contour,
+                                   const std::vector<Vec2>& new_pattern) {
+  std::vector<Vec3> out;
+  out.reserve(new_pattern.size());
+  for (const Vec2& p : new_pattern) out.push_back(along(contour, border_key(pattern, p)));
+  return out;
+}
+
 std::vector<Vec3> frame_at(const AnimatedFold& a, double t) {
   if (a.frames.empty()) return a.base.mesh.position;
   if (t <= a.times.front()) return a.frames.front();

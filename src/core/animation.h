@@ -50,6 +50,11 @@ struct AnimatedFold {
 // Frames at t0 + k / fps, k = 0 .. round((t_last - t0) * fps). Needs scene.keyframes (2 or more).
 AnimatedFold animate(const Scene& scene, const FoldOptions& options, const AnimationOptions& animation = {});
 
+// A contour made for `pattern` at the points of `new_pattern`, along the outline (each new point on its
+// nearest edge of `pattern`): keyframes follow the border points a paper drag inserts.
+std::vector<Vec3> resample_contour(const std::vector<Vec2>& pattern, const std::vector<Vec3>& contour,
+                                   const std::vector<Vec2>& new_pattern);
+
 // The frame at time t (clamped to the keyframes' span) as positions of `a.base.mesh`'s vertices.
 std::vector<Vec3> frame_at(const AnimatedFold& a, double t);
 

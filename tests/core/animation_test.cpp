@@ -98,3 +98,14 @@ TEST(Animation, BadKeyframesAreRefusedWithTheKeyframeNamed) {
   bad.fps = 0;
   EXPECT_EQ(animate(ex.scene, ex.scene.settings, bad).errors[0].code, "bad_fps");
 }
+
+TEST(Animation, KeyframeContoursFollowPointsInsertedIntoTheBorder) {
+  const std::vector<Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Vec3> contour = {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}};  // the square stood up
+  const std::vector<Vec2> more = {{0, 0}, {0.25, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0, 1}};
+  const auto c = resample_contour(square, contour, more);
+  ASSERT_EQ(c.size(), more.size());
+  EXPECT_LT((c[1] - Vec3(0.25, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((c[3] - Vec3(1, 0, 0.5)).norm(), 1e-12);
+  EXPECT_LT((c[5] - contour[3]).norm(), 1e-12);
+}

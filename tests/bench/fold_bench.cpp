@@ -88,15 +88,17 @@ static void self_intersections_of(benchmark::State& st, const char* name) {
     benchmark::DoNotOptimize(si.pairs);
   }
   st.counters["triangles"] = double(R.mesh.triangles.size());
-  st.counters["fold_ms"] = R.time_ms;
+  st.counters["fold_ms"] = R.time_ms;  // the fold without the check (time_ms stops before it)
   st.counters["pairs"] = si.pairs;
 }
 static void BM_SelfIntersections(benchmark::State& st) { self_intersections_of(st, "cylinder"); }
 static void BM_SelfIntersectionsLetterU(benchmark::State& st) { self_intersections_of(st, "letter-u"); }
 static void BM_SelfIntersectionsCurved(benchmark::State& st) { self_intersections_of(st, "curved-fold"); }
+static void BM_SelfIntersectionsCompressed(benchmark::State& st) { self_intersections_of(st, "compressed"); }
 BENCHMARK(BM_SelfIntersections)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersectionsLetterU)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersectionsCurved)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfIntersectionsCompressed)->Arg(512)->Unit(benchmark::kMillisecond);
 
 // One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (issue 12's
 // target: under 1 s at 128 points). Keyframe times are scaled to span one second.

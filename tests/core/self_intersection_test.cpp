@@ -62,3 +62,27 @@ TEST(SelfIntersection, NoRuledIsometryExampleReportsAny) {
     }
   }
 }
+
+// The fast path (rigid groups left out, containers tested against each other only where one is not
+// clearly on one side of the other's plane) finds exactly the pairs the plain all-pairs box search
+// finds, on sheets that do pass through themselves and on ones that do not.
+TEST(SelfIntersection, GroupedSearchFindsWhatThePlainSearchFinds) {
+  struct Case {
+    Scene scene;
+    int expected_min;
+  };
+  std::vector<Case> cases{{zigzag(200), 1}, {zigzag(110), 0}, {make_example("curved-fold", 128).scene, 1},
+                          {make_example("compressed", 512).scene, 1}, {make_example("cylinder", 256).scene, 0},
+                          {make_example("letter-u", 256).scene, 0}};
+  for (const Case& c : cases) {
+    FoldOptions o;
+    o.check_self_intersections = false;
+    const FoldResult R = fold(c.scene, o);
+    ASSERT_TRUE(R.ok) << c.scene.name;
+    const SelfIntersections fast = find_self_intersections(R.mesh, &R.tree);
+    const SelfIntersections plain = find_self_intersections(R.mesh, nullptr);
+    EXPECT_EQ(fast.pairs, plain.pairs) << c.scene.name;
+    EXPECT_EQ(fast.triangles, plain.triangles) << c.scene.name;
+    EXPECT_GE(fast.pairs, c.expected_min) << c.scene.name;
+  }
+}

@@ -46,6 +46,8 @@ if(PAPERFOLD_BUILD_BENCH)
   target_compile_definitions(compare_methods PRIVATE PAPERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(quality_table bench/quality_table.cpp)
   target_link_libraries(quality_table PRIVATE paperfold_testing)
+  add_executable(polish_table bench/polish_table.cpp)
+  target_link_libraries(polish_table PRIVATE paperfold_testing)
 endif()
 
 if(PAPERFOLD_BUILD_STUDIO)

@@ -1,4 +1,5 @@
 #include "core/fold.h"
+#include "core/polish.h"
 #include "core/self_intersection.h"
 
 #include <Eigen/Geometry>
@@ -100,19 +101,22 @@ void reposition(FoldMesh& M, const std::vector<Vec3>& positions, double flat_ang
   build_edges(M, fold_of_edge, flat_angle_degrees);
 }
 
-FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& options) {
+namespace {
+bool rigid_region(const Region& r) { return r.stop == StopReason::Planar || r.stop == StopReason::Triangle; }
+
+// The mesh of the given regions. Regions for which `refine_region` holds are refined by CGAL's
+// Delaunay mesher (shape bound and longest edge in pattern units) when shape_bound > 0.
+template <class RefinePredicate>
+FoldMesh build_mesh(const SubdivisionTree& T, int level, const FoldOptions& options, RefinePredicate refine_region,
+                    double shape_bound, double max_edge) {
   FoldMesh M;
   std::vector<int> regions = regions_at_level(T, level);
   std::vector<std::vector<int>> polygons;
   polygons.reserve(regions.size());
   for (int r : regions) polygons.push_back(T.regions[r].boundary);
-  Eigen::AlignedBox2d box;
-  for (int i = 0; i < T.contour_points; ++i) box.extend(T.pattern[i]);
-  const double diag = box.diagonal().norm();
-  // Refinement only where the sheet is planar: there the Steiner points map exactly to 3D.
   std::vector<char> refine;
-  for (int r : regions) refine.push_back(T.regions[r].stop == StopReason::Planar || T.regions[r].stop == StopReason::Triangle);
-  PlanarMesh P = triangulate_regions(T.pattern, polygons, refine, options.mesh_shape_bound, options.mesh_max_edge * diag);
+  for (int r : regions) refine.push_back(refine_region(T.regions[r]));
+  PlanarMesh P = triangulate_regions(T.pattern, polygons, refine, shape_bound, max_edge);
 
   // Vertex order: scene points first (input order), then other tree points, then Steiner points.
   const int nv = int(P.pattern.size());
@@ -206,6 +210,54 @@ FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& o
       else if (p.assignment == 'F') M.edge_class[e] = EdgeClass::Flat;
     }
   }
+  return M;
+}
+
+double pattern_diagonal(const SubdivisionTree& T) {
+  Eigen::AlignedBox2d box;
+  for (int i = 0; i < T.contour_points; ++i) box.extend(T.pattern[i]);
+  return box.diagonal().norm();
+}
+}  // namespace
+
+FoldMesh mesh_at_level(const SubdivisionTree& T, int level, const FoldOptions& options) {
+  // Refinement only where the sheet is planar: there the Steiner points map exactly to 3D.
+  return build_mesh(T, level, options, rigid_region, options.mesh_shape_bound, options.mesh_max_edge * pattern_diagonal(T));
+}
+
+FoldMesh refined_mesh(const SubdivisionTree& T, const FoldMesh& surface, double max_edge, const FoldOptions& options) {
+  // The rigid regions keep their own triangulation (or the mesh options' refinement): they are exact.
+  const double diag = pattern_diagonal(T);
+  const double shape = options.mesh_shape_bound > 0 ? options.mesh_shape_bound : 0.125;
+  const double edge = options.mesh_max_edge > 0 ? std::min(options.mesh_max_edge * diag, max_edge) : max_edge;
+  FoldMesh M = build_mesh(T, -1, options, [&](const Region& r) { return !rigid_region(r) || options.mesh_shape_bound > 0; }, shape, edge);
+  // Interior Steiner points onto `surface`: the triangle holding the pattern point (the nearest when
+  // rounding leaves it outside all), by barycentric coordinates.
+  std::vector<Eigen::AlignedBox2d> boxes(surface.triangles.size());
+  for (size_t t = 0; t < surface.triangles.size(); ++t)
+    for (int v : surface.triangles[t]) boxes[t].extend(surface.pattern[v]);
+  bool moved = false;
+  for (size_t v = 0; v < M.position.size(); ++v) {
+    if (M.vertex_point[v] >= 0) continue;
+    const Vec2 p = M.pattern[v];
+    double best = -std::numeric_limits<double>::infinity();
+    Vec3 x = M.position[v];
+    for (size_t t = 0; t < surface.triangles.size(); ++t) {
+      if (best >= 0 && !boxes[t].contains(p)) continue;
+      const Tri& tr = surface.triangles[t];
+      const Vec2 a = surface.pattern[tr[0]], b = surface.pattern[tr[1]], c = surface.pattern[tr[2]];
+      const double area = cross2(b - a, c - a);
+      if (!(std::abs(area) > 0)) continue;
+      const double l1 = cross2(c - b, p - b) / area, l2 = cross2(a - c, p - c) / area, l3 = 1 - l1 - l2;
+      const double inside = std::min({l1, l2, l3});
+      if (inside > best) {
+        best = inside;
+        x = l1 * surface.position[tr[0]] + l2 * surface.position[tr[1]] + l3 * surface.position[tr[2]];
+      }
+    }
+    if (std::isfinite(best)) M.position[v] = x, moved = true;
+  }
+  if (moved) reposition(M, M.position, options.flat_angle_degrees);
   return M;
 }
 
@@ -342,6 +394,23 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     R.anchor_error = std::isnan(d) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN() : std::max(R.anchor_error, d);
   }
   R.depth = R.tree.depth;
+  R.greedy_rms_edge_error = compute_stats(R.mesh).rms_edge_error;
+  if (options.polish) {
+    try {
+      FoldMesh m = options.polish_max_edge > 0
+                       ? refined_mesh(R.tree, R.mesh, options.polish_max_edge * pattern_diagonal(R.tree), options)
+                       : R.mesh;
+      const PolishStats P = polish_mesh(m, options);
+      R.polish_iterations = P.iterations;
+      R.polish_added_points = P.added_points;
+      if (P.rms_edge_error < R.greedy_rms_edge_error) {  // the polish has to beat the greedy mesh
+        R.mesh = std::move(m);
+        R.polished = true;
+      }
+    } catch (const std::exception& e) {
+      R.warnings.push_back({Message::Severity::Warning, "polish_failed", std::string("the polish failed: ") + e.what(), -1});
+    }
+  }
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
   if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden

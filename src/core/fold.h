@@ -50,7 +50,12 @@ struct FoldResult {
   double anchor_error = 0;         // largest distance from an anchor to its position; NaN if one was not placed
   int self_intersections = 0;      // pairs of mesh triangles that pass through each other (find_self_intersections)
   std::vector<int> self_intersecting_triangles;
-  double time_ms = 0;              // folding only
+  // The polish (FoldOptions::polish): the greedy mesh's rms edge error (what the fold gives without
+  // it; equal to stats.rms_edge_error when there was no polish), and how it went.
+  bool polished = false;
+  double greedy_rms_edge_error = 0;
+  int polish_iterations = 0, polish_added_points = 0;
+  double time_ms = 0;              // folding only (with the polish, without the self-intersection check)
 };
 
 // Validates, subdivides and triangulates. Never throws on bad input: errors name the problem.
@@ -58,6 +63,12 @@ FoldResult fold(const Scene& scene, const FoldOptions& options);
 
 // The mesh of the recursion cut at `level` (0: no folds; < 0 or >= depth: the full mesh).
 FoldMesh mesh_at_level(const SubdivisionTree& tree, int level, const FoldOptions& options);
+
+// The full-depth mesh with every region that is not rigid refined by CGAL's Delaunay mesher (edges up
+// to max_edge, in pattern units; 20.7° minimum angle away from small input angles), its interior
+// Steiner points placed on `surface` (the same tree's unrefined mesh) at their pattern point: the
+// greedy sheet with more vertices, where the polish starts.
+FoldMesh refined_mesh(const SubdivisionTree& tree, const FoldMesh& surface, double max_edge, const FoldOptions& options);
 
 MeshStats compute_stats(const FoldMesh& mesh);
 

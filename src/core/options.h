@@ -33,6 +33,16 @@ struct FoldOptions {
   // Find the triangles where the folded sheet passes through itself (FoldResult::self_intersections,
   // a warning). The studio leaves it out of its drafts while a drag is in progress.
   bool check_self_intersections = true;
+  // Global polish (after the subdivision): every vertex off the contour is moved to minimise
+  // Σ (L - L̄)² plus polish_bending times a term that keeps the sheet affine across edges that are
+  // not folds (flat pieces flat, creases sharp), by Levenberg-Marquardt (Eigen's sparse Cholesky)
+  // with at most polish_iterations steps. The contour stays exact. With polish_max_edge > 0 the
+  // non-rigid pieces first gain interior points (CGAL refinement in pattern space, edges up to that
+  // share of the pattern diagonal), placed on the greedy sheet.
+  bool polish = false;
+  double polish_max_edge = 0.0;
+  double polish_bending = 0.01;
+  int polish_iterations = 30;
   // Keep a cubic (or kinked fold) only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
   double curved_min_gain = 0.1;
   // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.

@@ -1,0 +1,202 @@
+#include "core/polish.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/geometry.h"
+
+namespace paperfold {
+namespace {
+
+// One affine-deviation term: x_d - (α x_u + β x_v + γ x_c), times `scale`.
+struct Hinge {
+  int d, u, v, c;
+  double alpha, beta, gamma, scale;
+};
+
+// Residuals and their Jacobian over the free vertices' coordinates.
+struct PolishProblem {
+  using JacobianType = Eigen::SparseMatrix<double>;
+  const FoldMesh& mesh;
+  std::vector<int> column;       // per vertex: its first unknown, -1 when fixed
+  std::vector<int> edges;        // edges with a free end
+  std::vector<Hinge> hinges;
+
+  int unknowns;
+
+  int inputs() const { return unknowns; }
+  int values() const { return int(edges.size() + 3 * hinges.size()); }
+
+  Vec3 at(const Eigen::VectorXd& x, int v) const {
+    return column[v] < 0 ? mesh.position[v] : Vec3(x.segment<3>(column[v]));
+  }
+
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const auto [u, v] = mesh.edges[edges[k]];
+      f[k] = (at(x, u) - at(x, v)).norm() - mesh.edge_pattern_length[edges[k]];
+    }
+    const int base = int(edges.size());
+    for (size_t k = 0; k < hinges.size(); ++k) {
+      const Hinge& h = hinges[k];
+      const Vec3 r = h.scale * (at(x, h.d) - h.alpha * at(x, h.u) - h.beta * at(x, h.v) - h.gamma * at(x, h.c));
+      f.segment<3>(base + 3 * k) = r;
+    }
+    return 0;
+  }
+
+  int df(const Eigen::VectorXd& x, JacobianType& J) const {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(edges.size() * 6 + hinges.size() * 12);
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const auto [u, v] = mesh.edges[edges[k]];
+      Vec3 g = at(x, u) - at(x, v);
+      const double L = g.norm();
+      g = L > 0 ? Vec3(g / L) : Vec3::Zero();
+      for (int a = 0; a < 3; ++a) {
+        if (column[u] >= 0) t.emplace_back(int(k), column[u] + a, g[a]);
+        if (column[v] >= 0) t.emplace_back(int(k), column[v] + a, -g[a]);
+      }
+    }
+    const int base = int(edges.size());
+    for (size_t k = 0; k < hinges.size(); ++k) {
+      const Hinge& h = hinges[k];
+      const std::pair<int, double> terms[4] = {{h.d, 1.0}, {h.u, -h.alpha}, {h.v, -h.beta}, {h.c, -h.gamma}};
+      for (const auto& [vertex, w] : terms)
+        if (column[vertex] >= 0)
+          for (int a = 0; a < 3; ++a) t.emplace_back(base + 3 * int(k) + a, column[vertex] + a, h.scale * w);
+    }
+    J.resize(values(), inputs());
+    J.setFromTriplets(t.begin(), t.end());
+    J.makeCompressed();
+    return 0;
+  }
+};
+
+// Levenberg-Marquardt on the normal equations (J^T J + λ diag(J^T J)) δ = -J^T r, solved by Eigen's
+// sparse Cholesky (SimplicialLDLT; the pattern is analysed once). A step is kept when it lowers
+// Σ r²; λ shrinks after a kept step and grows after a refused one. Returns the iterations used.
+// (Eigen's unsupported LevenbergMarquardt with a SparseFunctor factors J by SparseQR and took
+// seconds per step here; Ceres would be a dependency the core may not have.)
+int levenberg_marquardt(const PolishProblem& problem, Eigen::VectorXd& x, int max_iterations) {
+  Eigen::VectorXd r(problem.values()), trial_r(problem.values());
+  problem(x, r);
+  double cost = r.squaredNorm();
+  Eigen::SparseMatrix<double> J, H;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
+  double lambda = 1e-4;
+  int it = 0;
+  for (; it < max_iterations && cost > 0; ++it) {
+    problem.df(x, J);
+    const Eigen::SparseMatrix<double> Jt = J.transpose();
+    H = Jt * J;
+    const Eigen::VectorXd g = Jt * r;
+    if (g.lpNorm<Eigen::Infinity>() < 1e-15) break;
+    const Eigen::VectorXd d = H.diagonal().cwiseMax(1e-12);
+    if (!analysed) solver.analyzePattern(H), analysed = true;
+    bool improved = false;
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      Eigen::SparseMatrix<double> A = H;
+      for (int k = 0; k < A.outerSize(); ++k) A.coeffRef(k, k) += lambda * d[k];
+      solver.factorize(A);
+      if (solver.info() != Eigen::Success) {
+        lambda *= 10;
+        continue;
+      }
+      const Eigen::VectorXd step = solver.solve(-g);
+      const Eigen::VectorXd trial = x + step;
+      problem(trial, trial_r);
+      const double trial_cost = trial_r.squaredNorm();
+      if (std::isfinite(trial_cost) && trial_cost < cost) {
+        const double gain = (cost - trial_cost) / cost;
+        x = trial, r = trial_r, cost = trial_cost, improved = true;
+        lambda = std::max(lambda / 3, 1e-12);
+        if (gain < 1e-10) return it + 1;
+      } else {
+        lambda *= 4;
+      }
+    }
+    if (!improved) break;
+  }
+  return it;
+}
+
+inline long long edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
+}
+
+}  // namespace
+
+PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PolishStats S;
+  for (int p : M.vertex_point) S.added_points += p < 0;
+  S.greedy_rms_edge_error = S.rms_edge_error = compute_stats(M).rms_edge_error;
+  const int nv = int(M.position.size());
+  // Fixed: the boundary (the contour, with the points on its edges).
+  std::vector<char> fixed(nv, 0);
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (M.edge_class[e] == EdgeClass::Boundary) fixed[M.edges[e][0]] = fixed[M.edges[e][1]] = 1;
+  std::vector<int> column(nv, -1);
+  int unknowns = 0;
+  for (int v = 0; v < nv; ++v)
+    if (!fixed[v]) column[v] = unknowns, unknowns += 3, ++S.free_vertices;
+  if (unknowns == 0) return S;
+  std::vector<int> edges;
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (!fixed[M.edges[e][0]] || !fixed[M.edges[e][1]]) edges.push_back(int(e));
+  // Hinges: interior edges that are not folds, from the two triangles beside them.
+  std::unordered_map<long long, std::array<int, 2>> beside;  // opposite vertices
+  for (const Tri& t : M.triangles)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = beside.try_emplace(edge_key(t[k], t[(k + 1) % 3]), std::array<int, 2>{-1, -1});
+      (it->second[0] < 0 ? it->second[0] : it->second[1]) = t[(k + 2) % 3];
+    }
+  std::vector<Hinge> hinges;
+  const double weight = std::sqrt(options.polish_bending);
+  for (size_t e = 0; e < M.edges.size() && weight > 0; ++e) {
+    if (M.edge_class[e] == EdgeClass::Boundary || M.edge_split[e] >= 0) continue;
+    const auto [u, v] = M.edges[e];
+    const auto& [c, d] = beside[edge_key(u, v)];
+    if (c < 0 || d < 0 || (fixed[u] && fixed[v] && fixed[c] && fixed[d])) continue;
+    // d̄ = α ū + β v̄ + γ c̄ with α + β + γ = 1.
+    Eigen::Matrix2d P;
+    P.col(0) = M.pattern[u] - M.pattern[c];
+    P.col(1) = M.pattern[v] - M.pattern[c];
+    if (!(std::abs(P.determinant()) > 1e-300)) continue;
+    const Eigen::Vector2d ab = P.inverse() * (M.pattern[d] - M.pattern[c]);
+    const double alpha = ab[0], beta = ab[1], gamma = 1 - alpha - beta;
+    if (!std::isfinite(alpha) || !std::isfinite(beta)) continue;
+    hinges.push_back({d, u, v, c, alpha, beta, gamma, weight / (1 + std::abs(alpha) + std::abs(beta) + std::abs(gamma))});
+  }
+  PolishProblem problem{M, column, std::move(edges), std::move(hinges), unknowns};
+  Eigen::VectorXd x(unknowns);
+  for (int v = 0; v < nv; ++v)
+    if (column[v] >= 0) x.segment<3>(column[v]) = M.position[v];
+  S.iterations = levenberg_marquardt(problem, x, options.polish_iterations);
+  std::vector<Vec3> position = M.position;
+  for (int v = 0; v < nv; ++v)
+    if (column[v] >= 0) position[v] = x.segment<3>(column[v]);
+  bool finite = true;
+  for (const Vec3& p : position) finite &= p.allFinite();
+  if (finite) {
+    FoldMesh polished = M;
+    reposition(polished, position, options.flat_angle_degrees);
+    const double rms = compute_stats(polished).rms_edge_error;
+    if (rms < S.greedy_rms_edge_error) {
+      M = std::move(polished);
+      S.rms_edge_error = rms;
+    }
+  }
+  S.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return S;
+}
+
+}  // namespace paperfold

@@ -1,0 +1,28 @@
+// The global polish (issue 11; paper §5 names the greedy subdivision's local minima): after the
+// subdivision, the mesh's non-rigid pieces gain interior points, and every vertex off the contour is
+// moved to minimise Σ (L - L̄)² plus a small bending term, by Levenberg-Marquardt over Eigen's
+// sparse Cholesky.
+// The contour stays exact.
+#pragma once
+#include "core/fold.h"
+#include "core/options.h"
+
+namespace paperfold {
+
+struct PolishStats {
+  double greedy_rms_edge_error = 0;  // before (on the refined mesh, at its starting positions)
+  double rms_edge_error = 0;         // after
+  int free_vertices = 0;             // vertices moved (off the contour)
+  int added_points = 0;              // Steiner points of the refinement
+  int iterations = 0;                // Levenberg-Marquardt iterations
+  double time_ms = 0;
+};
+
+// Moves mesh vertices that are not on its boundary (the contour) to lower the length error:
+// residuals L - L̄ on every edge and sqrt(bending) times the deviation from the affine map across
+// every interior edge that is not on a fold (a vertex against the triangle across the edge, in its
+// pattern barycentric coordinates, scaled by their size). Positions, lengths, errors, dihedral angles
+// and classes are updated; when the solver ends no better than it started, the mesh is unchanged.
+PolishStats polish_mesh(FoldMesh& mesh, const FoldOptions& options);
+
+}  // namespace paperfold

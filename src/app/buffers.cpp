@@ -59,7 +59,8 @@ void upload_mesh(App& a) {
     const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth;
     vec4& col = edge_color[e];
     const bool is_crease = c == EdgeClass::Mountain || c == EdgeClass::Valley;
-    const bool bent = s >= 0 && s < int(splits.size()) && (splits[s].kind == SplitKind::Curved || splits[s].kind == SplitKind::Kinked);
+    const bool bent = s >= 0 && s < int(splits.size()) && (splits[s].kind == SplitKind::Curved || splits[s].kind == SplitKind::Kinked ||
+                                                           splits[s].kind == SplitKind::CurvedCrease);
     if (new_fold) {
       col = vec4(kNewFold, 1);
       push_line(l2, pu, pv, col);

@@ -93,6 +93,40 @@ Eigen::Matrix3d rotation(double ax, double ay, double az) {
 
 }  // namespace
 
+// A cylinder of radius R (axis along y) mirrored across the plane pn·x = pd: the crease is a curve in
+// space and in the pattern. The pattern is [-w, w] x [-h, h]; the crease's ends on the border are
+// contour points, as in any real contour of a folded sheet (otherwise a contour edge itself would
+// cut across the crease).
+ExampleScene mirrored_cylinder(const std::string& name, double R, Vec3 pn, double pd, double w, double h, int n) {
+  ExampleScene ex;
+  pn.normalize();
+  auto lift = [R](const Vec2& p) { return Vec3(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R))); };
+  ex.truth = [lift, pn, pd](const Vec2& p) {
+    const Vec3 q = lift(p);
+    const double d = pn.dot(q) - pd;
+    return d > 0 ? Vec3(q - 2 * d * pn) : q;
+  };
+  ex.curved = true;
+  const std::vector<Vec2> corners{{-w, -h}, {w, -h}, {w, h}, {-w, h}};
+  auto side = [&](const Vec2& p) { return pn.dot(lift(p)) - pd; };
+  std::vector<Vec2> ends;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Vec2 a = corners[i], b = corners[(i + 1) % corners.size()];
+    const int K = 400;
+    for (int k = 0; k < K; ++k) {
+      double t0 = double(k) / K, t1 = double(k + 1) / K;
+      if ((side(a + t0 * (b - a)) > 0) == (side(a + t1 * (b - a)) > 0)) continue;
+      for (int it = 0; it < 60; ++it) {
+        const double tm = 0.5 * (t0 + t1);
+        ((side(a + tm * (b - a)) > 0) == (side(a + t0 * (b - a)) > 0) ? t0 : t1) = tm;
+      }
+      ends.push_back(a + 0.5 * (t0 + t1) * (b - a));
+    }
+  }
+  ex.scene = from_truth(name, sample_boundary(corners, ends, n), ex.truth);
+  return ex;
+}
+
 ExampleScene make_example(const std::string& name, int n) {
   ExampleScene ex;
   const double pi = std::numbers::pi;
@@ -143,37 +177,13 @@ ExampleScene make_example(const std::string& name, int n) {
     ex.scene = from_truth(name, sample_boundary(corners, {}, n), ex.truth);
   } else if (name == "curved-fold") {
     // A cylinder mirrored across an oblique plane: the crease is a curve in space and in the pattern.
-    const double R = 1.2;
-    const Vec3 pn = Vec3(0.25, -0.35, 1.0).normalized();
-    const double pd = 0.55;
-    ex.truth = [R, pn, pd](const Vec2& p) {
-      Vec3 q(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R)));
-      double h = pn.dot(q) - pd;
-      return h > 0 ? Vec3(q - 2 * h * pn) : q;
-    };
-    ex.curved = true;
-    // The crease meets the border where h changes sign: those points are contour points, as in any
-    // real contour of a folded sheet (otherwise a contour edge itself would cut across the crease).
-    const std::vector<Vec2> corners{{-1.6, -1}, {1.6, -1}, {1.6, 1}, {-1.6, 1}};
-    auto h = [&](const Vec2& p) {
-      Vec3 q(R * std::sin(p.x() / R), p.y(), R * (1 - std::cos(p.x() / R)));
-      return pn.dot(q) - pd;
-    };
-    std::vector<Vec2> ends;
-    for (size_t i = 0; i < corners.size(); ++i) {
-      const Vec2 a = corners[i], b = corners[(i + 1) % corners.size()];
-      const int K = 400;
-      for (int k = 0; k < K; ++k) {
-        double t0 = double(k) / K, t1 = double(k + 1) / K;
-        if ((h(a + t0 * (b - a)) > 0) == (h(a + t1 * (b - a)) > 0)) continue;
-        for (int it = 0; it < 60; ++it) {
-          double tm = 0.5 * (t0 + t1);
-          ((h(a + tm * (b - a)) > 0) == (h(a + t0 * (b - a)) > 0) ? t0 : t1) = tm;
-        }
-        ends.push_back(a + 0.5 * (t0 + t1) * (b - a));
-      }
-    }
-    ex.scene = from_truth(name, sample_boundary(corners, ends, n), ex.truth);
+    ex = mirrored_cylinder(name, 1.2, Vec3(0.25, -0.35, 1.0), 0.55, 1.6, 1.0, n);
+  } else if (name == "curved-fold-steep") {
+    // Held out of the tuning: a tighter cylinder, a steeper plane, a longer sheet.
+    ex = mirrored_cylinder(name, 0.9, Vec3(0.5, -0.2, 1.0), 0.45, 1.8, 0.8, n);
+  } else if (name == "curved-fold-wide") {
+    // Held out of the tuning: a wide cylinder and a nearly axial plane (a long, gentle crease).
+    ex = mirrored_cylinder(name, 2.0, Vec3(0.1, 0.45, 1.0), 0.5, 1.5, 1.2, n);
   } else if (name == "compressed") {
     // A square whose bottom edge is pushed to 60 % of its length and lifted: the sheet must buckle.
     auto pattern = sample_boundary({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {}, n);

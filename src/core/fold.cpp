@@ -356,7 +356,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     R.tree = build_subdivision(scene, options);
     R.mesh = mesh_at_level(R.tree, -1, options);
     const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
-      return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked;
+      return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked || s.kind == SplitKind::CurvedCrease;
     });
     if (bent && options.compare_straight) {
       // A bent fold has to earn its place: fold again with straight folds only and keep the run
@@ -379,6 +379,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     if (s.kind == SplitKind::Straight) ++R.straight_folds;
     else if (s.kind == SplitKind::Curved) ++R.curved_folds;
     else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
+    else if (s.kind == SplitKind::CurvedCrease) ++R.curved_creases;
   }
   std::vector<char> used(scene.creases.size(), 0);
   for (const PrescribedEdge& e : R.tree.prescribed)

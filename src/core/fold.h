@@ -46,6 +46,7 @@ struct FoldResult {
   FoldMesh mesh;                   // the full-depth mesh
   MeshStats stats;
   int straight_folds = 0, curved_folds = 0, kinked_folds = 0, depth = 0;
+  int curved_creases = 0;          // folds curved in the pattern too (SplitKind::CurvedCrease)
   int prescribed_creases = 0;      // scene creases that became folds
   double anchor_error = 0;         // largest distance from an anchor to its position; NaN if one was not placed
   int self_intersections = 0;      // pairs of mesh triangles that pass through each other (find_self_intersections)

@@ -22,6 +22,11 @@ struct FoldOptions {
   bool edge_search = true;
   // Insert cubic curved folds where every chord is compressed (paper §3.2).
   bool curved_folds = true;
+  // Also try a crease curved in the pattern (a cubic pattern path fitted with the cubic 3D path) where
+  // every chord is compressed; kept only if it lowers E by curved_crease_min_gain against the best
+  // straight, kinked or cubic candidate.
+  bool curved_creases = false;
+  double curved_crease_min_gain = 0.1;
   // Also try a kinked fold (one free interior point) where every chord is compressed; the candidate
   // with the lowest E wins.
   bool kinked_folds = true;

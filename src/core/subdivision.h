@@ -12,9 +12,11 @@ namespace paperfold {
 
 // Straight: the 3D fold is the chord. Curved: a cubic (paper §3.2). Kinked: two straight pieces
 // meeting at one free point (a straight pattern segment crossing one sharp crease).
+// CurvedCrease: curved in the pattern too (a cubic pattern path with the cubic 3D path, fitted
+// together; issue 11).
 // Prescribed: a crease the scene gives (its polyline through the crease graph's points). Anchored: a
 // straight pattern segment through a free anchor, bent there (two straight 3D pieces).
-enum class SplitKind { Straight = 0, Curved = 1, Kinked = 2, Prescribed = 3, Anchored = 4 };
+enum class SplitKind { Straight = 0, Curved = 1, Kinked = 2, Prescribed = 3, Anchored = 4, CurvedCrease = 5 };
 
 // Why a region was not split further.
 enum class StopReason { Split = 0, Triangle, Planar, Small, NoGain, DepthLimit, SplitBudget, NoChord };
@@ -42,6 +44,8 @@ struct Split {
   double error_after = 0;        // E of both sides' triangulations with the fold
   Vec3 cubic_a = Vec3::Zero();   // c(s) = P0 + s (P1 - P0) + s (1 - s) (a + b s) for curved folds
   Vec3 cubic_b = Vec3::Zero();
+  // Curved creases: the pattern path's bulge, p̄(s) = Ā + s (B̄ - Ā) + s (1 - s) (α + β s) n̄.
+  double crease_alpha = 0, crease_beta = 0;
 };
 
 // A prescribed crease edge between two tree points, with the assignment and angle the scene gives.

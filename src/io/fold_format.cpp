@@ -410,11 +410,15 @@ std::string mesh_to_fold(const FoldMesh& M, const SubdivisionTree& T, const std:
       poly.push_back(it == vertex_of_point.end() ? -1 : it->second);
     }
     ojson entry = {{"level", s.level}, {"kind", to_string(s.kind)}, {"polyline", std::move(poly)}};
-    if (s.kind == SplitKind::Curved) {
+    if (s.kind == SplitKind::Curved || s.kind == SplitKind::CurvedCrease) {
       entry["cubic"] = {{"form", "c(s) = P0 + s (P1 - P0) + s (1 - s) (a + b s)"},
                         {"a", {s.cubic_a.x(), s.cubic_a.y(), s.cubic_a.z()}},
                         {"b", {s.cubic_b.x(), s.cubic_b.y(), s.cubic_b.z()}}};
     }
+    if (s.kind == SplitKind::CurvedCrease)  // the pattern path, n the chord's left unit normal
+      entry["pattern_cubic"] = {{"form", "p(s) = Q0 + s (Q1 - Q0) + s (1 - s) (alpha + beta s) n"},
+                                {"alpha", s.crease_alpha},
+                                {"beta", s.crease_beta}};
     splits.push_back(std::move(entry));
   }
   ojson folded_coords = ojson::array();

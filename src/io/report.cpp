@@ -19,6 +19,9 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["mean_rel_edge_error"] = S.mean_rel_edge_error;
   j["max_rel_edge_error"] = S.max_rel_edge_error;
   j["rms_edge_error"] = S.rms_edge_error;
+  // The error before the polish (the greedy subdivision's mesh): the same as rms_edge_error without it.
+  const bool full = &mesh == &R.mesh;
+  j["greedy_rms_edge_error"] = full ? R.greedy_rms_edge_error : S.rms_edge_error;
   j["area_ratio"] = S.area_ratio;
   j["time_ms"] = R.time_ms;
   j["warnings"] = nlohmann::json::array();
@@ -26,7 +29,9 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["kinked_folds"] = R.kinked_folds;
   j["prescribed_creases"] = R.prescribed_creases;
   j["anchor_error"] = std::isnan(R.anchor_error) ? nlohmann::json(nullptr) : nlohmann::json(R.anchor_error);
-  j["self_intersections"] = &mesh == &R.mesh ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
+  j["curved_creases"] = R.curved_creases;
+  j["polished"] = full && R.polished;
+  j["self_intersections"] = full ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

@@ -1,0 +1,38 @@
+// A crease curved in the pattern as well as in space (issue 11: a real curved crease is curved in
+// the pattern too). Its pattern path is a cubic with fixed ends, bulging off the chord along the
+// chord's normal n̄:  p̄(s) = Ā + s (B̄ - Ā) + s (1 - s) (α + β s) n̄,
+// and its 3D path the cubic of paper §3.2:  c(s) = P0 + s (P1 - P0) + s (1 - s) (a + b s).
+// Both are fitted on one E = Σ (L - L̄)² over the two sides' triangulations, whose rest lengths L̄
+// now move with the pattern path. The path is a graph over the chord, so it cannot cross itself.
+#pragma once
+#include <vector>
+
+#include "core/types.h"
+
+namespace paperfold {
+
+struct CreaseProblem {
+  Vec2 q0, q1;                 // pattern ends (fixed)
+  Vec3 p0, p1;                 // 3D ends (fixed)
+  std::vector<double> s;       // shares of the free samples, increasing in (0, 1)
+  std::vector<Vec2> fixed2;    // the other points (the region's border), pattern
+  std::vector<Vec3> fixed3;    // and 3D
+  // Edges with a sample end: i >= 0 names fixed point i, i < 0 sample -i - 1.
+  std::vector<EdgeIds> edges;
+  double fixed_error = 0;      // Σ (L - L̄)² over the edges between fixed points
+  double regularization = 1e-8;
+};
+
+struct CreaseFit {
+  double alpha = 0, beta = 0;  // pattern bulge (lengths, along n̄)
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+  double error = 0;            // E at the solution, on the problem's edges (without regularization)
+};
+
+Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double beta, double s);
+
+// Levenberg-Marquardt (Eigen, forward-difference Jacobian) over the eight coefficients, from `start`
+// and from it with the pattern bulge α moved by ±bulge; the lowest E wins.
+CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start, double bulge, int max_iterations);
+
+}  // namespace paperfold

@@ -1,0 +1,106 @@
+// The global polish and the creases curved in the pattern (issue 11).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/examples.h"
+#include "core/fold.h"
+#include "core/geometry.h"
+#include "core/polish.h"
+#include "support/truth.h"
+
+using namespace paperfold;
+
+namespace {
+FoldOptions quiet() {
+  FoldOptions o;
+  o.check_self_intersections = false;
+  return o;
+}
+}  // namespace
+
+// The polish lowers the rms edge error where the greedy fold leaves some, keeps every contour point
+// where the scene puts it, and leaves a valid mesh; the greedy error is kept in the result.
+TEST(Polish, LowersTheErrorAndKeepsTheContourExact) {
+  for (const char* name : {"curved-fold", "compressed"}) {
+    const ExampleScene ex = make_example(name, 48);
+    const FoldResult G = fold(ex.scene, quiet());
+    FoldOptions o = quiet();
+    o.polish = true;
+    const FoldResult P = fold(ex.scene, o);
+    ASSERT_TRUE(P.ok) << name;
+    EXPECT_TRUE(P.polished) << name;
+    EXPECT_DOUBLE_EQ(P.greedy_rms_edge_error, G.stats.rms_edge_error) << name;
+    EXPECT_LT(P.stats.rms_edge_error, 0.99 * G.stats.rms_edge_error) << name;
+    for (size_t i = 0; i < ex.scene.contour.size(); ++i)
+      EXPECT_EQ(P.mesh.position[i], ex.scene.contour[i]) << name << " point " << i;
+    EXPECT_EQ(test_support::mesh_invariant_problem(P.mesh), "") << name;
+    EXPECT_EQ(test_support::fold_edges_problem(P.tree, P.mesh, -1), "") << name;
+    EXPECT_GT(P.polish_iterations, 0) << name;
+  }
+}
+
+// Where the greedy fold is already exact (the ruled isometries) the polish has nothing to gain and
+// must not move the sheet away from its truth; without the polish the greedy error is the error.
+TEST(Polish, NeverMovesARuledSheetFromItsTruth) {
+  for (const char* name : {"oblique-fold", "accordion", "cylinder", "cone", "star-cylinder"}) {
+    const ExampleScene ex = make_example(name, 64);
+    const FoldResult G = fold(ex.scene, quiet());
+    EXPECT_FALSE(G.polished);
+    EXPECT_DOUBLE_EQ(G.greedy_rms_edge_error, G.stats.rms_edge_error) << name;
+    FoldOptions o = quiet();
+    o.polish = true;
+    const FoldResult P = fold(ex.scene, o);
+    ASSERT_TRUE(P.ok) << name;
+    EXPECT_LE(P.stats.rms_edge_error, G.stats.rms_edge_error) << name;
+    EXPECT_LE(test_support::truth_distance(P.mesh, ex.truth).max, test_support::truth_distance(G.mesh, ex.truth).max + 1e-9)
+        << name;
+  }
+}
+
+// With refinement, the new points start on the greedy sheet; when the refined mesh ends no better
+// than the greedy one, the greedy mesh is kept (the polish has to earn its place).
+TEST(Polish, RefinedStartLiesOnTheGreedySheetAndALosingPolishIsDropped) {
+  const ExampleScene ex = make_example("curved-fold", 48);
+  const FoldResult G = fold(ex.scene, quiet());
+  FoldOptions o = quiet();
+  o.polish_max_edge = 0.05;
+  const FoldMesh refined = refined_mesh(G.tree, G.mesh, 0.05 * 3.77, o);
+  EXPECT_GT(refined.position.size(), G.mesh.position.size() + 50);
+  EXPECT_EQ(test_support::mesh_invariant_problem(refined), "");
+  // Same surface: the refined sheet is the greedy sheet sampled at more points.
+  EXPECT_LT(test_support::truth_distance(refined, ex.truth).max, test_support::truth_distance(G.mesh, ex.truth).max + 0.01);
+  o.polish = true;
+  const FoldResult P = fold(ex.scene, o);
+  ASSERT_TRUE(P.ok);
+  EXPECT_LE(P.stats.rms_edge_error, G.stats.rms_edge_error);
+  if (!P.polished) EXPECT_EQ(P.mesh.position.size(), G.mesh.position.size());
+}
+
+// A crease curved in the pattern: on the 34-point curved fold it replaces the kinked folds, its
+// pattern samples leave the chord, its polyline is made of mesh edges, and the sheet comes nearer
+// its truth (1.9 % against 2.9 % of the diagonal) with the area error from 1.1 % to 0.4 %.
+TEST(CurvedCrease, BendsInThePatternAndBringsTheCurvedFoldNearerItsTruth) {
+  const ExampleScene ex = make_example("curved-fold", 34);
+  const FoldResult G = fold(ex.scene, quiet());
+  FoldOptions o = quiet();
+  o.curved_creases = true;
+  const FoldResult C = fold(ex.scene, o);
+  ASSERT_TRUE(C.ok);
+  EXPECT_EQ(G.curved_creases, 0);
+  ASSERT_GE(C.curved_creases, 1);
+  for (const Split& s : C.tree.splits) {
+    if (s.kind != SplitKind::CurvedCrease) continue;
+    ASSERT_GE(s.polyline.size(), 3u);
+    const Vec2 a = C.tree.pattern[s.polyline.front()], b = C.tree.pattern[s.polyline.back()];
+    double off = 0;
+    for (size_t k = 1; k + 1 < s.polyline.size(); ++k) off = std::max(off, std::abs(cross2(b - a, C.tree.pattern[s.polyline[k]] - a)) / (b - a).norm());
+    EXPECT_GT(off, 1e-3 * (b - a).norm()) << "the pattern path leaves the chord";
+    EXPECT_NE(s.crease_alpha, 0.0);
+  }
+  EXPECT_EQ(test_support::mesh_invariant_problem(C.mesh), "");
+  EXPECT_EQ(test_support::fold_edges_problem(C.tree, C.mesh, -1), "");
+  const double dg = test_support::truth_distance(G.mesh, ex.truth).max, dc = test_support::truth_distance(C.mesh, ex.truth).max;
+  EXPECT_LT(dc, 0.8 * dg);
+  EXPECT_LT(std::abs(C.stats.area_ratio - 1), std::abs(G.stats.area_ratio - 1));
+}

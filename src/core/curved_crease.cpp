@@ -3,6 +3,7 @@
 #include <unsupported/Eigen/LevenbergMarquardt>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 

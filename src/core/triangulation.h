@@ -6,11 +6,14 @@
 
 namespace paperfold {
 
-// Edges of the Delaunay triangulation of points in convex position (a region, no interior points).
+// Edges of the Delaunay triangulation of points in convex position (a region, no interior points),
+// each {low, high}, sorted: CGAL's own order differed between calls on the same points (its handles
+// compare by address), and sums over the edges then differed in the last bit, enough to change a
+// greedy choice downstream.
 std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points);
 
 // Edges of the constrained Delaunay triangulation of a simple polygon (its border and the diagonals
-// inside it; no interior points). The same as delaunay_edges for a convex polygon.
+// inside it; no interior points), sorted the same way. The same as delaunay_edges for a convex polygon.
 std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon);
 
 struct PlanarMesh {

@@ -63,8 +63,10 @@ std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points) {
   for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
     auto f = e->first;
     int i = e->second;
-    out.push_back({f->vertex(f->cw(i))->info(), f->vertex(f->ccw(i))->info()});
+    const int u = f->vertex(f->cw(i))->info(), v = f->vertex(f->ccw(i))->info();
+    out.push_back({std::min(u, v), std::max(u, v)});
   }
+  std::sort(out.begin(), out.end());  // canonical: CGAL's own order differs between calls
   return out;
 }
 
@@ -92,9 +94,10 @@ std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon) {
     for (int k = 0; k < 3; ++k) {
       const int u = f->vertex(f->cw(k))->info().id, v = f->vertex(f->ccw(k))->info().id;
       if (u < 0 || v < 0 || !seen.emplace(std::min(u, v), std::max(u, v)).second) continue;
-      out.push_back({u, v});
+      out.push_back({std::min(u, v), std::max(u, v)});
     }
   }
+  std::sort(out.begin(), out.end());  // canonical, as above
   return out;
 }
 

@@ -104,3 +104,25 @@ TEST(CurvedCrease, BendsInThePatternAndBringsTheCurvedFoldNearerItsTruth) {
   EXPECT_LT(dc, 0.8 * dg);
   EXPECT_LT(std::abs(C.stats.area_ratio - 1), std::abs(G.stats.area_ratio - 1));
 }
+
+// Folding is deterministic: the same scene folded again and again in one process gives the same
+// sheet, with the bent-fold candidates, the creases curved in the pattern and the polish. (The
+// triangulations' edges came in an order that differed between calls; the 48-point compressed
+// sheet then had 105 or 106 vertices. They are sorted now.)
+TEST(Polish, RepeatedFoldsGiveTheSameSheet) {
+  for (const char* name : {"compressed", "curved-fold"}) {
+    const ExampleScene ex = make_example(name, 48);
+    for (int variant = 0; variant < 3; ++variant) {
+      FoldOptions o = quiet();
+      o.curved_creases = variant == 1;
+      o.polish = variant == 2;
+      const FoldResult first = fold(ex.scene, o);
+      for (int k = 0; k < 6; ++k) {
+        const FoldResult again = fold(ex.scene, o);
+        ASSERT_EQ(again.mesh.position.size(), first.mesh.position.size()) << name << " " << variant;
+        EXPECT_EQ(again.stats.rms_edge_error, first.stats.rms_edge_error) << name << " " << variant;
+        EXPECT_EQ(again.mesh.position, first.mesh.position) << name << " " << variant;
+      }
+    }
+  }
+}

@@ -5,6 +5,9 @@
 #include "core/animation.h"
 #include "core/examples.h"
 #include "core/fold.h"
+#include "core/polish.h"
+
+#include <Eigen/Geometry>
 #include "core/self_intersection.h"
 #include "editor/editor.h"
 
@@ -121,3 +124,31 @@ BENCHMARK(BM_AnimateRollingCylinder)->Arg(128)->Arg(512)->Unit(benchmark::kMilli
 BENCHMARK(BM_AnimateOpeningAccordion)->Arg(128)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
+
+// The polish alone (issue 11's target: under 50 ms for 2,000 vertices), on the greedy mesh of a
+// strongly compressed sheet and on a curved fold whose non-rigid pieces were refined first.
+static void polish_of(benchmark::State& st, const char* name, double max_edge) {
+  FoldOptions o;
+  o.check_self_intersections = false;
+  const ExampleScene ex = make_example(name, int(st.range(0)));
+  const FoldResult R = fold(ex.scene, o);
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : ex.scene.pattern) box.extend(p);
+  const FoldMesh start = max_edge > 0 ? refined_mesh(R.tree, R.mesh, max_edge * box.diagonal().norm(), o) : R.mesh;
+  PolishStats P;
+  for (auto _ : st) {
+    FoldMesh m = start;
+    P = polish_mesh(m, o);
+    benchmark::DoNotOptimize(m.position.data());
+  }
+  st.counters["vertices"] = double(start.position.size());
+  st.counters["free"] = P.free_vertices;
+  st.counters["iterations"] = P.iterations;
+  st.counters["rms_before"] = P.greedy_rms_edge_error;
+  st.counters["rms_after"] = P.rms_edge_error;
+  st.counters["fold_ms"] = R.time_ms;
+}
+static void BM_PolishCompressed(benchmark::State& st) { polish_of(st, "compressed", 0); }
+static void BM_PolishCurvedRefined(benchmark::State& st) { polish_of(st, "curved-fold", 0.01); }
+BENCHMARK(BM_PolishCompressed)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PolishCurvedRefined)->Arg(512)->Unit(benchmark::kMillisecond);

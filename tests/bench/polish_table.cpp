@@ -2,7 +2,7 @@
 // compressed examples (and the ruled ones, whose truth the polish must not move away from), with
 // the rms edge error of each, their ratio, the surface distance to the exact isometry where one is
 // known, and the times.
-//   build/tests/polish_table [points...]   (default: 48 128 512)
+//   build/tests/polish_table [--refine E] [points...]   (default: 48 128 512; E is polish_max_edge)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -16,7 +16,11 @@ using namespace paperfold;
 
 int main(int argc, char** argv) {
   std::vector<int> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  double max_edge = 0;  // --refine E: polish_max_edge
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--refine" && i + 1 < argc) max_edge = std::atof(argv[++i]);
+    else sizes.push_back(std::atoi(argv[i]));
+  }
   if (sizes.empty()) sizes = {48, 128, 512};
   std::printf("| scene | n | verts greedy / polished | rms greedy | rms polished | ratio | surface max greedy / polished | area err greedy / polished | iterations | ms greedy / polished |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -28,6 +32,7 @@ int main(int argc, char** argv) {
       o.check_self_intersections = false;
       const FoldResult G = fold(ex.scene, o);
       o.polish = true;
+      o.polish_max_edge = max_edge;
       const FoldResult P = fold(ex.scene, o);
       if (!G.ok || !P.ok) {
         std::printf("| %s | %d | rejected |\n", name.c_str(), n);

@@ -33,6 +33,7 @@ constexpr OptionLabel kOptionLabels[] = {
     {"curved_creases", "creases curved in the pattern", false},
     {"curved_crease_min_gain", "curved crease min gain %", true},
     {"check_self_intersections", "find self-intersections", false},
+    {"intersection_free_ratio", "prefer no crossing up to (x error)", false},
     {"polish", "polish (move inner vertices)", false},
     {"polish_max_edge", "polish: refine to edge %", true},
     {"polish_bending", "polish: bending weight", false},

@@ -365,7 +365,15 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
       straight.curved_folds = straight.kinked_folds = false;
       SubdivisionTree t = build_subdivision(scene, straight);
       FoldMesh m = mesh_at_level(t, -1, straight);
-      if (compute_stats(m).rms_edge_error < compute_stats(R.mesh).rms_edge_error) {
+      const double bent_rms = compute_stats(R.mesh).rms_edge_error, straight_rms = compute_stats(m).rms_edge_error;
+      bool take = straight_rms < bent_rms;
+      // A sheet that does not pass through itself is preferred to one that does, when its error
+      // is within the option's ratio of the other's (issue 11).
+      if (!take && options.check_self_intersections && options.intersection_free_ratio > 1 &&
+          straight_rms <= options.intersection_free_ratio * bent_rms && find_self_intersections(R.mesh, &R.tree).pairs > 0 &&
+          find_self_intersections(m, &t).pairs == 0)
+        take = true, R.preferred_intersection_free = true;
+      if (take) {
         R.tree = std::move(t);
         R.mesh = std::move(m);
       }

@@ -51,6 +51,7 @@ struct FoldResult {
   double anchor_error = 0;         // largest distance from an anchor to its position; NaN if one was not placed
   int self_intersections = 0;      // pairs of mesh triangles that pass through each other (find_self_intersections)
   std::vector<int> self_intersecting_triangles;
+  bool preferred_intersection_free = false;  // the straight-only fold was taken for having none
   // The polish (FoldOptions::polish): the greedy mesh's rms edge error (what the fold gives without
   // it; equal to stats.rms_edge_error when there was no polish), and how it went.
   bool polished = false;

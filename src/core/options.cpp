@@ -29,6 +29,8 @@ const OptionField kFields[] = {
      OptionField::Type::Bool, 0, 1, PF_B(ignore_creases)},
     {"check_self_intersections", "Look for triangles where the folded sheet passes through itself (report and warning).",
      OptionField::Type::Bool, 0, 1, PF_B(check_self_intersections)},
+    {"intersection_free_ratio", "Keep the straight-only fold when the bent one passes through itself and it does not, if its rms error is at most this many times the other's (1: never).",
+     OptionField::Type::Double, 1, 1e6, PF_D(intersection_free_ratio)},
     {"polish", "After the subdivision, add interior points and move every vertex off the contour to lower the edge length error.",
      OptionField::Type::Bool, 0, 1, PF_B(polish)},
     {"polish_max_edge", "Polish: first refine the non-rigid pieces to edges of this share of the pattern diagonal (0: no new points).",

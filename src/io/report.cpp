@@ -31,6 +31,7 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["anchor_error"] = std::isnan(R.anchor_error) ? nlohmann::json(nullptr) : nlohmann::json(R.anchor_error);
   j["curved_creases"] = R.curved_creases;
   j["polished"] = full && R.polished;
+  j["preferred_intersection_free"] = full && R.preferred_intersection_free;
   j["self_intersections"] = full ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
   j["level"] = level;
   j["edges"] = S.edges;

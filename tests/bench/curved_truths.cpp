@@ -39,7 +39,6 @@ int main(int argc, char** argv) {
                        ex.scene.pattern[(i + 1) % ex.scene.pattern.size()].x() * ex.scene.pattern[i].y());
       for (int v = 0; v < 3; ++v) {
         FoldOptions o;
-        o.check_self_intersections = false;
         variants[v].set(o);
         const FoldResult R = fold(ex.scene, o);
         if (!R.ok) continue;

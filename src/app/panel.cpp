@@ -33,7 +33,7 @@ constexpr OptionLabel kOptionLabels[] = {
     {"curved_creases", "creases curved in the pattern", false},
     {"curved_crease_min_gain", "curved crease min gain %", true},
     {"check_self_intersections", "find self-intersections", false},
-    {"intersection_free_ratio", "prefer no crossing up to (x error)", false},
+    {"intersection_free_ratio", "no-crossing error ratio", false},
     {"polish", "polish (move inner vertices)", false},
     {"polish_max_edge", "polish: refine to edge %", true},
     {"polish_bending", "polish: bending weight", false},
@@ -335,21 +335,29 @@ void panel(App& a) {
     // Of what is shown: the level's mesh and folds when the recursion is cut.
     const MeshStats& s = a.shown_stats;
     const bool cut = a.stepper.level < a.stepper.depth;
-    int folds[5] = {0, 0, 0, 0, 0};  // by SplitKind
+    int folds[6] = {0, 0, 0, 0, 0, 0};  // by SplitKind
     for (const Split& sp : a.result.tree.splits)
-      if (!cut || sp.level <= a.stepper.level) ++folds[int(sp.kind)];
+      if ((!cut || sp.level <= a.stepper.level) && int(sp.kind) >= 0 && int(sp.kind) < 6) ++folds[int(sp.kind)];
     if (cut) ImGui::Text("level %d of %d", a.stepper.level, a.result.depth);
     if (!a.scene.creases.empty() || !a.scene.anchors.empty())
       ImGui::TextWrapped("scene: %zu creases (%d folded), %zu anchors%s", a.scene.creases.size(), a.result.prescribed_creases,
                          a.scene.anchors.size(), a.options.ignore_creases ? " - ignored" : "");
-    ImGui::TextWrapped("vertices %d, triangles %d", s.vertices, s.triangles);
+    // Creases curved in the pattern go on the short first line, only when there are some.
+    if (const int cc = folds[int(SplitKind::CurvedCrease)]; cc > 0)
+      ImGui::TextWrapped("vertices %d, triangles %d; %d curved in 2D", s.vertices, s.triangles, cc);
+    else
+      ImGui::TextWrapped("vertices %d, triangles %d", s.vertices, s.triangles);
     if (folds[3] + folds[4] > 0)
       ImGui::TextWrapped("folds: %d prescribed, %d through anchors, %d straight, %d curved, %d kinked; depth %d", folds[3],
                          folds[4], folds[0], folds[1], folds[2], a.result.depth);
     else
       ImGui::TextWrapped("folds: %d straight, %d curved, %d kinked; depth %d", folds[0], folds[1], folds[2], a.result.depth);
     ImGui::TextWrapped("edge error: mean %.3f %%, max %.3f %%", 100 * s.mean_rel_edge_error, 100 * s.max_rel_edge_error);
-    ImGui::TextWrapped("area ratio %.4f, fold %.2f ms", s.area_ratio, a.result.time_ms);
+    if (a.result.polished && !cut)
+      ImGui::TextWrapped("area %.4f, %.1f ms, polished %.2g<-%.2g", s.area_ratio, a.result.time_ms, s.rms_edge_error,
+                         a.result.greedy_rms_edge_error);
+    else
+      ImGui::TextWrapped("area ratio %.4f, fold %.2f ms", s.area_ratio, a.result.time_ms);
   }
   if (a.worker.busy()) ImGui::TextColored(ImVec4(0.2f, 0.5f, 0.9f, 1), "folding... %c", "|/-\\"[int(ImGui::GetTime() * 8) % 4]);
   // Warnings and errors of the sheet on screen, each with "show" when it names a point or an edge.

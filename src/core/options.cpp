@@ -31,7 +31,7 @@ const OptionField kFields[] = {
      OptionField::Type::Bool, 0, 1, PF_B(check_self_intersections)},
     {"intersection_free_ratio", "Keep the straight-only fold when the bent one passes through itself and it does not, if its rms error is at most this many times the other's (1: never).",
      OptionField::Type::Double, 1, 1e6, PF_D(intersection_free_ratio)},
-    {"polish", "After the subdivision, add interior points and move every vertex off the contour to lower the edge length error.",
+    {"polish", "After the subdivision, move every vertex off the contour to lower the edge length error (polish_max_edge > 0: add interior points first).",
      OptionField::Type::Bool, 0, 1, PF_B(polish)},
     {"polish_max_edge", "Polish: first refine the non-rigid pieces to edges of this share of the pattern diagonal (0: no new points).",
      OptionField::Type::Double, 0, 1, PF_D(polish_max_edge)},

@@ -6,8 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "core/curved_fold.h"
+#include "core/geometry.h"
+#include "core/polygon.h"
+#include "core/triangulation.h"
 
 namespace paperfold {
 
@@ -77,6 +81,84 @@ CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, doub
   }
   best.error += P.fixed_error;
   return best;
+}
+
+bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                           double alpha, double beta, double spacing, CreaseProblem& P) {
+  const int m = int(P2.size());
+  const int N = int(s.size()) + 1;
+  P = CreaseProblem{};
+  P.q0 = P2[ia];
+  P.q1 = P2[ib];
+  P.p0 = P3[ia];
+  P.p1 = P3[ib];
+  P.s = s;
+  P.fixed2 = P2;
+  P.fixed3 = P3;
+  std::vector<Vec2> path{P.q0};
+  for (double t : s) path.push_back(crease_pattern_point(P.q0, P.q1, alpha, beta, t));
+  path.push_back(P.q1);
+  const double tol = 1e-9 * spacing;
+  for (size_t k = 1; k + 1 < path.size(); ++k)
+    if (point_in_polygon(P2, path[k], 1e-3 * spacing) <= 0) return false;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {  // no crossing of a border edge away from the ends
+    for (int i = 0; i < m; ++i) {
+      const int j = (i + 1) % m;
+      const bool at_start = k == 0 && (i == ia || j == ia);
+      const bool at_end = k + 2 == path.size() && (i == ib || j == ib);
+      if (at_start || at_end) continue;
+      const Vec2 &a = path[k], &b = path[k + 1], &p = P2[i], &q = P2[j];
+      const double d1 = cross2(b - a, p - a), d2 = cross2(b - a, q - a), d3 = cross2(q - p, a - p), d4 = cross2(q - p, b - p);
+      if (((d1 > tol && d2 < -tol) || (d1 < -tol && d2 > tol)) && ((d3 > tol && d4 < -tol) || (d3 < -tol && d4 > tol)))
+        return false;
+    }
+  }
+  // Side polygons in local ids: border point i >= 0, sample k as -(k + 1) (path[k + 1]).
+  std::vector<int> sideA, sideB;
+  for (int i = ia;; i = (i + 1) % m) { sideA.push_back(i); if (i == ib) break; }
+  for (int k = N - 1; k >= 1; --k) sideA.push_back(-k);
+  for (int i = ib;; i = (i + 1) % m) { sideB.push_back(i); if (i == ia) break; }
+  for (int k = 1; k < N; ++k) sideB.push_back(-k);
+  auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2[id] : path[-id]; };
+  std::set<std::pair<int, int>> seen;
+  for (const auto* side : {&sideA, &sideB}) {
+    std::vector<Vec2> pts;
+    for (int id : *side) pts.push_back(pos2(id));
+    for (const auto& e : polygon_edges(pts)) {
+      const int u = (*side)[e[0]], v = (*side)[e[1]];
+      if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
+      if (u >= 0 && v >= 0) {
+        const double l = (P3[u] - P3[v]).norm() - (P2[u] - P2[v]).norm();
+        P.fixed_error += l * l;
+      } else {
+        P.edges.push_back({u, v});
+      }
+    }
+  }
+  const double scale = spacing * spacing;
+  P.regularization = 1e-8 * scale / (scale + 1.0);
+  return true;
+}
+
+double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out) {
+  CreaseFit fit;
+  fit.a = a;
+  fit.b = b;
+  const double d2 = (P2[ia] - P2[ib]).norm();
+  double bulge = 0.1 * d2;
+  CreaseProblem P;
+  for (int round = 0; round < 2; ++round) {
+    if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P)) return std::numeric_limits<double>::infinity();
+    fit = fit_curved_crease(P, fit, bulge, max_iterations);
+    bulge *= 0.25;
+  }
+  if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P)) return std::numeric_limits<double>::infinity();
+  Eigen::VectorXd x(8);
+  x << fit.alpha, fit.beta, fit.a, fit.b;
+  out = fit;
+  out.error = edge_error(P, x) + P.fixed_error;
+  return out.error;
 }
 
 }  // namespace paperfold

@@ -35,4 +35,17 @@ Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double b
 // and from it with the pattern bulge α moved by ±bulge; the lowest E wins.
 CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start, double bulge, int max_iterations);
 
+// The problem of a crease curved in the pattern across a region (pattern P2, 3D P3, counter-clockwise)
+// from its vertex ia to its vertex ib, with samples at shares s on the path of bulge (alpha, beta):
+// the edges of both sides' constrained Delaunay triangulations with the samples there. False when the
+// path leaves the region or crosses its border between its ends. `spacing` is the contour spacing.
+bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                           double alpha, double beta, double spacing, CreaseProblem& problem);
+
+// Fits a crease curved in the pattern from the 3D cubic (a, b) and the straight path, in two rounds
+// (the second on the sides' triangulation of the first round's path). Returns E on the final path's
+// own triangulation, also in out.error (infinite when no admissible path was found).
+double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out);
+
 }  // namespace paperfold

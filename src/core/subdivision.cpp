@@ -373,90 +373,6 @@ class Builder {
     return P;
   }
 
-  // The problem of a crease curved in the pattern along chord c (vertex ends), its samples at shares
-  // s on the pattern path of bulge (alpha, beta): the sides' constrained Delaunay triangulations with
-  // the samples there. False when the path leaves the region or touches its border between its ends.
-  bool crease_problem(const Chord& c, const std::vector<double>& s, double alpha, double beta, CreaseProblem& P) const {
-    const int m = int(P2_.size());
-    const int N = int(s.size()) + 1;
-    P = CreaseProblem{};
-    P.q0 = P2_[c.a.edge];
-    P.q1 = P2_[c.b.edge];
-    P.p0 = P3_[c.a.edge];
-    P.p1 = P3_[c.b.edge];
-    P.s = s;
-    P.fixed2 = P2_;
-    P.fixed3 = P3_;
-    std::vector<Vec2> path{P.q0};
-    for (double t : s) path.push_back(crease_pattern_point(P.q0, P.q1, alpha, beta, t));
-    path.push_back(P.q1);
-    const double tol = 1e-9 * spacing_;
-    for (size_t k = 1; k + 1 < path.size(); ++k)
-      if (point_in_polygon(P2_, path[k], 1e-3 * spacing_) <= 0) return false;
-    for (size_t k = 0; k + 1 < path.size(); ++k) {  // no crossing of a border edge away from the ends
-      for (int i = 0; i < m; ++i) {
-        const int j = (i + 1) % m;
-        const bool at_start = k == 0 && (i == c.a.edge || j == c.a.edge);
-        const bool at_end = k + 2 == path.size() && (i == c.b.edge || j == c.b.edge);
-        if (at_start || at_end) continue;
-        const Vec2 &a = path[k], &b = path[k + 1], &p = P2_[i], &q = P2_[j];
-        const double d1 = cross2(b - a, p - a), d2 = cross2(b - a, q - a), d3 = cross2(q - p, a - p), d4 = cross2(q - p, b - p);
-        if (((d1 > tol && d2 < -tol) || (d1 < -tol && d2 > tol)) && ((d3 > tol && d4 < -tol) || (d3 < -tol && d4 > tol)))
-          return false;
-      }
-    }
-    std::vector<int> sideA, sideB;
-    for (int i = c.a.edge;; i = (i + 1) % m) { sideA.push_back(i); if (i == c.b.edge) break; }
-    for (int k = N - 1; k >= 1; --k) sideA.push_back(-k);
-    for (int i = c.b.edge;; i = (i + 1) % m) { sideB.push_back(i); if (i == c.a.edge) break; }
-    for (int k = 1; k < N; ++k) sideB.push_back(-k);
-    auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2_[id] : path[-id]; };
-    std::set<std::pair<int, int>> seen;
-    for (const auto* side : {&sideA, &sideB}) {
-      std::vector<Vec2> pts;
-      for (int id : *side) pts.push_back(pos2(id));
-      for (const auto& e : polygon_edges(pts)) {
-        const int u = (*side)[e[0]], v = (*side)[e[1]];
-        if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;
-        if (u >= 0 && v >= 0) {
-          const double l = (P3_[u] - P3_[v]).norm() - (P2_[u] - P2_[v]).norm();
-          P.fixed_error += l * l;
-        } else {
-          P.edges.push_back({u, v});
-        }
-      }
-    }
-    const double scale = spacing_ * spacing_;
-    P.regularization = 1e-8 * scale / (scale + 1.0);
-    return true;
-  }
-
-  // Fits a crease curved in the pattern from the cubic (a, b); two rounds, the second on the sides'
-  // triangulation of the first round's path. Returns E on the final path's own triangulation
-  // (infinite when no admissible path was found).
-  double fit_crease(const Chord& c, const std::vector<double>& s, const Vec3& a, const Vec3& b, double d2, CreaseFit& out) const {
-    CreaseFit fit;
-    fit.a = a;
-    fit.b = b;
-    double bulge = 0.1 * d2;
-    CreaseProblem P;
-    for (int round = 0; round < 2; ++round) {
-      if (!crease_problem(c, s, fit.alpha, fit.beta, P)) return std::numeric_limits<double>::infinity();
-      fit = fit_curved_crease(P, fit, bulge, opt_.solver_max_iterations);
-      bulge *= 0.25;
-    }
-    if (!crease_problem(c, s, fit.alpha, fit.beta, P)) return std::numeric_limits<double>::infinity();
-    double e = P.fixed_error;
-    for (const auto& ed : P.edges) {
-      auto p2 = [&](int id) { return id >= 0 ? P2_[id] : crease_pattern_point(P.q0, P.q1, fit.alpha, fit.beta, s[-id - 1]); };
-      auto p3 = [&](int id) { return id >= 0 ? P3_[id] : cubic_point(P.p0, P.p1, fit.a, fit.b, s[-id - 1]); };
-      const double l = (p3(ed[0]) - p3(ed[1])).norm() - (p2(ed[0]) - p2(ed[1])).norm();
-      e += l * l;
-    }
-    out = fit;
-    return e;
-  }
-
   void process(int r) {
     Region& R0 = T_.regions[r];
     const int m = int(R0.boundary.size());
@@ -538,7 +454,8 @@ class Builder {
       for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
       CreaseFit fit;
       const bool from_cubic = best_kind == SplitKind::Curved;
-      const double e = fit_crease(c, s, from_cubic ? best_a : Vec3::Zero(), from_cubic ? best_b : Vec3::Zero(), d2, fit);
+      const double e = fit_region_crease(P2_, P3_, c.a.edge, c.b.edge, s, from_cubic ? best_a : Vec3::Zero(),
+                                         from_cubic ? best_b : Vec3::Zero(), spacing_, opt_.solver_max_iterations, fit);
       const double bar = std::min(best_error, (1 - opt_.curved_min_gain) * Es);
       if (e < (1 - opt_.curved_crease_min_gain) * bar) {
         best_kind = SplitKind::CurvedCrease;

@@ -389,6 +389,29 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
     else if (s.kind == SplitKind::CurvedCrease) ++R.curved_creases;
   }
+  R.greedy_rms_edge_error = compute_stats(R.mesh).rms_edge_error;
+  if (options.polish) {
+    try {
+      FoldMesh m = options.polish_max_edge > 0
+                       ? refined_mesh(R.tree, R.mesh, options.polish_max_edge * pattern_diagonal(R.tree), options)
+                       : R.mesh;
+      // Anchors are placed points: they stay.
+      std::vector<int> pinned;
+      for (size_t v = 0; v < m.vertex_point.size(); ++v)
+        if (m.vertex_point[v] >= 0 &&
+            std::find(R.tree.anchor_point.begin(), R.tree.anchor_point.end(), m.vertex_point[v]) != R.tree.anchor_point.end())
+          pinned.push_back(int(v));
+      const PolishStats P = polish_mesh(m, options, pinned);
+      R.polish_iterations = P.iterations;
+      R.polish_added_points = P.added_points;
+      if (P.rms_edge_error < R.greedy_rms_edge_error) {  // the polish has to beat the greedy mesh
+        R.mesh = std::move(m);
+        R.polished = true;
+      }
+    } catch (const std::exception& e) {
+      R.warnings.push_back({Message::Severity::Warning, "polish_failed", std::string("the polish failed: ") + e.what(), -1});
+    }
+  }
   std::vector<char> used(scene.creases.size(), 0);
   for (const PrescribedEdge& e : R.tree.prescribed)
     if (e.crease >= 0 && e.crease < int(used.size())) used[e.crease] = 1;
@@ -403,23 +426,6 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     R.anchor_error = std::isnan(d) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN() : std::max(R.anchor_error, d);
   }
   R.depth = R.tree.depth;
-  R.greedy_rms_edge_error = compute_stats(R.mesh).rms_edge_error;
-  if (options.polish) {
-    try {
-      FoldMesh m = options.polish_max_edge > 0
-                       ? refined_mesh(R.tree, R.mesh, options.polish_max_edge * pattern_diagonal(R.tree), options)
-                       : R.mesh;
-      const PolishStats P = polish_mesh(m, options);
-      R.polish_iterations = P.iterations;
-      R.polish_added_points = P.added_points;
-      if (P.rms_edge_error < R.greedy_rms_edge_error) {  // the polish has to beat the greedy mesh
-        R.mesh = std::move(m);
-        R.polished = true;
-      }
-    } catch (const std::exception& e) {
-      R.warnings.push_back({Message::Severity::Warning, "polish_failed", std::string("the polish failed: ") + e.what(), -1});
-    }
-  }
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
   if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden

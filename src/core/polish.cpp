@@ -134,7 +134,7 @@ inline long long edge_key(int a, int b) {
 
 }  // namespace
 
-PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options) {
+PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vector<int>& pinned) {
   const auto t0 = std::chrono::steady_clock::now();
   PolishStats S;
   for (int p : M.vertex_point) S.added_points += p < 0;
@@ -144,6 +144,8 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options) {
   std::vector<char> fixed(nv, 0);
   for (size_t e = 0; e < M.edges.size(); ++e)
     if (M.edge_class[e] == EdgeClass::Boundary) fixed[M.edges[e][0]] = fixed[M.edges[e][1]] = 1;
+  for (int v : pinned)
+    if (v >= 0 && v < nv) fixed[v] = 1;
   std::vector<int> column(nv, -1);
   int unknowns = 0;
   for (int v = 0; v < nv; ++v)

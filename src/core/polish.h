@@ -7,6 +7,8 @@
 #include "core/fold.h"
 #include "core/options.h"
 
+#include <vector>
+
 namespace paperfold {
 
 struct PolishStats {
@@ -23,6 +25,7 @@ struct PolishStats {
 // every interior edge that is not on a fold (a vertex against the triangle across the edge, in its
 // pattern barycentric coordinates, scaled by their size). Positions, lengths, errors, dihedral angles
 // and classes are updated; when the solver ends no better than it started, the mesh is unchanged.
-PolishStats polish_mesh(FoldMesh& mesh, const FoldOptions& options);
+// `pinned` (mesh vertex ids: the scene's anchors) stay where they are too.
+PolishStats polish_mesh(FoldMesh& mesh, const FoldOptions& options, const std::vector<int>& pinned = {});
 
 }  // namespace paperfold

@@ -126,3 +126,22 @@ TEST(Polish, RepeatedFoldsGiveTheSameSheet) {
     }
   }
 }
+
+// Pinned vertices (the fold pins the scene's anchors) stay where they are; unpinned, the same
+// vertex moves.
+TEST(Polish, PinnedVerticesStay) {
+  const ExampleScene ex = make_example("compressed", 48);
+  const FoldResult G = fold(ex.scene, quiet());
+  std::vector<char> boundary(G.mesh.position.size(), 0);
+  for (size_t e = 0; e < G.mesh.edges.size(); ++e)
+    if (G.mesh.edge_class[e] == EdgeClass::Boundary) boundary[G.mesh.edges[e][0]] = boundary[G.mesh.edges[e][1]] = 1;
+  FoldMesh free_run = G.mesh;
+  polish_mesh(free_run, quiet());
+  int moved = -1;  // an inner vertex the polish moves
+  for (size_t v = 0; v < G.mesh.position.size() && moved < 0; ++v)
+    if (!boundary[v] && (free_run.position[v] - G.mesh.position[v]).norm() > 1e-6) moved = int(v);
+  ASSERT_GE(moved, 0);
+  FoldMesh pinned_run = G.mesh;
+  polish_mesh(pinned_run, quiet(), {moved});
+  EXPECT_EQ(pinned_run.position[moved], G.mesh.position[moved]);
+}

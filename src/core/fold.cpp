@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -27,11 +28,6 @@ const char* to_string(EdgeClass c) {
 }
 
 namespace {
-
-inline long long edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
-}
 
 // Edges, lengths, fold membership, dihedral angles and classes from vertices and triangles.
 void build_edges(FoldMesh& M, const std::unordered_map<long long, int>& fold_of_edge, double flat_degrees) {
@@ -352,6 +348,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     R.errors = v.errors;
     return R;
   }
+  std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
   try {
     R.tree = build_subdivision(scene, options);
     R.mesh = mesh_at_level(R.tree, -1, options);
@@ -370,9 +367,11 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
       // A sheet that does not pass through itself is preferred to one that does, when its error
       // is within the option's ratio of the other's (issue 11).
       if (!take && options.check_self_intersections && options.intersection_free_ratio > 1 &&
-          straight_rms <= options.intersection_free_ratio * bent_rms && find_self_intersections(R.mesh, &R.tree).pairs > 0 &&
-          find_self_intersections(m, &t).pairs == 0)
-        take = true, R.preferred_intersection_free = true;
+          straight_rms <= options.intersection_free_ratio * bent_rms) {
+        SelfIntersections bent_si = find_self_intersections(R.mesh, &R.tree);
+        if (bent_si.pairs > 0 && find_self_intersections(m, &t).pairs == 0) take = true, R.preferred_intersection_free = true;
+        else kept_si = std::move(bent_si);  // the check below would find the same
+      }
       if (take) {
         R.tree = std::move(t);
         R.mesh = std::move(m);
@@ -429,7 +428,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
   if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden
-    SelfIntersections si = find_self_intersections(R.mesh, &R.tree);
+    SelfIntersections si = kept_si && !R.polished ? std::move(*kept_si) : find_self_intersections(R.mesh, &R.tree);
     R.self_intersections = si.pairs;
     R.self_intersecting_triangles = std::move(si.triangles);
     if (si.pairs > 0)

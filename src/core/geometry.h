@@ -1,6 +1,7 @@
 // Small geometric building blocks of the method: the rigid fit of a pattern polygon onto its
 // 3D contour (the planarity test of §3.3) and mean value coordinates (interior points to 3D).
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -21,5 +22,11 @@ RigidFit fit_rigid(const std::vector<Vec2>& pattern, const std::vector<Vec3>& co
 void mean_value_weights(const std::vector<Vec2>& polygon, const Vec2& p, std::vector<double>& weights);
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// One key per undirected edge {a, b} (for hash maps of mesh edges).
+inline long long edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
+}
 
 }  // namespace paperfold

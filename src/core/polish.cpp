@@ -127,11 +127,6 @@ int levenberg_marquardt(const PolishProblem& problem, Eigen::VectorXd& x, int ma
   return it;
 }
 
-inline long long edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b);
-}
-
 }  // namespace
 
 PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vector<int>& pinned) {

@@ -74,7 +74,9 @@ TEST(Polish, RefinedStartLiesOnTheGreedySheetAndALosingPolishIsDropped) {
   const FoldResult P = fold(ex.scene, o);
   ASSERT_TRUE(P.ok);
   EXPECT_LE(P.stats.rms_edge_error, G.stats.rms_edge_error);
-  if (!P.polished) EXPECT_EQ(P.mesh.position.size(), G.mesh.position.size());
+  if (!P.polished) {
+    EXPECT_EQ(P.mesh.position.size(), G.mesh.position.size());
+  }
 }
 
 // A crease curved in the pattern: on the 34-point curved fold it replaces the kinked folds, its

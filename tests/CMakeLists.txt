@@ -4,7 +4,8 @@ target_include_directories(paperfold_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
 add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invariants_test.cpp core/curved_fold_test.cpp
-  core/polygon_test.cpp core/prescribed_test.cpp core/crease_angles_test.cpp core/animation_test.cpp core/self_intersection_test.cpp core/polish_test.cpp)
+  core/polygon_test.cpp core/prescribed_test.cpp core/crease_angles_test.cpp core/animation_test.cpp core/self_intersection_test.cpp core/polish_test.cpp
+  core/min_error_triangulation_test.cpp)
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -48,6 +49,8 @@ if(PAPERFOLD_BUILD_BENCH)
   target_link_libraries(quality_table PRIVATE paperfold_testing)
   add_executable(curved_truths bench/curved_truths.cpp)
   target_link_libraries(curved_truths PRIVATE paperfold_baselines)
+  add_executable(curved_where bench/curved_where.cpp)
+  target_link_libraries(curved_where PRIVATE paperfold_testing)
   add_executable(polish_table bench/polish_table.cpp)
   target_link_libraries(polish_table PRIVATE paperfold_testing)
 endif()

@@ -10,6 +10,7 @@
 
 #include "core/curved_fold.h"
 #include "core/geometry.h"
+#include "core/min_error_triangulation.h"
 #include "core/polygon.h"
 #include "core/triangulation.h"
 
@@ -84,7 +85,7 @@ CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, doub
 }
 
 bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                           double alpha, double beta, double spacing, CreaseProblem& P) {
+                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3) {
   const int m = int(P2.size());
   const int N = int(s.size()) + 1;
   P = CreaseProblem{};
@@ -120,11 +121,21 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
   for (int i = ib;; i = (i + 1) % m) { sideB.push_back(i); if (i == ia) break; }
   for (int k = 1; k < N; ++k) sideB.push_back(-k);
   auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2[id] : path[-id]; };
+  auto pos3 = [&](int id) -> Vec3 { return id >= 0 ? P3[id] : cubic_point(P.p0, P.p1, *a3, *b3, s[-id - 1]); };
   std::set<std::pair<int, int>> seen;
   for (const auto* side : {&sideA, &sideB}) {
     std::vector<Vec2> pts;
     for (int id : *side) pts.push_back(pos2(id));
-    for (const auto& e : polygon_edges(pts)) {
+    // With a 3D path, the sides' least-error triangulations (as their leaves will be); else Delaunay.
+    std::vector<EdgeIds> side_edges;
+    if (a3 && b3) {
+      std::vector<Vec3> pts3;
+      for (int id : *side) pts3.push_back(pos3(id));
+      for (const Tri& t : min_error_triangulation(pts, pts3))
+        for (int k = 0; k < 3; ++k) side_edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    }
+    if (side_edges.empty()) side_edges = polygon_edges(pts);
+    for (const auto& e : side_edges) {
       const int u = (*side)[e[0]], v = (*side)[e[1]];
       if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
       if (u >= 0 && v >= 0) {
@@ -141,24 +152,54 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 }
 
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out) {
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
+                         CreaseProblem* final_problem, bool least_error_sides) {
   CreaseFit fit;
   fit.a = a;
   fit.b = b;
   const double d2 = (P2[ia] - P2[ib]).norm();
   double bulge = 0.1 * d2;
   CreaseProblem P;
+  const Vec3* a3 = least_error_sides ? &fit.a : nullptr;
+  const Vec3* b3 = least_error_sides ? &fit.b : nullptr;
   for (int round = 0; round < 2; ++round) {
-    if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P)) return std::numeric_limits<double>::infinity();
+    if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
+      return std::numeric_limits<double>::infinity();
     fit = fit_curved_crease(P, fit, bulge, max_iterations);
     bulge *= 0.25;
   }
-  if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P)) return std::numeric_limits<double>::infinity();
+  if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
+    return std::numeric_limits<double>::infinity();
   Eigen::VectorXd x(8);
   x << fit.alpha, fit.beta, fit.a, fit.b;
   out = fit;
   out.error = edge_error(P, x) + P.fixed_error;
+  if (final_problem) *final_problem = std::move(P);
   return out.error;
+}
+
+double crease_max_strain(const CreaseProblem& P, const CreaseFit& fit, double* rms) {
+  std::vector<Vec2> s2(P.s.size());
+  std::vector<Vec3> s3(P.s.size());
+  for (size_t k = 0; k < P.s.size(); ++k) {
+    s2[k] = crease_pattern_point(P.q0, P.q1, fit.alpha, fit.beta, P.s[k]);
+    s3[k] = cubic_point(P.p0, P.p1, fit.a, fit.b, P.s[k]);
+  }
+  double worst = 0, sum2 = 0;
+  int count = 0;
+  for (const EdgeIds& e : P.edges) {
+    const int u = e[0], v = e[1];
+    const Vec2 du = u >= 0 ? P.fixed2[u] : s2[-u - 1], dv = v >= 0 ? P.fixed2[v] : s2[-v - 1];
+    const Vec3 xu = u >= 0 ? P.fixed3[u] : s3[-u - 1], xv = v >= 0 ? P.fixed3[v] : s3[-v - 1];
+    const double rest = (du - dv).norm();
+    if (!(rest > 0)) continue;
+    const double strain = std::abs((xu - xv).norm() - rest) / rest;
+    worst = std::max(worst, strain);
+    sum2 += strain * strain;
+    ++count;
+  }
+  if (rms) *rms = count ? std::sqrt(sum2 / count) : 0.0;
+  return worst;
 }
 
 }  // namespace paperfold

@@ -12,8 +12,8 @@
 namespace paperfold {
 
 struct CreaseProblem {
-  Vec2 q0, q1;                 // pattern ends (fixed)
-  Vec3 p0, p1;                 // 3D ends (fixed)
+  Vec2 q0 = Vec2::Zero(), q1 = Vec2::Zero();  // pattern ends (fixed)
+  Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();  // 3D ends (fixed)
   std::vector<double> s;       // shares of the free samples, increasing in (0, 1)
   std::vector<Vec2> fixed2;    // the other points (the region's border), pattern
   std::vector<Vec3> fixed3;    // and 3D
@@ -37,15 +37,24 @@ CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start
 
 // The problem of a crease curved in the pattern across a region (pattern P2, 3D P3, counter-clockwise)
 // from its vertex ia to its vertex ib, with samples at shares s on the path of bulge (alpha, beta):
-// the edges of both sides' constrained Delaunay triangulations with the samples there. False when the
-// path leaves the region or crosses its border between its ends. `spacing` is the contour spacing.
+// the edges of both sides' constrained Delaunay triangulations with the samples there, or, given the
+// 3D cubic (a3, b3), their least-error triangulations. False when the path leaves the region or
+// crosses its border between its ends. `spacing` is the contour spacing.
 bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                           double alpha, double beta, double spacing, CreaseProblem& problem);
+                           double alpha, double beta, double spacing, CreaseProblem& problem, const Vec3* a3 = nullptr,
+                           const Vec3* b3 = nullptr);
 
 // Fits a crease curved in the pattern from the 3D cubic (a, b) and the straight path, in two rounds
 // (the second on the sides' triangulation of the first round's path). Returns E on the final path's
 // own triangulation, also in out.error (infinite when no admissible path was found).
+// `final_problem`, when given, gets the problem on the final path's triangulation. With
+// `least_error_sides`, the sides are triangulated by least error on the current 3D path.
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out);
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
+                         CreaseProblem* final_problem = nullptr, bool least_error_sides = false);
+
+// The largest relative edge strain |L - L̄| / L̄ over the problem's edges (those with a sample end);
+// `rms`, when given, gets their root mean square.
+double crease_max_strain(const CreaseProblem& problem, const CreaseFit& fit, double* rms = nullptr);
 
 }  // namespace paperfold

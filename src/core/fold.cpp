@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "core/geometry.h"
+#include "core/min_error_triangulation.h"
 #include "core/triangulation.h"
 
 namespace paperfold {
@@ -100,6 +101,57 @@ void reposition(FoldMesh& M, const std::vector<Vec3>& positions, double flat_ang
 namespace {
 bool rigid_region(const Region& r) { return r.stop == StopReason::Planar || r.stop == StopReason::Triangle; }
 
+// The leaves that are not flat, left unrefined, triangulated by least edge error instead of Delaunay
+// in the pattern (min_error_triangulation), when their triangles use exactly their own points.
+void retriangulate_bent_regions(const SubdivisionTree& T, const std::vector<int>& regions,
+                                const std::vector<std::vector<int>>& polygons, const std::vector<char>& refine,
+                                double shape_bound, PlanarMesh& P) {
+  std::vector<std::vector<int>> of_region(regions.size());
+  for (size_t t = 0; t < P.triangles.size(); ++t) of_region[P.triangle_region[t]].push_back(int(t));
+  std::unordered_map<int, int> vertex_of_point;
+  for (size_t i = 0; i < P.source_point.size(); ++i)
+    if (P.source_point[i] >= 0) vertex_of_point[P.source_point[i]] = int(i);
+  std::vector<char> drop(P.triangles.size(), 0);
+  std::vector<Tri> added;
+  std::vector<int> added_region;
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const Region& R = T.regions[regions[k]];
+    const std::vector<int>& poly = polygons[k];
+    const int m = int(poly.size());
+    // Leaves only: a region the recursion goes on to split shows its coarse triangulation at its level.
+    if (m < 4 || R.split >= 0 || rigid_region(R) || (shape_bound > 0 && refine[k])) continue;
+    if (int(of_region[k].size()) != m - 2) continue;  // a point of another region on its border
+    std::vector<Vec2> p2(m);
+    std::vector<Vec3> p3(m);
+    std::vector<int> vid(m);
+    bool ok = true;
+    for (int i = 0; i < m && ok; ++i) {
+      p2[i] = T.pattern[poly[i]];
+      p3[i] = T.position[poly[i]];
+      const auto it = vertex_of_point.find(poly[i]);
+      ok = it != vertex_of_point.end();
+      if (ok) vid[i] = it->second;
+    }
+    if (!ok) continue;
+    const std::vector<Tri> tris = min_error_triangulation(p2, p3);
+    if (tris.empty()) continue;
+    for (int t : of_region[k]) drop[t] = 1;
+    for (const Tri& tr : tris) {
+      added.push_back({vid[tr[0]], vid[tr[1]], vid[tr[2]]});
+      added_region.push_back(int(k));
+    }
+  }
+  if (added.empty()) return;
+  std::vector<Tri> tris;
+  std::vector<int> tri_region;
+  for (size_t t = 0; t < P.triangles.size(); ++t)
+    if (!drop[t]) tris.push_back(P.triangles[t]), tri_region.push_back(P.triangle_region[t]);
+  tris.insert(tris.end(), added.begin(), added.end());
+  tri_region.insert(tri_region.end(), added_region.begin(), added_region.end());
+  P.triangles = std::move(tris);
+  P.triangle_region = std::move(tri_region);
+}
+
 // The mesh of the given regions. Regions for which `refine_region` holds are refined by CGAL's
 // Delaunay mesher (shape bound and longest edge in pattern units) when shape_bound > 0.
 template <class RefinePredicate>
@@ -113,6 +165,7 @@ FoldMesh build_mesh(const SubdivisionTree& T, int level, const FoldOptions& opti
   std::vector<char> refine;
   for (int r : regions) refine.push_back(refine_region(T.regions[r]));
   PlanarMesh P = triangulate_regions(T.pattern, polygons, refine, shape_bound, max_edge);
+  if (options.min_error_leaves) retriangulate_bent_regions(T, regions, polygons, refine, shape_bound, P);
 
   // Vertex order: scene points first (input order), then other tree points, then Steiner points.
   const int nv = int(P.pattern.size());

@@ -72,6 +72,15 @@ struct FoldOptions {
   // Refinement is cosmetic there (the map is affine on a planar piece) and costs most of the fold
   // time on thin strips between rulings, so it is opt-in.
   double mesh_shape_bound = 0.0;
+  // Where no chord keeps its length and the region's least-error triangulation folds by more than
+  // sharp_crease_angle (degrees) across a diagonal, first try a crease curved in the pattern there;
+  // it is kept when it lowers the rms edge strain by sharp_crease_gain.
+  bool sharp_creases = true;
+  double sharp_crease_angle = 3.0;
+  double sharp_crease_gain = 0.35;
+  // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
+  // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
+  bool min_error_leaves = true;
   // Longest mesh edge as a share of the pattern's bounding-box diagonal; 0 means no size bound.
   double mesh_max_edge = 0.0;
   // Contour edges longer in 3D than in the pattern by more than this share give a warning.

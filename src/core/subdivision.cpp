@@ -5,6 +5,8 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include "core/curved_crease.h"
 #include "core/curved_fold.h"
 #include "core/geometry.h"
+#include "core/min_error_triangulation.h"
 #include "core/polygon.h"
 #include "core/prescribed.h"
 #include "core/triangulation.h"
@@ -117,6 +120,7 @@ class Builder {
   std::vector<Vec3> P3_;
   std::vector<double> prefix_;  // prefix_[k] = Σ_{q<k} cross(P2[q], P2[q+1]) (cyclic, prefix_[m] closes)
   bool convex_ = true;          // the region is convex: a chord is inside when both sides have area
+  std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try none again)
 
   void load(const Region& R) {
     const int m = int(R.boundary.size());
@@ -394,6 +398,9 @@ class Builder {
       return;
     }
     if (size < opt_.min_region_size * spacing_) { T_.regions[r].stop = StopReason::Small; return; }
+    // No chord keeps its length: first a crease along the sharpest fold of the region's least-error
+    // triangulation, then the paper's least compressed chord with its bent candidates.
+    if (sharp_crease(r, fit)) return;
     std::optional<Chord> lc = least_compressed(area2);
     if (!lc) { T_.regions[r].stop = StopReason::NoChord; return; }
     // Compressed everywhere: compare no split, a straight split and a fitted cubic (paper §3.2).
@@ -482,6 +489,77 @@ class Builder {
       return;
     }
     T_.regions[r].stop = StopReason::NoGain;
+  }
+
+  // A region where no chord keeps its length, whose least-error triangulation folds sharply across
+  // one diagonal: the sheet's crease runs there, and it is often curved (a curved fold between
+  // rulings), which the least compressed chord would cut across. A crease curved in the pattern is
+  // fitted along that diagonal (from the paper's cubic with the path straight) on both sides'
+  // least-error triangulations, and kept when it lowers the root mean square edge strain by
+  // sharp_crease_gain against the region's own least-error triangulation: the sum E is no fair judge
+  // between triangulations of different sizes. Its sides try none again.
+  bool sharp_crease(int r, const RigidFit& fit) {
+    if (!opt_.sharp_creases) return false;
+    const Region& R = T_.regions[r];
+    if (R.parent >= 0) {
+      const size_t ps = size_t(T_.regions[R.parent].split);
+      if (ps < sharp_split_.size() && sharp_split_[ps]) return false;
+    }
+    if (int(T_.splits.size()) >= opt_.max_splits) return false;
+    const std::vector<Tri> tris = min_error_triangulation(P2_, P3_);
+    if (tris.empty()) return false;
+    std::map<std::pair<int, int>, std::vector<int>> beside;
+    for (size_t t = 0; t < tris.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int u = tris[t][k], v = tris[t][(k + 1) % 3];
+        beside[{std::min(u, v), std::max(u, v)}].push_back(int(t));
+      }
+    auto normal = [&](const Tri& t) { return Vec3((P3_[t[1]] - P3_[t[0]]).cross(P3_[t[2]] - P3_[t[0]]).normalized()); };
+    // The diagonals' strain, and the sharpest fold among them (angle times length).
+    double sum2 = 0, best_score = 0, best_angle = 0;
+    int count = 0, bi = -1, bj = -1;
+    for (const auto& [edge, ts] : beside) {
+      if (ts.size() != 2) continue;
+      const auto [i, j] = edge;
+      const double d2 = (P2_[i] - P2_[j]).norm();
+      const double strain = std::abs((P3_[i] - P3_[j]).norm() - d2) / d2;
+      sum2 += strain * strain, ++count;
+      const Vec3 n1 = normal(tris[ts[0]]), n2 = normal(tris[ts[1]]);
+      const double angle = std::atan2(n1.cross(n2).norm(), n1.dot(n2));
+      if (std::isfinite(angle) && angle * d2 > best_score) best_score = angle * d2, best_angle = angle, bi = i, bj = j;
+    }
+    if (bi < 0 || best_angle < opt_.sharp_crease_angle * std::numbers::pi / 180) return false;
+    const double rms0 = std::sqrt(sum2 / count);
+    if (!(rms0 > opt_.length_tolerance)) return false;
+    Chord c{{bi, 0}, {bj, 0}, 0, balance({bi, 0}, {bj, 0})};
+    if (c.balance < 2) return false;  // each side keeps two points off the crease: else its fans let it swing
+    const double d2 = (P2_[bi] - P2_[bj]).norm();
+    const double d3 = (P3_[bi] - P3_[bj]).norm();
+    c.rel_error = (d3 - d2) / d2;
+    const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, 32);
+    std::vector<double> s;
+    for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
+    const CubicProblem P = cubic_problem(c, s);
+    const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
+    const CubicFit cf = fit_cubic(P, fit.rotation.col(2), bulge, opt_.curve_solver, opt_.solver_max_iterations);
+    CreaseFit crease;
+    CreaseProblem CP;
+    const double ce = fit_region_crease(P2_, P3_, bi, bj, s, cf.a, cf.b, spacing_, opt_.solver_max_iterations, crease, &CP, true);
+    if (!std::isfinite(ce)) return false;
+    double rms = 0;
+    crease_max_strain(CP, crease, &rms);
+    if (!(rms <= (1 - opt_.sharp_crease_gain) * rms0)) return false;
+    std::vector<Vec3> samples3;
+    std::vector<Vec2> samples2;
+    for (double t : s) {
+      samples3.push_back(cubic_point(P3_[bi], P3_[bj], crease.a, crease.b, t));
+      samples2.push_back(crease_pattern_point(P2_[bi], P2_[bj], crease.alpha, crease.beta, t));
+    }
+    apply_split(r, c, SplitKind::CurvedCrease, s, samples3, polygon_error(P2_, P3_), ce, crease.a, crease.b, samples2,
+                crease.alpha, crease.beta);
+    sharp_split_.resize(T_.splits.size(), 0);
+    sharp_split_.back() = 1;
+    return true;
   }
 };
 

@@ -17,6 +17,13 @@ FoldOptions quiet() {
   o.check_self_intersections = false;
   return o;
 }
+// The paper's greedy fold, without the sharp-crease step: on the curved fold it leaves bent pieces
+// with strain for the polish to take (with the step, most pieces of this small sheet are flat).
+FoldOptions greedy() {
+  FoldOptions o = quiet();
+  o.sharp_creases = false;
+  return o;
+}
 }  // namespace
 
 // The polish lowers the rms edge error where the greedy fold leaves some, keeps every contour point
@@ -24,8 +31,8 @@ FoldOptions quiet() {
 TEST(Polish, LowersTheErrorAndKeepsTheContourExact) {
   for (const char* name : {"curved-fold", "compressed"}) {
     const ExampleScene ex = make_example(name, 48);
-    const FoldResult G = fold(ex.scene, quiet());
-    FoldOptions o = quiet();
+    const FoldResult G = fold(ex.scene, greedy());
+    FoldOptions o = greedy();
     o.polish = true;
     const FoldResult P = fold(ex.scene, o);
     ASSERT_TRUE(P.ok) << name;
@@ -62,8 +69,8 @@ TEST(Polish, NeverMovesARuledSheetFromItsTruth) {
 // than the greedy one, the greedy mesh is kept (the polish has to earn its place).
 TEST(Polish, RefinedStartLiesOnTheGreedySheetAndALosingPolishIsDropped) {
   const ExampleScene ex = make_example("curved-fold", 48);
-  const FoldResult G = fold(ex.scene, quiet());
-  FoldOptions o = quiet();
+  const FoldResult G = fold(ex.scene, greedy());
+  FoldOptions o = greedy();
   o.polish_max_edge = 0.05;
   const FoldMesh refined = refined_mesh(G.tree, G.mesh, 0.05 * 3.77, o);
   EXPECT_GT(refined.position.size(), G.mesh.position.size() + 50);
@@ -82,29 +89,40 @@ TEST(Polish, RefinedStartLiesOnTheGreedySheetAndALosingPolishIsDropped) {
 // A crease curved in the pattern: on the 34-point curved fold it replaces the kinked folds, its
 // pattern samples leave the chord, its polyline is made of mesh edges, and the sheet comes nearer
 // its truth (1.9 % against 2.9 % of the diagonal) with the area error from 1.1 % to 0.4 %.
+// A crease curved in the pattern: placed by the sharp-crease step (on by default) along the sharpest
+// fold of a region's least-error triangulation, or by the recursion's candidate (curved_creases).
+// Its pattern path leaves the chord, the mesh stays a valid sheet, and the default's creases bring
+// the curved fold nearer its truth than the fold without them.
 TEST(CurvedCrease, BendsInThePatternAndBringsTheCurvedFoldNearerItsTruth) {
   const ExampleScene ex = make_example("curved-fold", 34);
-  const FoldResult G = fold(ex.scene, quiet());
-  FoldOptions o = quiet();
-  o.curved_creases = true;
-  const FoldResult C = fold(ex.scene, o);
-  ASSERT_TRUE(C.ok);
+  FoldOptions off = quiet();
+  off.sharp_creases = false;
+  const FoldResult G = fold(ex.scene, off);
+  const FoldResult C = fold(ex.scene, quiet());
+  FoldOptions both = quiet();
+  both.curved_creases = true;
+  const FoldResult B = fold(ex.scene, both);
+  ASSERT_TRUE(G.ok && C.ok && B.ok);
   EXPECT_EQ(G.curved_creases, 0);
   ASSERT_GE(C.curved_creases, 1);
-  for (const Split& s : C.tree.splits) {
-    if (s.kind != SplitKind::CurvedCrease) continue;
-    ASSERT_GE(s.polyline.size(), 3u);
-    const Vec2 a = C.tree.pattern[s.polyline.front()], b = C.tree.pattern[s.polyline.back()];
-    double off = 0;
-    for (size_t k = 1; k + 1 < s.polyline.size(); ++k) off = std::max(off, std::abs(cross2(b - a, C.tree.pattern[s.polyline[k]] - a)) / (b - a).norm());
-    EXPECT_GT(off, 1e-3 * (b - a).norm()) << "the pattern path leaves the chord";
-    EXPECT_NE(s.crease_alpha, 0.0);
+  ASSERT_GE(B.curved_creases, 1);
+  for (const FoldResult* R : {&C, &B}) {
+    for (const Split& s : R->tree.splits) {
+      if (s.kind != SplitKind::CurvedCrease) continue;
+      ASSERT_GE(s.polyline.size(), 3u);
+      const Vec2 a = R->tree.pattern[s.polyline.front()], b = R->tree.pattern[s.polyline.back()];
+      double off_chord = 0;
+      for (size_t k = 1; k + 1 < s.polyline.size(); ++k)
+        off_chord = std::max(off_chord, std::abs(cross2(b - a, R->tree.pattern[s.polyline[k]] - a)) / (b - a).norm());
+      EXPECT_GT(off_chord, 1e-3 * (b - a).norm()) << "the pattern path leaves the chord";
+      EXPECT_NE(s.crease_alpha, 0.0);
+    }
+    EXPECT_EQ(test_support::mesh_invariant_problem(R->mesh), "");
+    EXPECT_EQ(test_support::fold_edges_problem(R->tree, R->mesh, -1), "");
   }
-  EXPECT_EQ(test_support::mesh_invariant_problem(C.mesh), "");
-  EXPECT_EQ(test_support::fold_edges_problem(C.tree, C.mesh, -1), "");
   const double dg = test_support::truth_distance(G.mesh, ex.truth).max, dc = test_support::truth_distance(C.mesh, ex.truth).max;
-  EXPECT_LT(dc, 0.8 * dg);
-  EXPECT_LT(std::abs(C.stats.area_ratio - 1), std::abs(G.stats.area_ratio - 1));
+  EXPECT_LT(dc, 0.5 * dg);
+  EXPECT_LT(std::abs(C.stats.area_ratio - 1), 0.005);
 }
 
 // Folding is deterministic: the same scene folded again and again in one process gives the same

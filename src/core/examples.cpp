@@ -184,6 +184,10 @@ ExampleScene make_example(const std::string& name, int n) {
   } else if (name == "curved-fold-wide") {
     // Held out of the tuning: a wide cylinder and a nearly axial plane (a long, gentle crease).
     ex = mirrored_cylinder(name, 2.0, Vec3(0.1, 0.45, 1.0), 0.5, 1.5, 1.2, n);
+  } else if (name == "curved-fold-tilted") {
+    // Added after the sharp-crease step was tuned, to check it on a scene it never saw: a plane
+    // tilted the other way, a middle radius, a squarer sheet.
+    ex = mirrored_cylinder(name, 1.5, Vec3(-0.3, 0.25, 1.0), 0.6, 1.4, 1.1, n);
   } else if (name == "compressed") {
     // A square whose bottom edge is pushed to 60 % of its length and lifted: the sheet must buckle.
     auto pattern = sample_boundary({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {}, n);

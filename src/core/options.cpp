@@ -59,6 +59,8 @@ const OptionField kFields[] = {
      OptionField::Type::Double, 0, 180, PF_D(sharp_crease_angle)},
     {"sharp_crease_gain", "Sharp creases: share by which the rms edge strain must fall.",
      OptionField::Type::Double, 0, 1, PF_D(sharp_crease_gain)},
+    {"sharp_crease_tries", "Sharp creases: how many of the sharpest folds are fitted per region.",
+     OptionField::Type::Int, 1, 50, PF_I(sharp_crease_tries)},
     {"min_error_leaves", "Triangulate the pieces that are not flat by least edge error, not Delaunay in the pattern.",
      OptionField::Type::Bool, 0, 1, PF_B(min_error_leaves)},
     {"mesh_shape_bound", "CGAL shape bound 1/(4B^2) for Delaunay refinement; 0 turns refinement off.",

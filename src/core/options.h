@@ -74,10 +74,12 @@ struct FoldOptions {
   double mesh_shape_bound = 0.0;
   // Where no chord keeps its length and the region's least-error triangulation folds by more than
   // sharp_crease_angle (degrees) across a diagonal, first try a crease curved in the pattern there;
-  // it is kept when it lowers the rms edge strain by sharp_crease_gain.
+  // it is kept when it lowers the rms edge strain by sharp_crease_gain. The sharpest
+  // sharp_crease_tries folds are fitted, and the lowest strain wins.
   bool sharp_creases = true;
   double sharp_crease_angle = 3.0;
   double sharp_crease_gain = 0.35;
+  int sharp_crease_tries = 1;  // the sharpest folds fitted per region (the lowest rms strain wins)
   // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
   // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
   bool min_error_leaves = true;

@@ -515,9 +515,11 @@ class Builder {
         beside[{std::min(u, v), std::max(u, v)}].push_back(int(t));
       }
     auto normal = [&](const Tri& t) { return Vec3((P3_[t[1]] - P3_[t[0]]).cross(P3_[t[2]] - P3_[t[0]]).normalized()); };
-    // The diagonals' strain, and the sharpest fold among them (angle times length).
-    double sum2 = 0, best_score = 0, best_angle = 0;
-    int count = 0, bi = -1, bj = -1;
+    // The diagonals' strain, and the sharpest folds among them (angle times length).
+    double sum2 = 0;
+    int count = 0;
+    struct Fold { double score; int i, j; };
+    std::vector<Fold> folds;
     for (const auto& [edge, ts] : beside) {
       if (ts.size() != 2) continue;
       const auto [i, j] = edge;
@@ -526,36 +528,52 @@ class Builder {
       sum2 += strain * strain, ++count;
       const Vec3 n1 = normal(tris[ts[0]]), n2 = normal(tris[ts[1]]);
       const double angle = std::atan2(n1.cross(n2).norm(), n1.dot(n2));
-      if (std::isfinite(angle) && angle * d2 > best_score) best_score = angle * d2, best_angle = angle, bi = i, bj = j;
+      if (!std::isfinite(angle) || angle < opt_.sharp_crease_angle * std::numbers::pi / 180) continue;
+      if (balance({i, 0}, {j, 0}) < 2) continue;  // each side keeps two points off the crease: else its fans let it swing
+      folds.push_back({angle * d2, i, j});
     }
-    if (bi < 0 || best_angle < opt_.sharp_crease_angle * std::numbers::pi / 180) return false;
+    if (folds.empty()) return false;
     const double rms0 = std::sqrt(sum2 / count);
     if (!(rms0 > opt_.length_tolerance)) return false;
-    Chord c{{bi, 0}, {bj, 0}, 0, balance({bi, 0}, {bj, 0})};
-    if (c.balance < 2) return false;  // each side keeps two points off the crease: else its fans let it swing
-    const double d2 = (P2_[bi] - P2_[bj]).norm();
-    const double d3 = (P3_[bi] - P3_[bj]).norm();
-    c.rel_error = (d3 - d2) / d2;
-    const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, 32);
-    std::vector<double> s;
-    for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
-    const CubicProblem P = cubic_problem(c, s);
-    const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
-    const CubicFit cf = fit_cubic(P, fit.rotation.col(2), bulge, opt_.curve_solver, opt_.solver_max_iterations);
+    std::sort(folds.begin(), folds.end(), [](const Fold& x, const Fold& y) {
+      return x.score != y.score ? x.score > y.score : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
+    });
+    if (int(folds.size()) > opt_.sharp_crease_tries) folds.resize(opt_.sharp_crease_tries);
+    // Each is fitted; the lowest rms strain wins.
+    double best_rms = (1 - opt_.sharp_crease_gain) * rms0;
+    int bi = -1, bj = -1, bN = 0;
+    double best_e = 0;
     CreaseFit crease;
-    CreaseProblem CP;
-    const double ce = fit_region_crease(P2_, P3_, bi, bj, s, cf.a, cf.b, spacing_, opt_.solver_max_iterations, crease, &CP, true);
-    if (!std::isfinite(ce)) return false;
-    double rms = 0;
-    crease_max_strain(CP, crease, &rms);
-    if (!(rms <= (1 - opt_.sharp_crease_gain) * rms0)) return false;
+    for (const Fold& f : folds) {
+      const double d2 = (P2_[f.i] - P2_[f.j]).norm();
+      const double d3 = (P3_[f.i] - P3_[f.j]).norm();
+      const Chord c{{f.i, 0}, {f.j, 0}, (d3 - d2) / d2, 0};
+      const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, 32);
+      std::vector<double> s;
+      for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
+      const CubicProblem P = cubic_problem(c, s);
+      const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
+      const CubicFit cf = fit_cubic(P, fit.rotation.col(2), bulge, opt_.curve_solver, opt_.solver_max_iterations);
+      CreaseFit cand;
+      CreaseProblem CP;
+      const double ce = fit_region_crease(P2_, P3_, f.i, f.j, s, cf.a, cf.b, spacing_, opt_.solver_max_iterations, cand, &CP, true);
+      if (!std::isfinite(ce)) continue;
+      const double rms = crease_strain(CP, cand).rms;
+      if (!(rms < best_rms)) continue;
+      best_rms = rms, bi = f.i, bj = f.j, bN = N, best_e = ce, crease = cand;
+    }
+    if (bi < 0) return false;
+    const double d2 = (P2_[bi] - P2_[bj]).norm();
+    const Chord c{{bi, 0}, {bj, 0}, ((P3_[bi] - P3_[bj]).norm() - d2) / d2, balance({bi, 0}, {bj, 0})};
+    std::vector<double> s;
+    for (int k = 1; k < bN; ++k) s.push_back(double(k) / bN);
     std::vector<Vec3> samples3;
     std::vector<Vec2> samples2;
     for (double t : s) {
       samples3.push_back(cubic_point(P3_[bi], P3_[bj], crease.a, crease.b, t));
       samples2.push_back(crease_pattern_point(P2_[bi], P2_[bj], crease.alpha, crease.beta, t));
     }
-    apply_split(r, c, SplitKind::CurvedCrease, s, samples3, polygon_error(P2_, P3_), ce, crease.a, crease.b, samples2,
+    apply_split(r, c, SplitKind::CurvedCrease, s, samples3, polygon_error(P2_, P3_), best_e, crease.a, crease.b, samples2,
                 crease.alpha, crease.beta);
     sharp_split_.resize(T_.splits.size(), 0);
     sharp_split_.back() = 1;

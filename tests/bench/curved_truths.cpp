@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                               {"curved creases", [](FoldOptions& o) { o.curved_creases = true; }},
                               {"polish", [](FoldOptions& o) { o.polish = true; }}};
   std::printf("| scene | variant | n | surface max (two-sided) | surface mean | area err | rms edge err | ms |\n|---|---|---|---|---|---|---|---|\n");
-  for (const char* name : {"curved-fold", "curved-fold-steep", "curved-fold-wide"}) {
+  for (const char* name : {"curved-fold", "curved-fold-steep", "curved-fold-wide", "curved-fold-tilted"}) {
     std::vector<double> worst(3, 0), worst_area(3, 0);
     for (int n : sizes) {
       const ExampleScene ex = make_example(name, n);

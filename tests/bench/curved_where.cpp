@@ -16,7 +16,7 @@
 using namespace paperfold;
 
 int main(int argc, char** argv) {
-  std::vector<std::string> names{"curved-fold", "curved-fold-steep", "curved-fold-wide"};
+  std::vector<std::string> names{"curved-fold", "curved-fold-steep", "curved-fold-wide", "curved-fold-tilted"};
   std::vector<int> sizes;
   FoldOptions o;
   for (int i = 1; i < argc; ++i) {

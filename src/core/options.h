@@ -79,7 +79,9 @@ struct FoldOptions {
   bool sharp_creases = true;
   double sharp_crease_angle = 3.0;
   double sharp_crease_gain = 0.35;
-  int sharp_crease_tries = 1;  // the sharpest folds fitted per region (the lowest rms strain wins)
+  int sharp_crease_tries = 1;      // the sharpest folds fitted per region (the lowest rms strain wins)
+  int sharp_crease_samples = 10;   // most interior points on the crease
+  double sharp_crease_max_strain = 0.02;  // regions with a higher rms strain are not tried
   // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
   // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
   bool min_error_leaves = true;

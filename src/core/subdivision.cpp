@@ -534,7 +534,9 @@ class Builder {
     }
     if (folds.empty()) return false;
     const double rms0 = std::sqrt(sum2 / count);
-    if (!(rms0 > opt_.length_tolerance)) return false;
+    // A crease explains strain of the order of a curved crease's sag; a region strained far more has
+    // a contour no isometric sheet fits, and a crease fit there costs time and mends nothing.
+    if (!(rms0 > opt_.length_tolerance) || rms0 > opt_.sharp_crease_max_strain) return false;
     std::sort(folds.begin(), folds.end(), [](const Fold& x, const Fold& y) {
       return x.score != y.score ? x.score > y.score : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
     });
@@ -548,7 +550,7 @@ class Builder {
       const double d2 = (P2_[f.i] - P2_[f.j]).norm();
       const double d3 = (P3_[f.i] - P3_[f.j]).norm();
       const Chord c{{f.i, 0}, {f.j, 0}, (d3 - d2) / d2, 0};
-      const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, 32);
+      const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, opt_.sharp_crease_samples);
       std::vector<double> s;
       for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
       const CubicProblem P = cubic_problem(c, s);

@@ -142,10 +142,11 @@ TEST(Fold, CurvedFoldSceneMeetsTheCurvedTargetsAndIsComparedWithStraightOnly) {
     FoldOptions bent, straight;
     straight.curved_folds = false;
     straight.kinked_folds = false;
+    straight.sharp_creases = false;
     FoldResult a = fold(ex.scene, bent), b = fold(ex.scene, straight);
     ASSERT_TRUE(a.ok && b.ok);
-    EXPECT_GT(a.curved_folds + a.kinked_folds, 0) << n;
-    EXPECT_EQ(b.curved_folds + b.kinked_folds, 0) << n;
+    EXPECT_GT(a.curved_folds + a.kinked_folds + a.curved_creases, 0) << n;
+    EXPECT_EQ(b.curved_folds + b.kinked_folds + b.curved_creases, 0) << n;
     // Issue 2's curved-fold targets, for the default run.
     EXPECT_LT(a.stats.mean_rel_edge_error, 0.01) << n;
     EXPECT_LT(a.stats.max_rel_edge_error, 0.08) << n;

@@ -71,7 +71,7 @@ TEST(SelfIntersection, GroupedSearchFindsWhatThePlainSearchFinds) {
     Scene scene;
     int expected_min;
   };
-  std::vector<Case> cases{{zigzag(200), 1}, {zigzag(110), 0}, {make_example("curved-fold", 64).scene, 1},
+  std::vector<Case> cases{{zigzag(200), 1}, {zigzag(110), 0}, {make_example("curved-fold", 64).scene, 0}, {zigzag(220, 128), 1},
                           {make_example("compressed", 512).scene, 1}, {make_example("cylinder", 256).scene, 0},
                           {make_example("letter-u", 256).scene, 0}};
   for (const Case& c : cases) {

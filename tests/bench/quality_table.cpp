@@ -23,15 +23,15 @@ static void row(const std::string& label, const ExampleScene& ex, const FoldOpti
     std::snprintf(buf, sizeof buf, "%.3f%% / %.3f%%", 100 * d.max, 100 * d.mean);
     dist = buf;
   }
-  std::printf("| %-26s | %4zu | %5d | %5d | %3d / %3d / %3d | %2d | %8.4f%% | %8.3f%% | %7.3f%% | %-20s | %8.2f |\n",
+  std::printf("| %-26s | %4zu | %5d | %5d | %3d / %3d / %3d / %3d | %2d | %8.4f%% | %8.3f%% | %7.3f%% | %-20s | %8.2f |\n",
               label.c_str(), ex.scene.pattern.size(), R.stats.vertices, R.stats.triangles, R.straight_folds,
-              R.curved_folds, R.kinked_folds, R.depth, 100 * R.stats.mean_rel_edge_error, 100 * R.stats.max_rel_edge_error,
+              R.curved_folds, R.kinked_folds, R.curved_creases, R.depth, 100 * R.stats.mean_rel_edge_error, 100 * R.stats.max_rel_edge_error,
               100 * (R.stats.area_ratio - 1), dist.c_str(), R.time_ms);
 }
 
 int main(int argc, char** argv) {
   int n = argc > 1 ? std::atoi(argv[1]) : 48;
-  std::printf("| scene | n | verts | tris | straight / curved / kinked | depth | mean rel err | max rel err | area err | surface dist max / mean | ms |\n");
+  std::printf("| scene | n | verts | tris | straight / curved / kinked / curved in 2D | depth | mean rel err | max rel err | area err | surface dist max / mean | ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : example_names()) {
     ExampleScene ex = make_example(name, n);
@@ -39,9 +39,10 @@ int main(int argc, char** argv) {
     row(name, ex, o);
     if (ex.curved || name == "compressed" || name == "pinched-base") {
       FoldOptions cubic = o, straight = o;
-      cubic.kinked_folds = false;  // the paper's method: straight folds and cubics only
+      // The paper's method: straight folds and cubics only, its pieces triangulated Delaunay.
+      cubic.kinked_folds = cubic.sharp_creases = cubic.min_error_leaves = false;
       row(name + " (cubic only)", ex, cubic);
-      straight.curved_folds = straight.kinked_folds = false;
+      straight.curved_folds = straight.kinked_folds = straight.sharp_creases = straight.min_error_leaves = false;
       row(name + " (straight only)", ex, straight);
     }
   }

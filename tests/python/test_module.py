@@ -88,8 +88,22 @@ def test_options_by_their_fold_options_names(tmp_path):
     assert set(paperfold.OPTIONS) == set(scene.settings)
 
 
+def test_sharp_creases_curve_in_the_pattern_and_match_the_cli(tmp_path):
+    scene = paperfold.example("curved-fold", 96)
+    f = paperfold.fold_scene(scene)
+    assert f.report["curved_creases"] >= 1
+    assert any(s["kind"] == "curved_crease" for s in f.report["splits"])
+    off = paperfold.fold_scene(scene, sharp_creases=False)
+    assert off.report["curved_creases"] == 0
+    path = str(tmp_path / "scene.json")
+    scene.save(path)
+    same_values(paperfold.fold_scene(paperfold.load(path), sharp_crease_samples=6).report,
+                cli_report(path, "--sharp-crease-samples", "6"))
+
+
 @pytest.mark.parametrize("options, text", [
     ({"bogus": 1}, "unknown option bogus"),
+    ({"sharp_crease_gain": 2.0}, "sharp_crease_gain = 2 is outside"),
     ({"max_depth": -3}, "max_depth = -3 is outside"),
     ({"max_depth": 2.5}, "whole number"),
     ({"curved_folds": 1}, "takes True or False"),

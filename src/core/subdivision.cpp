@@ -5,8 +5,6 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <map>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -14,9 +12,9 @@
 #include "core/curved_crease.h"
 #include "core/curved_fold.h"
 #include "core/geometry.h"
-#include "core/min_error_triangulation.h"
 #include "core/polygon.h"
 #include "core/prescribed.h"
+#include "core/sharp_crease.h"
 #include "core/triangulation.h"
 
 namespace paperfold {
@@ -491,13 +489,8 @@ class Builder {
     T_.regions[r].stop = StopReason::NoGain;
   }
 
-  // A region where no chord keeps its length, whose least-error triangulation folds sharply across
-  // one diagonal: the sheet's crease runs there, and it is often curved (a curved fold between
-  // rulings), which the least compressed chord would cut across. A crease curved in the pattern is
-  // fitted along that diagonal (from the paper's cubic with the path straight) on both sides'
-  // least-error triangulations, and kept when it lowers the root mean square edge strain by
-  // sharp_crease_gain against the region's own least-error triangulation: the sum E is no fair judge
-  // between triangulations of different sizes. Its sides try none again.
+  // The sharp-crease step (core/sharp_crease): a crease curved in the pattern along the sharpest fold
+  // of the region's least-error triangulation. The sides of a sharp crease try none again.
   bool sharp_crease(int r, const RigidFit& fit) {
     if (!opt_.sharp_creases) return false;
     const Region& R = T_.regions[r];
@@ -506,77 +499,15 @@ class Builder {
       if (ps < sharp_split_.size() && sharp_split_[ps]) return false;
     }
     if (int(T_.splits.size()) >= opt_.max_splits) return false;
-    const std::vector<Tri> tris = min_error_triangulation(P2_, P3_);
-    if (tris.empty()) return false;
-    std::map<std::pair<int, int>, std::vector<int>> beside;
-    for (size_t t = 0; t < tris.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const int u = tris[t][k], v = tris[t][(k + 1) % 3];
-        beside[{std::min(u, v), std::max(u, v)}].push_back(int(t));
-      }
-    auto normal = [&](const Tri& t) { return Vec3((P3_[t[1]] - P3_[t[0]]).cross(P3_[t[2]] - P3_[t[0]]).normalized()); };
-    // The diagonals' strain, and the sharpest folds among them (angle times length).
-    double sum2 = 0;
-    int count = 0;
-    struct Fold { double score; int i, j; };
-    std::vector<Fold> folds;
-    for (const auto& [edge, ts] : beside) {
-      if (ts.size() != 2) continue;
-      const auto [i, j] = edge;
-      const double d2 = (P2_[i] - P2_[j]).norm();
-      const double strain = std::abs((P3_[i] - P3_[j]).norm() - d2) / d2;
-      sum2 += strain * strain, ++count;
-      const Vec3 n1 = normal(tris[ts[0]]), n2 = normal(tris[ts[1]]);
-      const double angle = std::atan2(n1.cross(n2).norm(), n1.dot(n2));
-      if (!std::isfinite(angle) || angle < opt_.sharp_crease_angle * std::numbers::pi / 180) continue;
-      if (balance({i, 0}, {j, 0}) < 2) continue;  // each side keeps two points off the crease: else its fans let it swing
-      folds.push_back({angle * d2, i, j});
-    }
-    if (folds.empty()) return false;
-    const double rms0 = std::sqrt(sum2 / count);
-    // A crease explains strain of the order of a curved crease's sag; a region strained far more has
-    // a contour no isometric sheet fits, and a crease fit there costs time and mends nothing.
-    if (!(rms0 > opt_.length_tolerance) || rms0 > opt_.sharp_crease_max_strain) return false;
-    std::sort(folds.begin(), folds.end(), [](const Fold& x, const Fold& y) {
-      return x.score != y.score ? x.score > y.score : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
-    });
-    if (int(folds.size()) > opt_.sharp_crease_tries) folds.resize(opt_.sharp_crease_tries);
-    // Each is fitted; the lowest rms strain wins.
-    double best_rms = (1 - opt_.sharp_crease_gain) * rms0;
-    int bi = -1, bj = -1, bN = 0;
-    double best_e = 0;
-    CreaseFit crease;
-    for (const Fold& f : folds) {
-      const double d2 = (P2_[f.i] - P2_[f.j]).norm();
-      const double d3 = (P3_[f.i] - P3_[f.j]).norm();
-      const Chord c{{f.i, 0}, {f.j, 0}, (d3 - d2) / d2, 0};
-      const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, opt_.sharp_crease_samples);
-      std::vector<double> s;
-      for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
-      const CubicProblem P = cubic_problem(c, s);
-      const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
-      const CubicFit cf = fit_cubic(P, fit.rotation.col(2), bulge, opt_.curve_solver, opt_.solver_max_iterations);
-      CreaseFit cand;
-      CreaseProblem CP;
-      const double ce = fit_region_crease(P2_, P3_, f.i, f.j, s, cf.a, cf.b, spacing_, opt_.solver_max_iterations, cand, &CP, true);
-      if (!std::isfinite(ce)) continue;
-      const double rms = crease_strain(CP, cand).rms;
-      if (!(rms < best_rms)) continue;
-      best_rms = rms, bi = f.i, bj = f.j, bN = N, best_e = ce, crease = cand;
-    }
-    if (bi < 0) return false;
-    const double d2 = (P2_[bi] - P2_[bj]).norm();
-    const Chord c{{bi, 0}, {bj, 0}, ((P3_[bi] - P3_[bj]).norm() - d2) / d2, balance({bi, 0}, {bj, 0})};
-    std::vector<double> s;
-    for (int k = 1; k < bN; ++k) s.push_back(double(k) / bN);
-    std::vector<Vec3> samples3;
-    std::vector<Vec2> samples2;
-    for (double t : s) {
-      samples3.push_back(cubic_point(P3_[bi], P3_[bj], crease.a, crease.b, t));
-      samples2.push_back(crease_pattern_point(P2_[bi], P2_[bj], crease.alpha, crease.beta, t));
-    }
-    apply_split(r, c, SplitKind::CurvedCrease, s, samples3, polygon_error(P2_, P3_), best_e, crease.a, crease.b, samples2,
-                crease.alpha, crease.beta);
+    const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
+      return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
+    };
+    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of);
+    if (!c) return false;
+    const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
+    const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};
+    apply_split(r, chord, SplitKind::CurvedCrease, c->s, c->position, polygon_error(P2_, P3_), c->error, c->fit.a,
+                c->fit.b, c->pattern, c->fit.alpha, c->fit.beta);
     sharp_split_.resize(T_.splits.size(), 0);
     sharp_split_.back() = 1;
     return true;

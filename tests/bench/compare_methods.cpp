@@ -206,8 +206,10 @@ int main(int argc, char** argv) {
 
   // 3. The cost of bent folds.
   md << "## The cost of curved folds\n\n"
-     << "paperfold with its bent folds (cubic and kinked, the defaults) against straight folds only "
-        "(`curved_folds = kinked_folds = false`). The paper reports curved folds about 10× slower.\n\n"
+     << "paperfold with its bent folds (cubic, kinked and sharp creases curved in the pattern, with bent "
+        "pieces triangulated by least edge error: the defaults) against straight folds only (`curved_folds = "
+        "kinked_folds = sharp_creases = min_error_leaves = false`). The paper reports curved folds about 10× "
+        "slower.\n\n"
      << "| scene | points | straight only ms | with curved ms | ratio | straight only distance max | with curved distance max |\n|---|---|---|---|---|---|---|\n";
   for (const std::string name : {"curved-fold", "cone", "compressed", "pinched-base"}) {
     size_t previous_points = 0;
@@ -216,7 +218,7 @@ int main(int argc, char** argv) {
       if (ex.scene.pattern.size() == previous_points) continue;  // a fixed outline (pinched-base has 8 points)
       previous_points = ex.scene.pattern.size();
       FoldOptions straight = ex.scene.settings, curved = ex.scene.settings;
-      straight.curved_folds = straight.kinked_folds = false;
+      straight.curved_folds = straight.kinked_folds = straight.sharp_creases = straight.min_error_leaves = false;
       straight.compare_straight = false;
       curved.compare_straight = false;  // the bent folds' own result and cost, without the straight rerun
       const SheetMesh truth = ex.truth ? baselines::truth_mesh(ex.scene, ex.truth) : SheetMesh{};

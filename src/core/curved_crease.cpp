@@ -178,14 +178,13 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   return out.error;
 }
 
-CreaseStrain crease_strain(const CreaseProblem& P, const CreaseFit& fit) {
+double crease_rms_strain(const CreaseProblem& P, const CreaseFit& fit) {
   std::vector<Vec2> s2(P.s.size());
   std::vector<Vec3> s3(P.s.size());
   for (size_t k = 0; k < P.s.size(); ++k) {
     s2[k] = crease_pattern_point(P.q0, P.q1, fit.alpha, fit.beta, P.s[k]);
     s3[k] = cubic_point(P.p0, P.p1, fit.a, fit.b, P.s[k]);
   }
-  CreaseStrain out;
   double sum2 = 0;
   int count = 0;
   for (const EdgeIds& e : P.edges) {
@@ -195,13 +194,10 @@ CreaseStrain crease_strain(const CreaseProblem& P, const CreaseFit& fit) {
     const double rest = (du - dv).norm();
     if (!(rest > 0)) continue;
     const double strain = ((xu - xv).norm() - rest) / rest;
-    out.max = std::max(out.max, std::abs(strain));
-    out.max_stretch = std::max(out.max_stretch, strain);
     sum2 += strain * strain;
     ++count;
   }
-  out.rms = count ? std::sqrt(sum2 / count) : 0.0;
-  return out;
+  return count ? std::sqrt(sum2 / count) : 0.0;
 }
 
 }  // namespace paperfold

@@ -53,11 +53,8 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem = nullptr, bool least_error_sides = false);
 
-// The relative edge strains (L - L̄) / L̄ over the problem's edges (those with a sample end): the
-// largest in size, their root mean square, and the largest stretch (a sheet cannot stretch).
-struct CreaseStrain {
-  double max = 0, rms = 0, max_stretch = 0;
-};
-CreaseStrain crease_strain(const CreaseProblem& problem, const CreaseFit& fit);
+// The root mean square of the relative edge strains (L - L̄) / L̄ over the problem's edges (those
+// with a sample end).
+double crease_rms_strain(const CreaseProblem& problem, const CreaseFit& fit);
 
 }  // namespace paperfold

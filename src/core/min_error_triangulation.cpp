@@ -91,12 +91,4 @@ std::vector<Tri> min_error_triangulation(const std::vector<Vec2>& pattern, const
   return out;
 }
 
-double min_error_diagonals(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int max_points) {
-  const int m = int(pattern.size());
-  if (m < 3 || m > max_points) return kInf;
-  Table T;
-  if (!solve(pattern, position, T)) return kInf;
-  return T.cost[size_t(m) - 1];
-}
-
 }  // namespace paperfold

@@ -15,7 +15,4 @@ namespace paperfold {
 std::vector<Tri> min_error_triangulation(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position,
                                          int max_points = 160);
 
-// Its error Σ over the diagonals (the border's own edges are left out); +inf when there is none.
-double min_error_diagonals(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int max_points = 160);
-
 }  // namespace paperfold

@@ -33,7 +33,8 @@ TEST(MinErrorTriangulation, TakesTheDiagonalThatKeepsItsLength) {
   const std::vector<Tri> tris = min_error_triangulation(p2, p3);
   ASSERT_EQ(tris.size(), 2u);
   EXPECT_EQ(diagonals(tris, 4), (std::set<std::pair<int, int>>{{1, 3}}));
-  EXPECT_NEAR(min_error_diagonals(p2, p3), 0.0, 1e-13);  // (a tie-break of 1e-14 L̄² per diagonal)
+  for (const auto& [i, j] : diagonals(tris, 4))
+    EXPECT_NEAR((p3[i] - p3[j]).norm(), (p2[i] - p2[j]).norm(), 1e-13) << "the fold's diagonal keeps its length";
   for (const Tri& t : tris) EXPECT_GT(cross2(p2[t[1]] - p2[t[0]], p2[t[2]] - p2[t[0]]), 0) << "counter-clockwise";
 }
 

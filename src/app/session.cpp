@@ -35,7 +35,10 @@ std::string save_path_for(const std::string& opened) {
 // sheets; releasing the drag asks for the full fold.
 std::uint64_t request_fold(App& a, bool draft) {
   FoldOptions o = a.options;
-  if (draft && a.draft_while_dragging) o.curved_folds = o.kinked_folds = o.check_self_intersections = false;
+  if (draft && a.draft_while_dragging) {
+    o = straight_folds_only(o);
+    o.check_self_intersections = false;
+  }
   FoldJob job{a.scene, o, a.stepper.level < a.stepper.depth ? a.stepper.level : -1};
   a.fold_requested = true;
   return a.worker.submit(std::move(job));

@@ -21,6 +21,20 @@ const OptionField kFields[] = {
      OptionField::Type::Bool, 0, 1, PF_B(curved_creases)},
     {"curved_crease_min_gain", "Keep a crease curved in the pattern only if it lowers E by this share against the best other candidate.",
      OptionField::Type::Double, 0, 1, PF_D(curved_crease_min_gain)},
+    {"sharp_creases", "Where no chord keeps its length, first try a curved crease along the sharpest fold of the least-error triangulation.",
+     OptionField::Type::Bool, 0, 1, PF_B(sharp_creases)},
+    {"sharp_crease_angle", "Sharp creases: least fold angle (degrees) across the diagonal.",
+     OptionField::Type::Double, 0, 180, PF_D(sharp_crease_angle)},
+    {"sharp_crease_gain", "Sharp creases: share by which the rms edge strain must fall.",
+     OptionField::Type::Double, 0, 1, PF_D(sharp_crease_gain)},
+    {"sharp_crease_tries", "Sharp creases: how many of the sharpest folds are fitted per region.",
+     OptionField::Type::Int, 1, 50, PF_I(sharp_crease_tries)},
+    {"sharp_crease_samples", "Sharp creases: most interior points on the crease.",
+     OptionField::Type::Int, 3, 64, PF_I(sharp_crease_samples)},
+    {"sharp_crease_max_strain", "Sharp creases: regions whose rms edge strain is above this are not tried.",
+     OptionField::Type::Double, 0, 1, PF_D(sharp_crease_max_strain)},
+    {"min_error_leaves", "Triangulate the pieces that are not flat by least edge error, not Delaunay in the pattern.",
+     OptionField::Type::Bool, 0, 1, PF_B(min_error_leaves)},
     {"kinked_folds", "Also try kinked folds (two straight pieces meeting at a free point) on compressed chords.",
      OptionField::Type::Bool, 0, 1, PF_B(kinked_folds)},
     {"compare_straight", "When bent folds were used, also fold straight-only and keep the lower rms edge error.",
@@ -53,20 +67,6 @@ const OptionField kFields[] = {
      OptionField::Type::Int, 3, 1000000, PF_I(max_points)},
     {"max_depth", "Deepest level of the subdivision tree.", OptionField::Type::Int, 0, 200, PF_I(max_depth)},
     {"max_splits", "Total number of splits allowed.", OptionField::Type::Int, 0, 1000000, PF_I(max_splits)},
-    {"sharp_creases", "Where no chord keeps its length, first try a curved crease along the sharpest fold of the least-error triangulation.",
-     OptionField::Type::Bool, 0, 1, PF_B(sharp_creases)},
-    {"sharp_crease_angle", "Sharp creases: least fold angle (degrees) across the diagonal.",
-     OptionField::Type::Double, 0, 180, PF_D(sharp_crease_angle)},
-    {"sharp_crease_gain", "Sharp creases: share by which the rms edge strain must fall.",
-     OptionField::Type::Double, 0, 1, PF_D(sharp_crease_gain)},
-    {"sharp_crease_tries", "Sharp creases: how many of the sharpest folds are fitted per region.",
-     OptionField::Type::Int, 1, 50, PF_I(sharp_crease_tries)},
-    {"sharp_crease_samples", "Sharp creases: most interior points on the crease.",
-     OptionField::Type::Int, 3, 64, PF_I(sharp_crease_samples)},
-    {"sharp_crease_max_strain", "Sharp creases: regions whose rms edge strain is above this are not tried.",
-     OptionField::Type::Double, 0, 1, PF_D(sharp_crease_max_strain)},
-    {"min_error_leaves", "Triangulate the pieces that are not flat by least edge error, not Delaunay in the pattern.",
-     OptionField::Type::Bool, 0, 1, PF_B(min_error_leaves)},
     {"mesh_shape_bound", "CGAL shape bound 1/(4B^2) for Delaunay refinement; 0 turns refinement off.",
      OptionField::Type::Double, 0, 0.125, PF_D(mesh_shape_bound)},
     {"mesh_max_edge", "Longest mesh edge / pattern diagonal; 0 for no size bound.",
@@ -105,6 +105,11 @@ std::string validate_options(const FoldOptions& options) {
     }
   }
   return {};
+}
+
+FoldOptions straight_folds_only(FoldOptions o) {
+  o.curved_folds = o.kinked_folds = o.curved_creases = o.sharp_creases = false;
+  return o;
 }
 
 }  // namespace paperfold

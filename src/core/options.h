@@ -27,6 +27,19 @@ struct FoldOptions {
   // straight, kinked or cubic candidate.
   bool curved_creases = false;
   double curved_crease_min_gain = 0.1;
+  // Where no chord keeps its length and the region's least-error triangulation folds by more than
+  // sharp_crease_angle (degrees) across a diagonal, first try a crease curved in the pattern there;
+  // it is kept when it lowers the rms edge strain by sharp_crease_gain. The sharpest
+  // sharp_crease_tries folds are fitted, and the lowest strain wins.
+  bool sharp_creases = true;
+  double sharp_crease_angle = 3.0;
+  double sharp_crease_gain = 0.35;
+  int sharp_crease_tries = 1;      // the sharpest folds fitted per region (the lowest rms strain wins)
+  int sharp_crease_samples = 10;   // most interior points on the crease
+  double sharp_crease_max_strain = 0.02;  // regions with a higher rms strain are not tried
+  // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
+  // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
+  bool min_error_leaves = true;
   // Also try a kinked fold (one free interior point) where every chord is compressed; the candidate
   // with the lowest E wins.
   bool kinked_folds = true;
@@ -72,19 +85,6 @@ struct FoldOptions {
   // Refinement is cosmetic there (the map is affine on a planar piece) and costs most of the fold
   // time on thin strips between rulings, so it is opt-in.
   double mesh_shape_bound = 0.0;
-  // Where no chord keeps its length and the region's least-error triangulation folds by more than
-  // sharp_crease_angle (degrees) across a diagonal, first try a crease curved in the pattern there;
-  // it is kept when it lowers the rms edge strain by sharp_crease_gain. The sharpest
-  // sharp_crease_tries folds are fitted, and the lowest strain wins.
-  bool sharp_creases = true;
-  double sharp_crease_angle = 3.0;
-  double sharp_crease_gain = 0.35;
-  int sharp_crease_tries = 1;      // the sharpest folds fitted per region (the lowest rms strain wins)
-  int sharp_crease_samples = 10;   // most interior points on the crease
-  double sharp_crease_max_strain = 0.02;  // regions with a higher rms strain are not tried
-  // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
-  // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
-  bool min_error_leaves = true;
   // Longest mesh edge as a share of the pattern's bounding-box diagonal; 0 means no size bound.
   double mesh_max_edge = 0.0;
   // Contour edges longer in 3D than in the pattern by more than this share give a warning.
@@ -115,5 +115,9 @@ std::span<const OptionField> fold_option_fields();
 const OptionField* find_option_field(const std::string& name);
 // Checks ranges; returns an empty string when valid, otherwise a message naming the field.
 std::string validate_options(const FoldOptions& options);
+
+// The options with every bent fold off (cubics, kinked folds, creases curved in the pattern, sharp
+// creases): the straight folds alone, as the drag's hinges, make valid and the studio's drafts use.
+FoldOptions straight_folds_only(FoldOptions options);
 
 }  // namespace paperfold

@@ -69,7 +69,7 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     CreaseProblem CP;
     c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true);
     if (!std::isfinite(c.error)) continue;
-    c.rms_strain = crease_strain(CP, c.fit).rms;
+    c.rms_strain = crease_rms_strain(CP, c.fit);
     if (!(c.rms_strain < bar)) continue;
     bar = c.rms_strain;
     c.ia = f.i, c.ib = f.j, c.s = s, c.rms_strain_before = rms0;

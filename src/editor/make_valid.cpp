@@ -67,8 +67,7 @@ MakeValidResult make_valid(const Scene& scene) {
   }
   // The hinges: the straight folds the engine finds in this contour (they are where the sheet is
   // straight), laid on the flat pattern.
-  FoldOptions o = scene.settings;
-  o.curved_folds = o.kinked_folds = false;
+  FoldOptions o = straight_folds_only(scene.settings);
   o.check_self_intersections = false;  // only the folds are used
   const FoldResult R = fold(scene, o);
   if (!R.ok) {

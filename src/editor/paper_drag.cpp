@@ -39,8 +39,7 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
   for (int g : grabbed_) pinned_.erase(g);
   SubdivisionTree own;
   if (!tree) {
-    FoldOptions o = start_.settings;
-    o.curved_folds = o.kinked_folds = false;
+    FoldOptions o = straight_folds_only(start_.settings);
     o.check_self_intersections = false;  // only the tree is used
     FoldResult r = fold(start_, o);
     if (r.ok) own = std::move(r.tree);

@@ -3,7 +3,7 @@ add_library(paperfold_testing STATIC support/truth.cpp)
 target_include_directories(paperfold_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
-add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invariants_test.cpp core/curved_fold_test.cpp
+add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invariants_test.cpp core/mesh_edges_test.cpp core/curved_fold_test.cpp
   core/polygon_test.cpp core/prescribed_test.cpp core/crease_angles_test.cpp core/animation_test.cpp core/self_intersection_test.cpp core/polish_test.cpp
   core/min_error_triangulation_test.cpp)
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)

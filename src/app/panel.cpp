@@ -45,6 +45,8 @@ constexpr OptionLabel kOptionLabels[] = {
     {"polish_max_edge", "polish: refine to edge %", true},
     {"polish_bending", "polish: bending weight", false},
     {"polish_iterations", "polish: iterations", false},
+    {"polish_splits", "polish: split rounds", false},
+    {"polish_split_strain", "polish: split above strain %", true},
     {"compare_straight", "compare with straight only", false},
     {"ignore_creases", "ignore creases (border only)", false},
     {"curved_min_gain", "curved fold min gain %", true},

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "core/geometry.h"
+#include "core/mesh_edges.h"
 #include "core/min_error_triangulation.h"
 #include "core/triangulation.h"
 
@@ -26,76 +27,6 @@ const char* to_string(EdgeClass c) {
     case EdgeClass::Flat: return "flat";
   }
   return "?";
-}
-
-namespace {
-
-// Edges, lengths, fold membership, dihedral angles and classes from vertices and triangles.
-void build_edges(FoldMesh& M, const std::unordered_map<long long, int>& fold_of_edge, double flat_degrees) {
-  std::unordered_map<long long, int> index;
-  index.reserve(M.triangles.size() * 2);
-  std::vector<std::array<int, 2>> tris;  // triangle with u->v, triangle with v->u
-  for (int t = 0; t < int(M.triangles.size()); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      int u = M.triangles[t][k], v = M.triangles[t][(k + 1) % 3];
-      auto [it, fresh] = index.emplace(edge_key(u, v), int(M.edges.size()));
-      if (fresh) {
-        M.edges.push_back({std::min(u, v), std::max(u, v)});
-        tris.push_back({-1, -1});
-      }
-      tris[it->second][u < v ? 0 : 1] = t;
-    }
-  }
-  const size_t E = M.edges.size();
-  M.edge_length.resize(E);
-  M.edge_pattern_length.resize(E);
-  M.edge_rel_error.resize(E);
-  M.edge_dihedral.assign(E, 0.0);
-  M.edge_split.assign(E, -1);
-  M.edge_class.assign(E, EdgeClass::Flat);
-  const double flat = flat_degrees * M_PI / 180.0;
-  auto normal = [&](int t) {
-    const Tri& T = M.triangles[t];
-    return (M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]).normalized();
-  };
-  auto opposite = [&](int t, int u, int v) {
-    for (int k : M.triangles[t])
-      if (k != u && k != v) return k;
-    return -1;
-  };
-  for (size_t e = 0; e < E; ++e) {
-    int u = M.edges[e][0], v = M.edges[e][1];
-    M.edge_length[e] = (M.position[u] - M.position[v]).norm();
-    M.edge_pattern_length[e] = (M.pattern[u] - M.pattern[v]).norm();
-    M.edge_rel_error[e] = M.edge_pattern_length[e] > 0
-                              ? std::abs(M.edge_length[e] - M.edge_pattern_length[e]) / M.edge_pattern_length[e]
-                              : 0.0;
-    if (auto it = fold_of_edge.find(edge_key(u, v)); it != fold_of_edge.end()) M.edge_split[e] = it->second;
-    int t1 = tris[e][0], t2 = tris[e][1];
-    if (t1 < 0 || t2 < 0) {
-      M.edge_class[e] = EdgeClass::Boundary;
-      continue;
-    }
-    // t1 holds u->v counter-clockwise. Valley: the far vertex of t2 lies on the front (normal) side of t1.
-    Vec3 n1 = normal(t1), n2 = normal(t2);
-    double angle = std::atan2(n1.cross(n2).norm(), n1.dot(n2));
-    int w = opposite(t2, u, v);
-    double side = n1.dot(M.position[w] - M.position[u]);
-    M.edge_dihedral[e] = side >= 0 ? angle : -angle;
-    if (!std::isfinite(angle) || angle < flat) M.edge_class[e] = EdgeClass::Flat;
-    else M.edge_class[e] = side >= 0 ? EdgeClass::Valley : EdgeClass::Mountain;
-  }
-}
-
-}  // namespace
-
-void reposition(FoldMesh& M, const std::vector<Vec3>& positions, double flat_angle_degrees) {
-  std::unordered_map<long long, int> fold_of_edge;
-  for (size_t e = 0; e < M.edges.size(); ++e)
-    if (M.edge_split[e] >= 0) fold_of_edge[edge_key(M.edges[e][0], M.edges[e][1])] = M.edge_split[e];
-  M.position = positions;
-  M.edges.clear();
-  build_edges(M, fold_of_edge, flat_angle_degrees);
 }
 
 namespace {
@@ -257,6 +188,7 @@ FoldMesh build_mesh(const SubdivisionTree& T, int level, const FoldOptions& opti
       if (p.assignment == 'M') M.edge_class[e] = EdgeClass::Mountain, M.edge_dihedral[e] = -angle;
       else if (p.assignment == 'V') M.edge_class[e] = EdgeClass::Valley, M.edge_dihedral[e] = angle;
       else if (p.assignment == 'F') M.edge_class[e] = EdgeClass::Flat;
+      if (p.assignment == 'M' || p.assignment == 'V' || p.assignment == 'F') M.edge_assignment[e] = p.assignment;  // kept by reposition()
     }
   }
   return M;

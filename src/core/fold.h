@@ -29,6 +29,7 @@ struct FoldMesh {
   std::vector<double> edge_dihedral;        // signed fold angle in radians: + valley, - mountain, 0 flat/boundary
   std::vector<int> edge_split;              // split whose fold the edge lies on, -1 if none
   std::vector<EdgeClass> edge_class;
+  std::vector<char> edge_assignment;        // a prescribed crease's assignment ('M', 'V', 'F'), 0 if none
 };
 
 struct MeshStats {
@@ -75,7 +76,7 @@ FoldMesh refined_mesh(const SubdivisionTree& tree, const FoldMesh& surface, doub
 MeshStats compute_stats(const FoldMesh& mesh);
 
 // The same mesh at new vertex positions (an animation frame): lengths, errors, dihedral angles and
-// classes recomputed, fold membership kept.
+// classes recomputed, fold membership and prescribed assignments kept.
 void reposition(FoldMesh& mesh, const std::vector<Vec3>& positions, double flat_angle_degrees);
 
 }  // namespace paperfold

@@ -65,6 +65,12 @@ struct FoldOptions {
   double polish_max_edge = 0.0;
   double polish_bending = 0.01;
   int polish_iterations = 30;
+  // Polish: rounds of splitting the most compressed edges (at most a tenth of the edges per round,
+  // those shorter than (1 - polish_split_strain) of their pattern length) at their middle, lifted so
+  // the two halves keep their lengths, each followed by a solve: a chord too short for its paper
+  // bends instead. The contour's points stay exact; a split border edge may leave its chord.
+  int polish_splits = 3;
+  double polish_split_strain = 1e-4;
   // Keep a cubic (or kinked fold) only if its length error E is at most (1 - curved_min_gain) * E of the straight chord.
   double curved_min_gain = 0.1;
   // A compressed (not within tolerance) straight split is kept only if it lowers the region's E by this share.

@@ -4,11 +4,13 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
 
 #include "core/geometry.h"
+#include "core/mesh_edges.h"
 
 namespace paperfold {
 namespace {
@@ -129,23 +131,25 @@ int levenberg_marquardt(const PolishProblem& problem, Eigen::VectorXd& x, int ma
 
 }  // namespace
 
-PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vector<int>& pinned) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PolishStats S;
-  for (int p : M.vertex_point) S.added_points += p < 0;
-  S.greedy_rms_edge_error = S.rms_edge_error = compute_stats(M).rms_edge_error;
+namespace {
+
+// One solve: every vertex that is not a tree point on the boundary (the contour and the fold ends on
+// it) nor pinned moves. Returns the iterations; `M` is repositioned when the positions stay finite.
+int solve(FoldMesh& M, const FoldOptions& options, const std::vector<int>& pinned, int& free_vertices) {
   const int nv = int(M.position.size());
-  // Fixed: the boundary (the contour, with the points on its edges).
   std::vector<char> fixed(nv, 0);
   for (size_t e = 0; e < M.edges.size(); ++e)
-    if (M.edge_class[e] == EdgeClass::Boundary) fixed[M.edges[e][0]] = fixed[M.edges[e][1]] = 1;
+    if (M.edge_class[e] == EdgeClass::Boundary)
+      for (int v : M.edges[e])
+        if (M.vertex_point[v] >= 0) fixed[v] = 1;
   for (int v : pinned)
     if (v >= 0 && v < nv) fixed[v] = 1;
   std::vector<int> column(nv, -1);
   int unknowns = 0;
+  free_vertices = 0;
   for (int v = 0; v < nv; ++v)
-    if (!fixed[v]) column[v] = unknowns, unknowns += 3, ++S.free_vertices;
-  if (unknowns == 0) return S;
+    if (!fixed[v]) column[v] = unknowns, unknowns += 3, ++free_vertices;
+  if (unknowns == 0) return 0;
   std::vector<int> edges;
   for (size_t e = 0; e < M.edges.size(); ++e)
     if (!fixed[M.edges[e][0]] || !fixed[M.edges[e][1]]) edges.push_back(int(e));
@@ -177,21 +181,54 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
   Eigen::VectorXd x(unknowns);
   for (int v = 0; v < nv; ++v)
     if (column[v] >= 0) x.segment<3>(column[v]) = M.position[v];
-  S.iterations = levenberg_marquardt(problem, x, options.polish_iterations);
+  const int iterations = levenberg_marquardt(problem, x, options.polish_iterations);
   std::vector<Vec3> position = M.position;
   for (int v = 0; v < nv; ++v)
     if (column[v] >= 0) position[v] = x.segment<3>(column[v]);
   bool finite = true;
   for (const Vec3& p : position) finite &= p.allFinite();
-  if (finite) {
-    FoldMesh polished = M;
-    reposition(polished, position, options.flat_angle_degrees);
-    const double rms = compute_stats(polished).rms_edge_error;
-    if (rms < S.greedy_rms_edge_error) {
-      M = std::move(polished);
+  if (finite) reposition(M, position, options.flat_angle_degrees);
+  return iterations;
+}
+
+}  // namespace
+
+PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vector<int>& pinned) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PolishStats S;
+  for (int p : M.vertex_point) S.added_points += p < 0;
+  S.greedy_rms_edge_error = S.rms_edge_error = compute_stats(M).rms_edge_error;
+  // Solve; then, for each round of splits, split the most compressed edges (their new middle lifted so
+  // its halves keep their lengths) and solve again. The best mesh is kept, if it beats the start.
+  FoldMesh work = M;
+  const double greedy_max = compute_stats(M).max_rel_edge_error;
+  const int before = int(M.position.size());
+  EdgeSplitOptions split;
+  split.min_strain = options.polish_split_strain;
+  {  // Edges shorter than a quarter of the mean border edge are not split: slivers stay as they are.
+    double sum = 0;
+    int count = 0;
+    for (size_t e = 0; e < M.edges.size(); ++e)
+      if (M.edge_class[e] == EdgeClass::Boundary) sum += M.edge_pattern_length[e], ++count;
+    split.min_length = count ? 0.25 * sum / count : 0;
+  }
+  for (int round = 0; round <= options.polish_splits; ++round) {
+    if (round > 0) {
+      split.max_edges = std::max(8, int(work.edges.size()) / 10);
+      if (split_compressed_edges(work, split, options.flat_angle_degrees) == 0) break;
+    }
+    int free_vertices = 0;
+    S.iterations += solve(work, options, pinned, free_vertices);
+    const MeshStats stats = compute_stats(work);
+    const double rms = stats.rms_edge_error;
+    // Kept when it lowers the rms error without any edge ending farther off than the greedy mesh's worst.
+    if (rms < S.rms_edge_error && stats.max_rel_edge_error <= std::max(greedy_max, 1e-9)) {
       S.rms_edge_error = rms;
+      S.free_vertices = free_vertices;
+      M = work;
     }
   }
+  S.added_points += int(M.position.size()) - before;
   S.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return S;
 }

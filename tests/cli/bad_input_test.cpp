@@ -136,6 +136,8 @@ const std::vector<Row>& rows() {
       {"polish_not_a_switch", [] { return square(); }, ".json", 2, "bad_option", "--polish=often"},
       {"polish_bending_negative", [] { return square(); }, ".json", 2, "bad_option", "--polish --polish-bending -1"},
       {"polish_iterations_zero", [] { return square(); }, ".json", 2, "bad_option", "--polish --polish-iterations 0"},
+      {"polish_splits_negative", [] { return square(); }, ".json", 2, "bad_option", "--polish --polish-splits -1"},
+      {"polish_split_strain_zero", [] { return square(); }, ".json", 2, "bad_option", "--polish --polish-split-strain 0"},
       {"polish_max_edge_too_small", [] { return square(); }, ".json", 2, "bad_option", "--polish-max-edge 2"},
       {"curved_crease_gain_over_one", [] { return square(); }, ".json", 2, "bad_option", "--curved-creases --curved-crease-min-gain 1.5"},
       {"sharp_creases_not_a_switch", [] { return square(); }, ".json", 2, "bad_option", "--sharp-creases=sometimes"},

@@ -47,6 +47,32 @@ TEST(Polish, LowersTheErrorAndKeepsTheContourExact) {
   }
 }
 
+// On a strongly compressed contour (the square whose bottom border is pushed to 60 %) the greedy
+// fold's pieces stay compressed. The polish's split rounds let the too-short edges bend: the rms edge
+// error falls at least 3 times, the sheet gets its area back instead of shrinking by 13-17 %, no edge
+// ends worse off than the greedy mesh's worst, and the contour points stay.
+TEST(Polish, SplitRoundsLetACompressedSheetBuckle) {
+  for (int n : {48, 128}) {
+    const ExampleScene ex = make_example("compressed", n);
+    const FoldResult G = fold(ex.scene, quiet());
+    FoldOptions o = quiet();
+    o.polish = true;
+    const FoldResult P = fold(ex.scene, o);
+    ASSERT_TRUE(P.ok && P.polished) << n;
+    EXPECT_GT(P.polish_added_points, 0) << n;
+    EXPECT_LT(3 * P.stats.rms_edge_error, G.stats.rms_edge_error) << n;
+    EXPECT_LT(std::abs(P.stats.area_ratio - 1), 0.5 * std::abs(G.stats.area_ratio - 1)) << n;
+    EXPECT_LE(P.stats.max_rel_edge_error, G.stats.max_rel_edge_error) << n;
+    for (size_t i = 0; i < ex.scene.contour.size(); ++i) EXPECT_EQ(P.mesh.position[i], ex.scene.contour[i]) << n;
+    EXPECT_EQ(test_support::mesh_invariant_problem(P.mesh), "") << n;
+    // Without the split rounds it is the vertex-moving polish alone, which cannot get there.
+    o.polish_splits = 0;
+    const FoldResult Q = fold(ex.scene, o);
+    EXPECT_GT(2 * Q.stats.rms_edge_error, G.stats.rms_edge_error) << n;
+    EXPECT_EQ(Q.mesh.position.size(), G.mesh.position.size()) << n;
+  }
+}
+
 // Where the greedy fold is already exact (the ruled isometries) the polish has nothing to gain and
 // must not move the sheet away from its truth; without the polish the greedy error is the error.
 TEST(Polish, NeverMovesARuledSheetFromItsTruth) {

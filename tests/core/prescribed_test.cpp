@@ -50,6 +50,34 @@ TEST(Prescribed, CreasesAreTakenFirstAndKeepTheirAssignmentAndAngle) {
   }
 }
 
+// reposition() (the polish, animation frames) keeps a prescribed crease's assignment: on the sheet
+// laid flat again the accordion's creases are still valleys and mountains, not flat edges.
+TEST(Prescribed, AssignmentsSurviveRepositioning) {
+  const ExampleScene ex = make_example("creased-accordion", 48);
+  const FoldResult R = fold(ex.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  FoldMesh M = R.mesh;
+  std::vector<Vec3> flat;
+  for (const Vec2& p : M.pattern) flat.emplace_back(p.x(), p.y(), 0);
+  reposition(M, flat, 1.0);
+  int assigned = 0;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    if (!M.edge_assignment[e]) continue;
+    ++assigned;
+    const int k = int(std::lround(M.pattern[M.edges[e][0]].x() / 0.8)) - 1;
+    ASSERT_GE(k, 0);
+    EXPECT_EQ(M.edge_class[e], k % 2 == 0 ? EdgeClass::Valley : EdgeClass::Mountain) << e;
+    EXPECT_NEAR(M.edge_dihedral[e], 0, 1e-12);
+  }
+  EXPECT_GE(assigned, 4);
+  // Back at the folded positions, classes and angles are the fold's own again.
+  reposition(M, R.mesh.position, 1.0);
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    EXPECT_EQ(M.edge_class[e], R.mesh.edge_class[e]) << e;
+    EXPECT_NEAR(M.edge_dihedral[e], R.mesh.edge_dihedral[e], 1e-9) << e;
+  }
+}
+
 TEST(Prescribed, CrossingCreasesMeetAtAPointPlacedOnTheStraighterOne) {
   // The square folded 90 degrees along one diagonal; the other diagonal is a flat facet line that
   // crosses it. The crossing is found, and placed on the folded diagonal (which keeps its length).

@@ -413,7 +413,9 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   R.stats = compute_stats(R.mesh);
   if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden
-    SelfIntersections si = kept_si && !R.polished ? std::move(*kept_si) : find_self_intersections(R.mesh, &R.tree);
+    // A polished mesh is searched whole: its split points may take a rigid region off its plane.
+    SelfIntersections si = kept_si && !R.polished ? std::move(*kept_si)
+                                                  : find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree);
     R.self_intersections = si.pairs;
     R.self_intersecting_triangles = std::move(si.triangles);
     if (si.pairs > 0)

@@ -130,11 +130,6 @@ int split_compressed_edges(FoldMesh& M, const EdgeSplitOptions& options, double 
     const Tri& T = M.triangles[t];
     return Vec3((M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]).normalized());
   };
-  auto opposite = [&](int t, int u, int v) {
-    for (int k : M.triangles[t])
-      if (k != u && k != v) return k;
-    return -1;
-  };
   int split = 0;
   for (int e : candidates) {
     if (split >= options.max_edges) break;
@@ -147,21 +142,16 @@ int split_compressed_edges(FoldMesh& M, const EdgeSplitOptions& options, double 
     const double h = std::sqrt(std::max(0.0, 0.25 * (Lbar * Lbar - L * L)));
     const Vec3 along = (b - a).normalized();
     if (!along.allFinite()) continue;
-    // Directions: ± the sheet's normal, and ± across the edge towards each opposite corner. The one
-    // that fits the edges to the neighbours of u and v best wins (the corners alone cannot tell the
-    // two sides of a border triangle's plane apart).
-    std::vector<Vec3> directions;
+    // Out of the sheet, to either side of it (a too-short chord buckles; bending it within the
+    // sheet's plane would fold the sheet over itself): the side that fits the edges to the neighbours
+    // of u and v best wins.
     Vec3 n = Vec3::Zero();
     for (int t : ts) {
       if (t < 0) continue;
       const Vec3 nt = normal(t);
       if (nt.allFinite()) n += n.dot(nt) < 0 ? Vec3(-nt) : nt;
-      const int c = opposite(t, u, v);
-      directions.push_back(M.position[c] - mid);
-      directions.push_back(mid - M.position[c]);
     }
-    directions.push_back(n);
-    directions.push_back(-n);
+    const Vec3 directions[2] = {n, -n};
     std::vector<int> corners;
     for (int end : {u, v})
       for (int c : neighbours[end])

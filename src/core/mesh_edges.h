@@ -27,8 +27,8 @@ struct EdgeSplitOptions {
 
 // Splits the most compressed edges at their pattern midpoint. The new vertex (vertex_point -1) is
 // placed where its two halves keep their pattern lengths: off the 3D chord by
-// h = sqrt((L̄/2)² - (L/2)²), along the direction (± the sheet's normal there, or ± across the edge in
-// its triangles' planes) that fits the edges to the opposite corners best. Sub-edges keep the fold
+// h = sqrt((L̄/2)² - (L/2)²), along the sheet's normal there, to the side that fits the edges to the
+// neighbours of the edge's ends best. Sub-edges keep the fold
 // and boundary they lie on. Returns how many edges were split.
 int split_compressed_edges(FoldMesh& M, const EdgeSplitOptions& options, double flat_angle_degrees);
 

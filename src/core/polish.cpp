@@ -11,6 +11,7 @@
 
 #include "core/geometry.h"
 #include "core/mesh_edges.h"
+#include "core/self_intersection.h"
 
 namespace paperfold {
 namespace {
@@ -202,6 +203,8 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
   // its halves keep their lengths) and solve again. The best mesh is kept, if it beats the start.
   FoldMesh work = M;
   const double greedy_max = compute_stats(M).max_rel_edge_error;
+  // The whole search (no tree): a split point may take a rigid region's triangle off its plane.
+  const int greedy_pairs = options.check_self_intersections ? find_self_intersections(M).pairs : 0;
   const int before = int(M.position.size());
   EdgeSplitOptions split;
   split.min_strain = options.polish_split_strain;
@@ -223,8 +226,14 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
     const double rms = stats.rms_edge_error;
     // Kept when it lowers the rms error without any edge ending farther off than the greedy mesh's worst.
     if (rms < S.rms_edge_error && stats.max_rel_edge_error <= std::max(greedy_max, 1e-9)) {
+      // ... and, when intersections are looked for, without passing through itself more.
+      if (options.check_self_intersections && find_self_intersections(work).pairs > greedy_pairs) {
+        ++S.refused_for_intersections;
+        continue;
+      }
       S.rms_edge_error = rms;
       S.free_vertices = free_vertices;
+      S.rounds = round;
       M = work;
     }
   }

@@ -17,6 +17,8 @@ struct PolishStats {
   int free_vertices = 0;             // vertices moved (off the contour)
   int added_points = 0;              // Steiner points of the refinement
   int iterations = 0;                // Levenberg-Marquardt iterations
+  int rounds = 0;                    // split rounds of the kept mesh (0: the vertex-moving solve alone)
+  int refused_for_intersections = 0; // rounds that were better but passed through themselves
   double time_ms = 0;
 };
 
@@ -26,6 +28,9 @@ struct PolishStats {
 // pattern barycentric coordinates, scaled by their size). Positions, lengths, errors, dihedral angles
 // and classes are updated; when the solver ends no better than it started, the mesh is unchanged.
 // `pinned` (mesh vertex ids: the scene's anchors) stay where they are too.
+// With options.polish_splits > 0, rounds of split_compressed_edges (core/mesh_edges) and solves
+// follow; the best round is kept if it beats the start with no edge worse than the start's worst
+// and, with options.check_self_intersections, no more triangle pairs passing through each other.
 PolishStats polish_mesh(FoldMesh& mesh, const FoldOptions& options, const std::vector<int>& pinned = {});
 
 }  // namespace paperfold

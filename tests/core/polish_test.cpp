@@ -50,7 +50,8 @@ TEST(Polish, LowersTheErrorAndKeepsTheContourExact) {
 // On a strongly compressed contour (the square whose bottom border is pushed to 60 %) the greedy
 // fold's pieces stay compressed. The polish's split rounds let the too-short edges bend: the rms edge
 // error falls at least 3 times, the sheet gets its area back instead of shrinking by 13-17 %, no edge
-// ends worse off than the greedy mesh's worst, and the contour points stay.
+// ends worse off than the greedy mesh's worst, and the contour points stay (self-intersections not
+// looked for).
 TEST(Polish, SplitRoundsLetACompressedSheetBuckle) {
   for (int n : {48, 128}) {
     const ExampleScene ex = make_example("compressed", n);
@@ -70,6 +71,22 @@ TEST(Polish, SplitRoundsLetACompressedSheetBuckle) {
     const FoldResult Q = fold(ex.scene, o);
     EXPECT_GT(2 * Q.stats.rms_edge_error, G.stats.rms_edge_error) << n;
     EXPECT_EQ(Q.mesh.position.size(), G.mesh.position.size()) << n;
+  }
+  // With self-intersections looked for (the default), a polish that passes through itself more than
+  // the greedy sheet is refused: at 48 points the buckled sheet does not and is kept; at 128 every
+  // round does, so the greedy sheet stays.
+  FoldOptions o;
+  o.polish = true;
+  for (int n : {48, 128}) {
+    const ExampleScene ex = make_example("compressed", n);
+    const FoldResult G = fold(ex.scene, FoldOptions{});
+    const FoldResult P = fold(ex.scene, o);
+    ASSERT_TRUE(P.ok) << n;
+    EXPECT_LE(P.self_intersections, G.self_intersections) << n;
+    EXPECT_EQ(P.polished, n == 48) << n;
+    if (n == 48) {
+      EXPECT_LT(3 * P.stats.rms_edge_error, G.stats.rms_edge_error);
+    }
   }
 }
 

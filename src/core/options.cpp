@@ -113,6 +113,7 @@ std::string validate_options(const FoldOptions& options) {
 
 FoldOptions straight_folds_only(FoldOptions o) {
   o.curved_folds = o.kinked_folds = o.curved_creases = o.sharp_creases = false;
+  o.polish = false;
   return o;
 }
 

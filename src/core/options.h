@@ -122,8 +122,9 @@ const OptionField* find_option_field(const std::string& name);
 // Checks ranges; returns an empty string when valid, otherwise a message naming the field.
 std::string validate_options(const FoldOptions& options);
 
-// The options with every bent fold off (cubics, kinked folds, creases curved in the pattern, sharp
-// creases): the straight folds alone, as the drag's hinges, make valid and the studio's drafts use.
+// The options with every bent fold and the polish off (cubics, kinked folds, creases curved in the
+// pattern, sharp creases): the straight folds alone, as the drag's hinges, make valid and the
+// studio's drafts use (the fold after the drag applies the polish when it is on).
 FoldOptions straight_folds_only(FoldOptions options);
 
 }  // namespace paperfold

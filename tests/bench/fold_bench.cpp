@@ -127,8 +127,9 @@ BENCHMARK_MAIN();
 
 // The polish alone (issue 11's target: under 50 ms for 2,000 vertices), on the greedy mesh of a
 // strongly compressed sheet and on a curved fold whose non-rigid pieces were refined first.
-static void polish_of(benchmark::State& st, const char* name, double max_edge) {
+static void polish_of(benchmark::State& st, const char* name, double max_edge, int splits) {
   FoldOptions o;
+  o.polish_splits = splits;
   o.check_self_intersections = false;
   const ExampleScene ex = make_example(name, int(st.range(0)));
   const FoldResult R = fold(ex.scene, o);
@@ -146,9 +147,13 @@ static void polish_of(benchmark::State& st, const char* name, double max_edge) {
   st.counters["iterations"] = P.iterations;
   st.counters["rms_before"] = P.greedy_rms_edge_error;
   st.counters["rms_after"] = P.rms_edge_error;
+  st.counters["rounds"] = P.rounds;
   st.counters["fold_ms"] = R.time_ms;
 }
-static void BM_PolishCompressed(benchmark::State& st) { polish_of(st, "compressed", 0); }
-static void BM_PolishCurvedRefined(benchmark::State& st) { polish_of(st, "curved-fold", 0.01); }
+// The vertex-moving solve alone (no split rounds), with the default split rounds, and refined first.
+static void BM_PolishCompressed(benchmark::State& st) { polish_of(st, "compressed", 0, 0); }
+static void BM_PolishCompressedSplits(benchmark::State& st) { polish_of(st, "compressed", 0, FoldOptions{}.polish_splits); }
+static void BM_PolishCurvedRefined(benchmark::State& st) { polish_of(st, "curved-fold", 0.01, 0); }
 BENCHMARK(BM_PolishCompressed)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PolishCompressedSplits)->Arg(128)->Arg(512)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PolishCurvedRefined)->Arg(512)->Unit(benchmark::kMillisecond);

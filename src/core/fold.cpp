@@ -373,7 +373,9 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
     else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
     else if (s.kind == SplitKind::CurvedCrease) ++R.curved_creases;
   }
-  R.greedy_rms_edge_error = compute_stats(R.mesh).rms_edge_error;
+  const MeshStats greedy = compute_stats(R.mesh);
+  R.greedy_rms_edge_error = greedy.rms_edge_error;
+  const double greedy_max_edge_error = greedy.max_rel_edge_error;
   if (options.polish) {
     try {
       FoldMesh m = options.polish_max_edge > 0
@@ -388,7 +390,10 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
       const PolishStats P = polish_mesh(m, options, pinned);
       R.polish_iterations = P.iterations;
       R.polish_added_points = P.added_points;
-      if (P.rms_edge_error < R.greedy_rms_edge_error) {  // the polish has to beat the greedy mesh
+      // The polish has to beat the greedy mesh, with no edge worse off than the greedy mesh's worst
+      // (a refined start is measured against the greedy mesh, not against itself).
+      if (P.rms_edge_error < R.greedy_rms_edge_error &&
+          compute_stats(m).max_rel_edge_error <= std::max(greedy_max_edge_error, 1e-9)) {
         R.mesh = std::move(m);
         R.polished = true;
       }

@@ -1,6 +1,7 @@
 // The studio: GLFW window, Dear ImGui panels, the 2D pattern and 3D sheet views, the main loop.
 #pragma once
 #include <limits>
+#include <map>
 #include <string>
 
 namespace paperfold::app {
@@ -18,6 +19,7 @@ struct ViewArgs {
   bool wireframe = false;
   std::string texture;      // image on the sheet (empty: the grid only)
   double time = std::numeric_limits<double>::quiet_NaN();  // an animated scene's frame at this time (s)
+  std::map<std::string, std::string> overrides;  // fold option flags (--polish, ...) over the scene's settings
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

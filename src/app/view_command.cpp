@@ -123,6 +123,17 @@ int run_view(const ViewArgs& args) {
     std::cerr << "paperfold: " << error << "\n";
     return 2;
   }
+  if (!args.overrides.empty()) {  // fold option flags, as `paperfold fold` takes them
+    FoldOptions o = a.options;
+    if (std::string bad = apply_option_texts(args.overrides, o); !bad.empty()) {
+      std::cerr << "paperfold: error [bad_option]: " << bad << "\n";
+      return 2;
+    }
+    a.options = o;
+    a.settings_changed = true;
+    update_unsaved(a);
+    request_fold(a);
+  }
   if (!set_camera(a, args.camera)) {
     std::cerr << "paperfold: unknown --camera '" << args.camera << "' (front, back, left, right, top, iso, or yaw,pitch in degrees)\n";
     return 2;

@@ -41,7 +41,7 @@ int run_animate(const AnimateArgs& a) {
     return 2;
   }
   FoldOptions options = L.scene->settings;
-  if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) return refuse("bad_option", bad);
+  if (std::string bad = apply_option_texts(a.overrides, options); !bad.empty()) return refuse("bad_option", bad);
   AnimationOptions ao;
   ao.fps = a.fps;
   ao.make_valid = editor::valid_contour;  // the drag's hinge solver, as `fold --make-valid`

@@ -19,31 +19,6 @@
 
 namespace paperfold::cli {
 
-std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& options) {
-  for (const auto& [name, value] : overrides) {
-    const OptionField* f = find_option_field(name);
-    if (!f) return "unknown option --" + name;
-    try {
-      size_t used = 0;
-      if (f->type == OptionField::Type::Bool) {
-        if (value == "true" || value == "1" || value == "on") *f->as_bool(options) = true;
-        else if (value == "false" || value == "0" || value == "off") *f->as_bool(options) = false;
-        else return "--" + name + " takes true or false, not '" + value + "'";
-        continue;
-      }
-      double d = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-      if (!(d >= f->min_value && d <= f->max_value))
-        return "--" + name + " = " + value + " is outside [" + std::to_string(f->min_value) + ", " +
-               std::to_string(f->max_value) + "]";
-      if (f->as_double) *f->as_double(options) = d;
-      else *f->as_int(options) = int(d);
-    } catch (const std::exception&) {
-      return "--" + name + " takes a number, not '" + value + "'";
-    }
-  }
-  return {};
-}
 
 namespace {
 // "paperfold: error [code]: text" — the bracketed code is the stable message class scripts can test.
@@ -77,7 +52,7 @@ int run_fold(const FoldArgs& a) {
     scene = *L.scene;
   }
   FoldOptions options = scene.settings;
-  if (std::string bad = apply_overrides(a.overrides, options); !bad.empty()) {
+  if (std::string bad = apply_option_texts(a.overrides, options); !bad.empty()) {
     std::cerr << "paperfold: error [bad_option]: " << bad << "\n";
     return 2;
   }

@@ -9,10 +9,9 @@
 
 namespace paperfold::cli {
 
-// Option values given on the command line, by field name; applied over the scene's settings.
+// Option values given on the command line, by field name; applied over the scene's settings by
+// apply_option_texts (core/options).
 using OptionOverrides = std::map<std::string, std::string>;
-// Applies overrides; returns an empty string or a message naming the bad flag.
-std::string apply_overrides(const OptionOverrides& overrides, FoldOptions& options);
 
 // Writes a report: to `path`, or stdout for "-" (and for an empty path when nothing else was written).
 // Returns the exit code (1 when the file cannot be written).

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
 
 #ifdef PAPERFOLD_HAS_STUDIO
   paperfold::app::ViewArgs view_args;
+  std::vector<std::string> view_storage;
   auto* view = app.add_subcommand("view", "open the studio window on a scene, render, save a screenshot, exit");
   view->add_option("scene", view_args.scene, "scene JSON (default: the embedded default scene)");
   view->add_option("--screenshot", view_args.screenshot, "PNG to write")->required();
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   view->add_flag("--wireframe", view_args.wireframe, "show every mesh edge");
   view->add_option("--texture", view_args.texture, "image on the sheet, through the pattern coordinates");
   view->add_option("--time", view_args.time, "an animated scene's frame at this time, in seconds");
+  add_option_flags(view, view_args.overrides, view_storage);
 #endif
 
   try {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace paperfold {
 namespace {
@@ -106,6 +107,35 @@ std::string validate_options(const FoldOptions& options) {
       std::ostringstream s;
       s << "option " << f.name << " = " << v << " is outside [" << f.min_value << ", " << f.max_value << "]";
       return s.str();
+    }
+  }
+  return {};
+}
+
+std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options) {
+  for (const auto& [field, value] : texts) {
+    const OptionField* f = find_option_field(field);
+    std::string name = field;  // as the flag is spelt: --polish-splits
+    for (char& c : name)
+      if (c == '_') c = '-';
+    if (!f) return "unknown option --" + name;
+    try {
+      size_t used = 0;
+      if (f->type == OptionField::Type::Bool) {
+        if (value == "true" || value == "1" || value == "on") *f->as_bool(options) = true;
+        else if (value == "false" || value == "0" || value == "off") *f->as_bool(options) = false;
+        else return "--" + name + " takes true or false, not '" + value + "'";
+        continue;
+      }
+      double d = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+      if (!(d >= f->min_value && d <= f->max_value))
+        return "--" + name + " = " + value + " is outside [" + (std::ostringstream() << f->min_value).str() + ", " +
+               (std::ostringstream() << f->max_value).str() + "]";
+      if (f->as_double) *f->as_double(options) = d;
+      else *f->as_int(options) = int(d);
+    } catch (const std::exception&) {
+      return "--" + name + " takes a number, not '" + value + "'";
     }
   }
   return {};

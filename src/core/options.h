@@ -2,6 +2,7 @@
 // The same struct is filled from a scene's "settings", from CLI flags and from the studio panel,
 // all through fold_option_fields(), the one table of names, help texts and ranges.
 #pragma once
+#include <map>
 #include <span>
 #include <string>
 
@@ -121,6 +122,10 @@ std::span<const OptionField> fold_option_fields();
 const OptionField* find_option_field(const std::string& name);
 // Checks ranges; returns an empty string when valid, otherwise a message naming the field.
 std::string validate_options(const FoldOptions& options);
+
+// Sets fields from text, as the CLI's --flags give them (name: snake_case field; value: a number, or
+// true/false/1/0/on/off for a switch). Returns an empty string, or a message naming the bad flag.
+std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options);
 
 // The options with every bent fold and the polish off (cubics, kinked folds, creases curved in the
 // pattern, sharp creases): the straight folds alone, as the drag's hinges, make valid and the

@@ -306,3 +306,28 @@ TEST(View, AnAnimatedSceneShowsItsFrameAtTheGivenTime) {
   EXPECT_NE(r.err.find("[no_keyframes]"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp("never.png")));
 }
+
+// `view` takes the fold option flags `fold` takes: without the sharp creases and least-error leaves
+// the curved fold's pattern view shows other fold lines; a bad value is refused with its [code],
+// exit 2 and no screenshot.
+TEST(View, FoldOptionFlagsApplyAndBadOnesAreRefused) {
+  Image a = view("curved-fold.json", "--camera iso", "cf_flags_default.png");
+  Image b = view("curved-fold.json", "--camera iso --sharp-creases false --min-error-leaves=false", "cf_flags_paper.png");
+  ASSERT_EQ(a.w, b.w);
+  ASSERT_EQ(a.h, b.h);
+  long differ = 0;
+  const int x1 = kPanel + (a.w - kPanel) / 2 - 4;
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 344; x < x1; ++x) {
+      const unsigned char *p = a.at(x, y), *q = b.at(x, y);
+      differ += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 60;
+    }
+  EXPECT_GT(differ, 300) << "the pattern view's fold lines";
+  BinaryRun r = run_binary("view " + std::string(PAPERFOLD_ASSETS) + "/curved-fold.json --polish-splits -1 --screenshot " +
+                               tmp("never3.png"),
+                           "bad_flag");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("[bad_option]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--polish-splits"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp("never3.png")));
+}

@@ -79,7 +79,7 @@ TEST(Cli, OptionFlagsOverrideSceneSettings) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["curved_folds"].get<int>(), 0);
   CliRun bad = run("fold " + asset("curved-fold.json") + " --length-tolerance -3");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("--length_tolerance"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--length-tolerance"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, BadInputExitsTwoWithAMessage) {

@@ -1,6 +1,6 @@
 # Folder = target = dependency direction: core <- io <- editor <- render <- app; cli uses core + io.
 add_library(paperfold_core STATIC
-  core/options.cpp core/scene.cpp core/animation.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/crease_angles.cpp core/curved_fold.cpp core/curved_crease.cpp core/subdivision.cpp
+  core/options.cpp core/scene.cpp core/animation.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/crease_angles.cpp core/curved_fold.cpp core/curved_crease.cpp core/subdivision.cpp core/bent_fold.cpp
   core/triangulation_cgal.cpp core/self_intersection_cgal.cpp core/fold.cpp core/mesh_edges.cpp core/polish.cpp core/min_error_triangulation.cpp core/sharp_crease.cpp core/examples.cpp)
 # Installed as include/paperfold/core/*.h: <paperfold/core/fold.h> for users, "core/..." inside the headers.
 target_include_directories(paperfold_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/bent_fold.h"
 #include "core/curved_crease.h"
 #include "core/curved_fold.h"
 #include "core/geometry.h"
@@ -409,77 +410,14 @@ class Builder {
     for (int i = c.a.edge;; i = (i + 1) % m) { a2.push_back(P2_[i]); a3.push_back(P3_[i]); if (i == c.b.edge) break; }
     for (int i = c.b.edge;; i = (i + 1) % m) { b2.push_back(P2_[i]); b3.push_back(P3_[i]); if (i == c.a.edge) break; }
     const double Es = polygon_error(a2, a3) + polygon_error(b2, b3);
-    // Candidates bent out of the chord: the cubic of the paper, and a kinked fold (the exact image of
-    // a straight pattern segment crossing one sharp crease: two straight pieces meeting at a free point).
-    SplitKind best_kind = SplitKind::Straight;
-    double best_error = (1 - opt_.curved_min_gain) * Es;
-    std::vector<double> best_s;
-    std::vector<Vec3> best_samples;
-    Vec3 best_a = Vec3::Zero(), best_b = Vec3::Zero();
-    const double d2 = (P2_[c.a.edge] - P2_[c.b.edge]).norm();
-    const double d3 = (P3_[c.a.edge] - P3_[c.b.edge]).norm();
-    const Vec3 normal = fit.rotation.col(2);
-    if (opt_.kinked_folds) {
-      for (double t : {0.2, 0.35, 0.5, 0.65, 0.8}) {
-        CubicProblem P = cubic_problem(c, {t});
-        KinkFit kf = fit_kink(P, normal, d2, opt_.solver_max_iterations);
-        if (kf.error < best_error) {
-          best_kind = SplitKind::Kinked;
-          best_error = kf.error;
-          best_s = {t};
-          best_samples = {kf.point};
-        }
-      }
-    }
-    // The cubic is tried unless a kinked fold already removed almost all of the error.
-    if (opt_.curved_folds && best_error > 1e-3 * Es) {
-      const int N = std::clamp(int(std::lround(d2 / spacing_)), 2, 32);
-      std::vector<double> s;
-      for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
-      CubicProblem P = cubic_problem(c, s);
-      const double bulge = std::sqrt(std::max(0.0, 3.0 * d3 * (d2 - d3) / 8.0));
-      CubicFit cf = fit_cubic(P, normal, bulge, opt_.curve_solver, opt_.solver_max_iterations);
-      if (cf.error < best_error) {
-        best_kind = SplitKind::Curved;
-        best_error = cf.error;
-        best_s = s;
-        best_samples.clear();
-        for (double t : s) best_samples.push_back(cubic_point(P.p0, P.p1, cf.a, cf.b, t));
-        best_a = cf.a;
-        best_b = cf.b;
-      }
-    }
-    // A crease curved in the pattern too, from the cubic (or the straight chord); it has to beat the
-    // best candidate so far by its own share.
-    std::vector<Vec2> best_samples2;
-    double best_alpha = 0, best_beta = 0;
-    if (opt_.curved_folds && opt_.curved_creases && best_error > 1e-3 * Es) {
-      const int N = std::clamp(int(std::lround(d2 / spacing_)), 3, 32);
-      std::vector<double> s;
-      for (int k = 1; k < N; ++k) s.push_back(double(k) / N);
-      CreaseFit fit;
-      const bool from_cubic = best_kind == SplitKind::Curved;
-      const double e = fit_region_crease(P2_, P3_, c.a.edge, c.b.edge, s, from_cubic ? best_a : Vec3::Zero(),
-                                         from_cubic ? best_b : Vec3::Zero(), spacing_, opt_.solver_max_iterations, fit);
-      const double bar = std::min(best_error, (1 - opt_.curved_min_gain) * Es);
-      if (e < (1 - opt_.curved_crease_min_gain) * bar) {
-        best_kind = SplitKind::CurvedCrease;
-        best_error = e;
-        best_s = s;
-        best_samples.clear();
-        best_samples2.clear();
-        for (double t : s) {
-          best_samples.push_back(cubic_point(P3_[c.a.edge], P3_[c.b.edge], fit.a, fit.b, t));
-          best_samples2.push_back(crease_pattern_point(P2_[c.a.edge], P2_[c.b.edge], fit.alpha, fit.beta, t));
-        }
-        best_a = fit.a;
-        best_b = fit.b;
-        best_alpha = fit.alpha;
-        best_beta = fit.beta;
-      }
-    }
-    if (best_kind != SplitKind::Straight && best_error <= (1 - opt_.split_min_gain) * E0) {
-      apply_split(r, c, best_kind, best_s, best_samples, E0, best_error, best_a, best_b, best_samples2, best_alpha, best_beta);
+    // Candidates bent out of the chord (core/bent_fold): a kinked fold, the paper's cubic and, with
+    // curved_creases, a crease curved in the pattern.
+    const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
+      return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
+    };
+    const BentFold bent = best_bent_fold(P2_, P3_, c.a.edge, c.b.edge, Es, spacing_, fit.rotation.col(2), opt_, cubic_of);
+    if (bent.kind != SplitKind::Straight && bent.error <= (1 - opt_.split_min_gain) * E0) {
+      apply_split(r, c, bent.kind, bent.s, bent.samples, E0, bent.error, bent.a, bent.b, bent.samples2, bent.alpha, bent.beta);
       return;
     }
     if (Es <= (1 - opt_.split_min_gain) * E0) {

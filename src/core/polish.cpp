@@ -221,13 +221,38 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
       if (split_compressed_edges(work, split, options.flat_angle_degrees) == 0) break;
     }
     int free_vertices = 0;
+    const std::vector<Vec3> start = work.position;
     S.iterations += solve(work, options, pinned, free_vertices);
+    // When intersections are looked for: where the solve made the sheet pass through itself, the
+    // vertices of the crossing triangles and a ring around them (growing over up to four tries) go
+    // back to where this solve found them. A round that still crosses itself more than the greedy
+    // sheet is refused. (Solving again with them held cost 2x the time for little.)
+    bool crosses = false;
+    if (options.check_self_intersections) {
+      SelfIntersections si = find_self_intersections(work);
+      for (int attempt = 0; attempt < 4 && si.pairs > greedy_pairs; ++attempt) {
+        std::vector<char> back(work.position.size(), 0);
+        for (int t : si.triangles)
+          for (int v : work.triangles[t]) back[v] = 1;
+        for (int ring = 0; ring <= attempt; ++ring) {
+          std::vector<char> grown = back;
+          for (const EdgeIds& e : work.edges)
+            if (back[e[0]] || back[e[1]]) grown[e[0]] = grown[e[1]] = 1;
+          back.swap(grown);
+        }
+        std::vector<Vec3> p = work.position;
+        for (size_t v = 0; v < p.size(); ++v)
+          if (back[v]) p[v] = start[v];
+        reposition(work, p, options.flat_angle_degrees);
+        si = find_self_intersections(work);
+      }
+      crosses = si.pairs > greedy_pairs;
+    }
     const MeshStats stats = compute_stats(work);
     const double rms = stats.rms_edge_error;
     // Kept when it lowers the rms error without any edge ending farther off than the greedy mesh's worst.
     if (rms < S.rms_edge_error && stats.max_rel_edge_error <= std::max(greedy_max, 1e-9)) {
-      // ... and, when intersections are looked for, without passing through itself more.
-      if (options.check_self_intersections && find_self_intersections(work).pairs > greedy_pairs) {
+      if (crosses) {
         ++S.refused_for_intersections;
         continue;
       }

@@ -2,7 +2,8 @@
 // compressed examples (and the ruled ones, whose truth the polish must not move away from), with
 // the rms edge error of each, their ratio, the surface distance to the exact isometry where one is
 // known (with the rms the exact surface has on the greedy mesh's vertices), the largest edge error
-// and the times.
+// the pairs of triangles passing through each other (the default check is on, so the polish keeps
+// clear of new ones) and the times.
 //   build/tests/polish_table [--refine E] [points...] [option=value...]
 //   (default: 48 128 512; E is polish_max_edge; the options apply to the polished fold)
 #include <cstdio>
@@ -31,14 +32,13 @@ int main(int argc, char** argv) {
     } else sizes.push_back(std::atoi(argv[i]));
   }
   if (sizes.empty()) sizes = {48, 128, 512};
-  std::printf("| scene | n | verts greedy / polished | rms greedy | rms polished | ratio | rms of the truth on the greedy mesh | max edge err greedy / polished | surface max greedy / polished | area err greedy / polished | iterations | ms greedy / polished |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| scene | n | verts greedy / polished | rms greedy | rms polished | ratio | rms of the truth on the greedy mesh | max edge err greedy / polished | surface max greedy / polished | area err greedy / polished | crossings greedy / polished | iterations | ms greedy / polished |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"curved-fold", "curved-fold-steep", "curved-fold-wide", "curved-fold-tilted", "compressed", "pinched-base", "cylinder", "cone", "oblique-fold", "star-cylinder"}) {
     for (int n : sizes) {
       const ExampleScene ex = make_example(name, n);
       if (name == "pinched-base" && n != sizes.front()) continue;  // eight points whatever n is
       FoldOptions o = ex.scene.settings;
-      o.check_self_intersections = false;
       const FoldResult G = fold(ex.scene, o);
       o.polish = true;
       o.polish_max_edge = max_edge;
@@ -68,9 +68,9 @@ int main(int argc, char** argv) {
         floor = buf;
       }
       const double ratio = P.stats.rms_edge_error > 0 ? G.stats.rms_edge_error / P.stats.rms_edge_error : 0;
-      std::printf("| %s | %zu | %d / %d | %.3g | %.3g | %.1f× | %s | %.2f%% / %.2f%% | %s | %.3f%% / %.3f%% | %d | %.2f / %.2f |\n", name.c_str(),
+      std::printf("| %s | %zu | %d / %d | %.3g | %.3g | %.1f× | %s | %.2f%% / %.2f%% | %s | %.3f%% / %.3f%% | %d / %d | %d | %.2f / %.2f |\n", name.c_str(),
                   ex.scene.pattern.size(), G.stats.vertices, P.stats.vertices, G.stats.rms_edge_error, P.stats.rms_edge_error,
-                  ratio, floor.c_str(), 100 * G.stats.max_rel_edge_error, 100 * P.stats.max_rel_edge_error, dist.c_str(), 100 * (G.stats.area_ratio - 1), 100 * (P.stats.area_ratio - 1), P.polish_iterations,
+                  ratio, floor.c_str(), 100 * G.stats.max_rel_edge_error, 100 * P.stats.max_rel_edge_error, dist.c_str(), 100 * (G.stats.area_ratio - 1), 100 * (P.stats.area_ratio - 1), G.self_intersections, P.self_intersections, P.polish_iterations,
                   G.time_ms, P.time_ms);
     }
   }

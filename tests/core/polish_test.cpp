@@ -72,9 +72,9 @@ TEST(Polish, SplitRoundsLetACompressedSheetBuckle) {
     EXPECT_GT(2 * Q.stats.rms_edge_error, G.stats.rms_edge_error) << n;
     EXPECT_EQ(Q.mesh.position.size(), G.mesh.position.size()) << n;
   }
-  // With self-intersections looked for (the default), a polish that passes through itself more than
-  // the greedy sheet is refused: at 48 points the buckled sheet does not and is kept; at 128 every
-  // round does, so the greedy sheet stays.
+  // With self-intersections looked for (the default), where a solve makes the sheet pass through
+  // itself the vertices around the crossing go back: the buckled sheet is kept with no crossing, at a
+  // smaller gain (4.7x at 48 points, 2.4x at 128).
   FoldOptions o;
   o.polish = true;
   for (int n : {48, 128}) {
@@ -82,11 +82,9 @@ TEST(Polish, SplitRoundsLetACompressedSheetBuckle) {
     const FoldResult G = fold(ex.scene, FoldOptions{});
     const FoldResult P = fold(ex.scene, o);
     ASSERT_TRUE(P.ok) << n;
+    EXPECT_TRUE(P.polished) << n;
     EXPECT_LE(P.self_intersections, G.self_intersections) << n;
-    EXPECT_EQ(P.polished, n == 48) << n;
-    if (n == 48) {
-      EXPECT_LT(3 * P.stats.rms_edge_error, G.stats.rms_edge_error);
-    }
+    EXPECT_LT((n == 48 ? 3 : 2) * P.stats.rms_edge_error, G.stats.rms_edge_error) << n;
   }
 }
 

@@ -251,11 +251,7 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
     const MeshStats stats = compute_stats(work);
     const double rms = stats.rms_edge_error;
     // Kept when it lowers the rms error without any edge ending farther off than the greedy mesh's worst.
-    if (rms < S.rms_edge_error && stats.max_rel_edge_error <= std::max(greedy_max, 1e-9)) {
-      if (crosses) {
-        ++S.refused_for_intersections;
-        continue;
-      }
+    if (!crosses && rms < S.rms_edge_error && stats.max_rel_edge_error <= std::max(greedy_max, 1e-9)) {
       S.rms_edge_error = rms;
       S.free_vertices = free_vertices;
       S.rounds = round;

@@ -18,7 +18,6 @@ struct PolishStats {
   int added_points = 0;              // Steiner points of the refinement
   int iterations = 0;                // Levenberg-Marquardt iterations
   int rounds = 0;                    // split rounds of the kept mesh (0: the vertex-moving solve alone)
-  int refused_for_intersections = 0; // rounds that were better but passed through themselves
   double time_ms = 0;
 };
 

@@ -12,13 +12,6 @@
 
 namespace {
 
-std::string flag_name(const char* field) {
-  std::string s = field;
-  for (char& c : s)
-    if (c == '_') c = '-';
-  return s;
-}
-
 // Registers one --flag per FoldOptions field; values land in `overrides` by field name.
 void add_option_flags(CLI::App* cmd, paperfold::cli::OptionOverrides& overrides, std::vector<std::string>& storage) {
   const auto fields = paperfold::fold_option_fields();
@@ -27,7 +20,7 @@ void add_option_flags(CLI::App* cmd, paperfold::cli::OptionOverrides& overrides,
     const auto& f = fields[i];
     std::string field = f.name;
     auto* o = cmd->add_option_function<std::string>(
-                     "--" + flag_name(f.name), [&overrides, field](const std::string& v) { overrides[field] = v; }, f.help)
+                     "--" + paperfold::option_flag_name(f.name), [&overrides, field](const std::string& v) { overrides[field] = v; }, f.help)
                   ->group("Fold options");
     // A switch may stand alone (--ignore-creases) or take true/false.
     if (f.type == paperfold::OptionField::Type::Bool) o->expected(0, 1)->default_str("true");

@@ -178,18 +178,18 @@ FoldMesh build_mesh(const SubdivisionTree& T, int level, const FoldOptions& opti
   if (!T.prescribed.empty()) {
     std::unordered_map<long long, const PrescribedEdge*> given;
     for (const PrescribedEdge& e : T.prescribed) given[edge_key(e.a, e.b)] = &e;
+    std::unordered_map<long long, char> assignment;  // by mesh edge, for apply_assignments
     for (size_t e = 0; e < M.edges.size(); ++e) {
       const int a = M.vertex_point[M.edges[e][0]], b = M.vertex_point[M.edges[e][1]];
       if (a < 0 || b < 0 || M.edge_split[e] < 0 || M.edge_class[e] == EdgeClass::Boundary) continue;
       const auto it = given.find(edge_key(a, b));
       if (it == given.end()) continue;
       const PrescribedEdge& p = *it->second;
-      const double angle = std::isnan(p.angle) ? std::abs(M.edge_dihedral[e]) : std::abs(p.angle) * M_PI / 180.0;
-      if (p.assignment == 'M') M.edge_class[e] = EdgeClass::Mountain, M.edge_dihedral[e] = -angle;
-      else if (p.assignment == 'V') M.edge_class[e] = EdgeClass::Valley, M.edge_dihedral[e] = angle;
-      else if (p.assignment == 'F') M.edge_class[e] = EdgeClass::Flat;
-      if (p.assignment == 'M' || p.assignment == 'V' || p.assignment == 'F') M.edge_assignment[e] = p.assignment;  // kept by reposition()
+      if (p.assignment != 'M' && p.assignment != 'V' && p.assignment != 'F') continue;
+      if (p.assignment != 'F' && !std::isnan(p.angle)) M.edge_dihedral[e] = std::abs(p.angle) * M_PI / 180.0;
+      assignment[edge_key(M.edges[e][0], M.edges[e][1])] = p.assignment;
     }
+    apply_assignments(M, assignment);
   }
   return M;
 }

@@ -71,6 +71,13 @@ void build_edges(FoldMesh& M, const std::unordered_map<long long, int>& fold_of_
 
 
 namespace {
+// Fold membership and prescribed assignments by edge_key, to carry over a rebuild of the edges.
+std::unordered_map<long long, int> folds_of(const FoldMesh& M) {
+  std::unordered_map<long long, int> out;
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (M.edge_split[e] >= 0) out[edge_key(M.edges[e][0], M.edges[e][1])] = M.edge_split[e];
+  return out;
+}
 std::unordered_map<long long, char> assignments_of(const FoldMesh& M) {
   std::unordered_map<long long, char> out;
   for (size_t e = 0; e < M.edge_assignment.size() && e < M.edges.size(); ++e)
@@ -93,9 +100,7 @@ void apply_assignments(FoldMesh& M, const std::unordered_map<long long, char>& a
 }
 
 void reposition(FoldMesh& M, const std::vector<Vec3>& positions, double flat_angle_degrees) {
-  std::unordered_map<long long, int> fold_of_edge;
-  for (size_t e = 0; e < M.edges.size(); ++e)
-    if (M.edge_split[e] >= 0) fold_of_edge[edge_key(M.edges[e][0], M.edges[e][1])] = M.edge_split[e];
+  const auto fold_of_edge = folds_of(M);
   const auto assigned = assignments_of(M);
   M.position = positions;
   M.edges.clear();
@@ -116,14 +121,12 @@ int split_compressed_edges(FoldMesh& M, const EdgeSplitOptions& options, double 
   std::vector<int> candidates;
   for (size_t e = 0; e < M.edges.size(); ++e)
     if (M.edge_length[e] < (1 - options.min_strain) * M.edge_pattern_length[e] && M.edge_pattern_length[e] >= options.min_length &&
-        (options.boundary || M.edge_class[e] != EdgeClass::Boundary) && (options.folds || M.edge_split[e] < 0))
+        (options.boundary || M.edge_class[e] != EdgeClass::Boundary))
       candidates.push_back(int(e));
   auto shortfall = [&](int e) { return M.edge_pattern_length[e] - M.edge_length[e]; };
   std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return shortfall(a) > shortfall(b); });
 
-  std::unordered_map<long long, int> fold_of_edge;
-  for (size_t e = 0; e < M.edges.size(); ++e)
-    if (M.edge_split[e] >= 0) fold_of_edge[edge_key(M.edges[e][0], M.edges[e][1])] = M.edge_split[e];
+  auto fold_of_edge = folds_of(M);
   auto assigned = assignments_of(M);
   std::vector<char> used(M.triangles.size(), 0);
   auto normal = [&](int t) {

@@ -21,7 +21,6 @@ struct EdgeSplitOptions {
   double min_strain = 1e-4;  // split edges whose 3D length is below (1 - min_strain) of their pattern length
   double min_length = 0;     // and whose pattern length is at least this
   int max_edges = 64;        // at most this many per call, the largest |L - L̄| first, no two in a triangle
-  bool folds = true;         // also split edges on a fold
   bool boundary = true;      // also split boundary edges (contour points stay; the new one may leave the chord)
 };
 

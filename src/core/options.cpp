@@ -112,12 +112,17 @@ std::string validate_options(const FoldOptions& options) {
   return {};
 }
 
+std::string option_flag_name(const std::string& field) {
+  std::string s = field;
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
+
 std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options) {
   for (const auto& [field, value] : texts) {
     const OptionField* f = find_option_field(field);
-    std::string name = field;  // as the flag is spelt: --polish-splits
-    for (char& c : name)
-      if (c == '_') c = '-';
+    const std::string name = option_flag_name(field);
     if (!f) return "unknown option --" + name;
     try {
       size_t used = 0;

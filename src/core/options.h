@@ -126,6 +126,8 @@ std::string validate_options(const FoldOptions& options);
 // Sets fields from text, as the CLI's --flags give them (name: snake_case field; value: a number, or
 // true/false/1/0/on/off for a switch). Returns an empty string, or a message naming the bad flag.
 std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options);
+// A field's CLI flag name: polish_splits -> polish-splits.
+std::string option_flag_name(const std::string& field);
 
 // The options with every bent fold and the polish off (cubics, kinked folds, creases curved in the
 // pattern, sharp creases): the straight folds alone, as the drag's hinges, make valid and the

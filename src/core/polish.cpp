@@ -198,11 +198,12 @@ PolishStats polish_mesh(FoldMesh& M, const FoldOptions& options, const std::vect
   const auto t0 = std::chrono::steady_clock::now();
   PolishStats S;
   for (int p : M.vertex_point) S.added_points += p < 0;
-  S.greedy_rms_edge_error = S.rms_edge_error = compute_stats(M).rms_edge_error;
+  const MeshStats start_stats = compute_stats(M);
+  S.greedy_rms_edge_error = S.rms_edge_error = start_stats.rms_edge_error;
   // Solve; then, for each round of splits, split the most compressed edges (their new middle lifted so
   // its halves keep their lengths) and solve again. The best mesh is kept, if it beats the start.
   FoldMesh work = M;
-  const double greedy_max = compute_stats(M).max_rel_edge_error;
+  const double greedy_max = start_stats.max_rel_edge_error;
   // The whole search (no tree): a split point may take a rigid region's triangle off its plane.
   const int greedy_pairs = options.check_self_intersections ? find_self_intersections(M).pairs : 0;
   const int before = int(M.position.size());

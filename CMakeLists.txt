@@ -15,21 +15,34 @@ option(PAPERFOLD_BUILD_STUDIO "Build the GLFW/ImGui studio (needs GL)" ON)
 option(PAPERFOLD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PAPERFOLD_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
 option(PAPERFOLD_FUZZ "Build the libFuzzer targets (clang) and their bounded runs as tests" OFF)
+option(PAPERFOLD_UNITY "Unity builds: each target's sources compiled together in batches (a build from scratch takes less time)" ON)
+if(PAPERFOLD_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 add_compile_options(-Wall -Wextra)
 # The static libraries also go into the Python module (a shared object).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# A compiler cache, when install-deps.sh has installed one: rebuilds after a checkout of the same
+# sources cost seconds. Never required; the build is the same without it.
+find_program(PAPERFOLD_CCACHE ccache)
+if(PAPERFOLD_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PAPERFOLD_CCACHE})
+endif()
+
 if(PAPERFOLD_SANITIZE OR PAPERFOLD_FUZZ)
   set(PAPERFOLD_BUILD_PYTHON OFF)  # a sanitized module would need the runtime preloaded into python3
-endif()
-if(PAPERFOLD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(-fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(PAPERFOLD_FUZZ)
-  # Instrument the libraries for coverage and the sanitizers; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # Libraries and tests instrumented for libFuzzer's coverage as well as the sanitizers (clang): the
+  # same objects serve the unit tests and the fuzz targets, and only the fuzz targets link
+  # libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+elseif(PAPERFOLD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined)
 endif()
 
 include(third_party/dependencies.cmake)

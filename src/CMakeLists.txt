@@ -1,12 +1,46 @@
 # Folder = target = dependency direction: core <- io <- editor <- render <- app; cli uses core + io.
-add_library(paperfold_core STATIC
-  core/options.cpp core/scene.cpp core/animation.cpp core/geometry.cpp core/polygon.cpp core/prescribed.cpp core/crease_angles.cpp core/curved_fold.cpp core/curved_crease.cpp core/subdivision.cpp core/bent_fold.cpp
-  core/triangulation_cgal.cpp core/self_intersection_cgal.cpp core/fold.cpp core/mesh_edges.cpp core/polish.cpp core/min_error_triangulation.cpp core/sharp_crease.cpp core/examples.cpp)
-# Installed as include/paperfold/core/*.h: <paperfold/core/fold.h> for users, "core/..." inside the headers.
-target_include_directories(paperfold_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/paperfold>)
-target_link_libraries(paperfold_core PUBLIC pf_eigen PRIVATE pf_cgal)
-target_compile_features(paperfold_core PUBLIC cxx_std_20)
+#
+# The core in rooms, each its own target, each linking only the rooms below it:
+#   core/sheet    the sheet's data and plane geometry (types, options, polygon, scene, CGAL triangulation)
+#   core/mesh     the fold mesh, its edges and statistics                                  <- sheet
+#   core/tree     the subdivision tree: regions and splits                                 <- sheet
+#   core/creases  crease patterns: prescribed creases, crease angles, the crease solver    <- tree, sheet
+#   core/method   the paper's §3: the recursion and the fold kinds it splits with          <- creases, tree, sheet
+#   core/checks   self-intersections (CGAL)                                                <- mesh, tree
+#   core/polish   the global polish                                                        <- checks, mesh
+#   core/fold.h   the public entry, fold()                                                 <- polish, method, ...
+#   core/animation, core/examples                                                          <- fold / sheet
+# paperfold_core is all of them: what the io, the editor, the studio and users link.
+function(pf_core_room name)
+  cmake_parse_arguments(R "" "" "SOURCES;DEPENDS;PRIVATE" ${ARGN})
+  add_library(paperfold_${name} STATIC ${R_SOURCES})
+  # Installed as include/paperfold/core/<room>/*.h: <paperfold/core/fold.h> for users, "core/..." inside.
+  target_include_directories(paperfold_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/paperfold>)
+  target_link_libraries(paperfold_${name} PUBLIC pf_eigen ${R_DEPENDS} PRIVATE ${R_PRIVATE})
+  target_compile_features(paperfold_${name} PUBLIC cxx_std_20)
+endfunction()
+pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/scene.cpp
+  core/sheet/triangulation_cgal.cpp PRIVATE pf_cgal)
+pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp DEPENDS paperfold_core_sheet)
+pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
+pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_angles.cpp core/creases/crease_sheet.cpp
+  core/creases/crease_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_sheet)
+pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
+  core/method/sharp_crease.cpp core/method/curved_crease.cpp core/method/min_error_triangulation.cpp
+  DEPENDS paperfold_core_creases paperfold_core_tree paperfold_core_sheet)
+pf_core_room(core_checks SOURCES core/checks/self_intersection_cgal.cpp DEPENDS paperfold_core_mesh paperfold_core_tree
+  PRIVATE pf_cgal)
+pf_core_room(core_polish SOURCES core/polish/polish.cpp DEPENDS paperfold_core_checks paperfold_core_mesh)
+pf_core_room(core_fold SOURCES core/fold.cpp DEPENDS paperfold_core_polish paperfold_core_checks paperfold_core_method
+  paperfold_core_mesh)
+pf_core_room(core_animation SOURCES core/animation/animation.cpp DEPENDS paperfold_core_fold)
+pf_core_room(core_examples SOURCES core/examples/examples.cpp DEPENDS paperfold_core_sheet)
+set(PF_CORE_ROOMS paperfold_core_sheet paperfold_core_mesh paperfold_core_tree paperfold_core_creases paperfold_core_method
+  paperfold_core_checks paperfold_core_polish paperfold_core_fold paperfold_core_animation paperfold_core_examples
+  PARENT_SCOPE)
+add_library(paperfold_core INTERFACE)
+target_link_libraries(paperfold_core INTERFACE paperfold_core_fold paperfold_core_animation paperfold_core_examples)
 
 # Example scenes are compiled in: the default scene and the studio's Examples menu work from anywhere.
 file(GLOB PF_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.json)
@@ -36,6 +70,7 @@ if(PAPERFOLD_BUILD_STUDIO)
 endif()
 
 add_executable(paperfold cli/main.cpp cli/commands.cpp cli/drag_command.cpp cli/animate_command.cpp)
+set_target_properties(paperfold PROPERTIES UNITY_BUILD OFF)  # each subcommand file has its own refuse()
 target_link_libraries(paperfold PRIVATE paperfold_core paperfold_io paperfold_editor pf_cli11 pf_json)
 if(PAPERFOLD_BUILD_STUDIO)
   target_link_libraries(paperfold PRIVATE paperfold_app)

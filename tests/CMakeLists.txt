@@ -1,15 +1,20 @@
 include(GoogleTest)
-add_library(paperfold_testing STATIC support/truth.cpp)
+add_library(paperfold_testing STATIC support/truth.cpp support/crease_truths.cpp)
 target_include_directories(paperfold_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
-add_executable(core_tests core/fold_test.cpp core/scene_test.cpp core/mesh_invariants_test.cpp core/mesh_edges_test.cpp core/curved_fold_test.cpp
-  core/polygon_test.cpp core/prescribed_test.cpp core/crease_angles_test.cpp core/animation_test.cpp core/self_intersection_test.cpp core/polish_test.cpp
-  core/min_error_triangulation_test.cpp)
+add_executable(core_tests core/fold_test.cpp core/mesh_invariants_test.cpp core/sheet/scene_test.cpp core/sheet/polygon_test.cpp
+  core/mesh/mesh_edges_test.cpp core/creases/prescribed_test.cpp core/creases/crease_angles_test.cpp core/creases/crease_solver_test.cpp
+  core/method/curved_fold_test.cpp core/method/min_error_triangulation_test.cpp core/checks/self_intersection_test.cpp
+  core/polish/polish_test.cpp core/animation/animation_test.cpp)
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The core's rooms include only downwards (src/CMakeLists.txt draws the direction).
+add_test(NAME core.rooms COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core/rooms.cmake)
 
 add_executable(io_tests io/scene_json_test.cpp io/obj_test.cpp io/formats_test.cpp io/svg_test.cpp io/fold_creases_test.cpp io/image_test.cpp io/animation_formats_test.cpp)
+# Each of these has helpers named like another file's (parse, tmp): compiled on their own.
+set_source_files_properties(io/svg_test.cpp io/image_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(io_tests PRIVATE paperfold_io paperfold_testing pf_json pf_stb pf_tinygltf GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PAPERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -36,6 +41,7 @@ if(PAPERFOLD_BUILD_BENCH)
   # The published comparison (tests/bench/comparison/benchmarks.md): paperfold, CGAL hole filling
   # and a spring sheet on the same contours. CGAL's fair() solves with Eigen.
   add_library(paperfold_baselines STATIC bench/baselines/hole_fill.cpp bench/baselines/spring_sheet.cpp bench/baselines/measure.cpp bench/baselines/pattern_mesh.cpp)
+  set_source_files_properties(bench/baselines/pattern_mesh.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # its own CGAL kernel alias
   target_include_directories(paperfold_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench)
   target_link_libraries(paperfold_baselines PUBLIC paperfold_core PRIVATE pf_cgal pf_eigen)
   target_compile_definitions(paperfold_baselines PRIVATE CGAL_EIGEN3_ENABLED)
@@ -53,6 +59,8 @@ if(PAPERFOLD_BUILD_BENCH)
   target_link_libraries(curved_where PRIVATE paperfold_testing)
   add_executable(polish_table bench/polish_table.cpp)
   target_link_libraries(polish_table PRIVATE paperfold_testing)
+  add_executable(crease_table bench/crease_table.cpp)
+  target_link_libraries(crease_table PRIVATE paperfold_testing paperfold_io)
 endif()
 
 if(PAPERFOLD_BUILD_STUDIO)

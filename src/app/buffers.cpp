@@ -1,7 +1,7 @@
 // GPU buffers of the studio: the shown mesh (rebuilt only when a new mesh arrives) and the contour
 // points (rebuilt when points, selection, pins or hover change).
 #include "app/studio.h"
-#include "core/triangulation.h"
+#include "core/sheet/triangulation.h"
 
 #include <cmath>
 #include <unordered_map>

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "app/worker.h"
-#include "core/animation.h"
+#include "core/animation/animation.h"
 #include "editor/editor.h"
 #include "editor/gesture.h"
 #include "render/render.h"

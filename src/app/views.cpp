@@ -1,6 +1,6 @@
 // The studio's two views: cameras, layout, projection between window pixels and the views, drawing.
 #include "app/studio.h"
-#include "core/geometry.h"
+#include "core/sheet/geometry.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "core/animation.h"
+#include "core/animation/animation.h"
 #include "editor/make_valid.h"
 #include "io/animation_formats.h"
 #include "io/files.h"

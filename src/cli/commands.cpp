@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "editor/paper_drag.h"
 #include "editor/make_valid.h"

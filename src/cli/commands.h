@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/options.h"
+#include "core/sheet/options.h"
 #include "io/mesh_formats.h"
 
 namespace paperfold::cli {

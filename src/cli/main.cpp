@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "core/options.h"
+#include "core/sheet/options.h"
 #include "io/scene_json.h"
 #ifdef PAPERFOLD_HAS_STUDIO
 #include "app/app.h"

@@ -1,6 +1,7 @@
 #include "core/fold.h"
-#include "core/polish.h"
-#include "core/self_intersection.h"
+#include "core/creases/crease_pattern.h"
+#include "core/polish/polish.h"
+#include "core/checks/self_intersection.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -12,22 +13,12 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "core/geometry.h"
-#include "core/mesh_edges.h"
-#include "core/min_error_triangulation.h"
-#include "core/triangulation.h"
+#include "core/sheet/geometry.h"
+#include "core/mesh/mesh_edges.h"
+#include "core/method/min_error_triangulation.h"
+#include "core/sheet/triangulation.h"
 
 namespace paperfold {
-
-const char* to_string(EdgeClass c) {
-  switch (c) {
-    case EdgeClass::Boundary: return "boundary";
-    case EdgeClass::Mountain: return "mountain";
-    case EdgeClass::Valley: return "valley";
-    case EdgeClass::Flat: return "flat";
-  }
-  return "?";
-}
 
 namespace {
 bool rigid_region(const Region& r) { return r.stop == StopReason::Planar || r.stop == StopReason::Triangle; }
@@ -242,29 +233,6 @@ FoldMesh refined_mesh(const SubdivisionTree& T, const FoldMesh& surface, double 
   return M;
 }
 
-MeshStats compute_stats(const FoldMesh& M) {
-  MeshStats S;
-  S.vertices = int(M.position.size());
-  S.triangles = int(M.triangles.size());
-  S.edges = int(M.edges.size());
-  double sum_rel = 0, sum_sq = 0, sum_rest = 0;
-  for (size_t e = 0; e < M.edges.size(); ++e) {
-    sum_rel += M.edge_rel_error[e];
-    S.max_rel_edge_error = std::max(S.max_rel_edge_error, M.edge_rel_error[e]);
-    double d = M.edge_length[e] - M.edge_pattern_length[e];
-    sum_sq += d * d;
-    sum_rest += M.edge_pattern_length[e] * M.edge_pattern_length[e];
-  }
-  if (!M.edges.empty()) S.mean_rel_edge_error = sum_rel / double(M.edges.size());
-  S.rms_edge_error = sum_rest > 0 ? std::sqrt(sum_sq / sum_rest) : 0.0;
-  for (const Tri& t : M.triangles) {
-    S.area_3d += 0.5 * (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]).norm();
-    S.area_pattern += 0.5 * cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]);
-  }
-  S.area_ratio = S.area_pattern > 0 ? S.area_3d / S.area_pattern : 1.0;
-  return S;
-}
-
 namespace {
 // Where the mesh is furthest from isometric: the worst edge, named by its contour points (or the
 // nearest one), how far off, and how many edges are beyond the threshold. The mesh edges of contour
@@ -320,7 +288,9 @@ Message distortion_message(const FoldMesh& M, int contour_points, double thresho
 }
 }  // namespace
 
-FoldResult fold(const Scene& scene, const FoldOptions& options) {
+FoldResult fold(const Scene& scene, const FoldOptions& options) { return fold(scene, options, nullptr); }
+
+FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
   FoldResult R;
   const auto t0 = std::chrono::steady_clock::now();
   if (std::string bad = validate_options(options); !bad.empty()) {
@@ -332,6 +302,31 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
   if (!v.ok()) {
     R.errors = v.errors;
     return R;
+  }
+  if (!options.ignore_creases && is_unfolded_crease_pattern(scene)) {
+    // The crease solver gives the folded frame, with every crease point placed; the engine folds
+    // that as it folds a two-frame FOLD file.
+    CreasePatternFold F;
+    try {
+      F = fold_crease_pattern(scene, options, warm);
+    } catch (const std::exception& e) {
+      R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
+      return R;
+    }
+    if (!F.errors.empty()) {
+      R.errors = F.errors;
+      return R;
+    }
+    FoldResult Q = fold(F.scene, options, nullptr);
+    Q.warnings.insert(Q.warnings.begin(), F.warnings.begin(), F.warnings.end());
+    Q.warnings.insert(Q.warnings.begin(), R.warnings.begin(), R.warnings.end());
+    Q.crease_pattern.solved = true;
+    Q.crease_pattern.fold_amount = options.fold_amount;
+    Q.crease_pattern.report = F.report;
+    Q.crease_pattern.state = std::move(F.state);
+    Q.crease_pattern.folded_frame = std::move(F.scene);
+    Q.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return Q;
   }
   std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
   try {
@@ -350,7 +345,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options) {
       const double bent_rms = compute_stats(R.mesh).rms_edge_error, straight_rms = compute_stats(m).rms_edge_error;
       bool take = straight_rms < bent_rms;
       // A sheet that does not pass through itself is preferred to one that does, when its error
-      // is within the option's ratio of the other's (issue 11).
+      // is within the option's ratio of the other's.
       if (!take && options.check_self_intersections && options.intersection_free_ratio > 1 &&
           straight_rms <= options.intersection_free_ratio * bent_rms) {
         SelfIntersections bent_si = find_self_intersections(R.mesh, &R.tree);

@@ -2,42 +2,16 @@
 #pragma once
 #include <vector>
 
-#include "core/options.h"
-#include "core/scene.h"
-#include "core/subdivision.h"
-#include "core/types.h"
+#include "core/creases/crease_solver.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/mesh_edges.h"
+#include "core/method/subdivision.h"
+#include "core/sheet/options.h"
+#include "core/sheet/scene.h"
+#include "core/sheet/types.h"
+#include "core/tree/tree.h"
 
 namespace paperfold {
-
-enum class EdgeClass { Boundary = 0, Mountain = 1, Valley = 2, Flat = 3 };
-const char* to_string(EdgeClass c);
-
-// A fold-aligned triangle mesh with per-element data in parallel arrays indexed by id.
-struct FoldMesh {
-  // Per vertex. Vertices 0..n-1 are the scene's contour points in input order.
-  std::vector<Vec3> position;
-  std::vector<Vec2> pattern;
-  std::vector<int> vertex_point;  // subdivision-tree point id, -1 for a Steiner point of the refinement
-  // Per triangle, counter-clockwise in pattern space; the region (tree index) it belongs to.
-  std::vector<Tri> triangles;
-  std::vector<int> triangle_region;
-  // Per edge.
-  std::vector<EdgeIds> edges;
-  std::vector<double> edge_length;          // 3D
-  std::vector<double> edge_pattern_length;  // 2D
-  std::vector<double> edge_rel_error;       // |L - L̄| / L̄
-  std::vector<double> edge_dihedral;        // signed fold angle in radians: + valley, - mountain, 0 flat/boundary
-  std::vector<int> edge_split;              // split whose fold the edge lies on, -1 if none
-  std::vector<EdgeClass> edge_class;
-  std::vector<char> edge_assignment;        // a prescribed crease's assignment ('M', 'V', 'F'), 0 if none
-};
-
-struct MeshStats {
-  int vertices = 0, triangles = 0, edges = 0;
-  double mean_rel_edge_error = 0, max_rel_edge_error = 0;
-  double rms_edge_error = 0;  // sqrt(Σ (L - L̄)² / Σ L̄²)
-  double area_3d = 0, area_pattern = 0, area_ratio = 1;
-};
 
 struct FoldResult {
   bool ok = false;                 // false when the scene was rejected (see errors)
@@ -59,10 +33,22 @@ struct FoldResult {
   double greedy_rms_edge_error = 0;
   int polish_iterations = 0, polish_added_points = 0;
   double time_ms = 0;              // folding only (with the polish, without the self-intersection check)
+  // A crease pattern (core/creases/crease_pattern): the solver's state and report, and the folded
+  // frame it gave, which the mesh folds (its contour points are the mesh's first vertices).
+  struct CreasePattern {
+    bool solved = false;
+    double fold_amount = 0;
+    CreaseSolveReport report;
+    CreaseState state;
+    Scene folded_frame;
+  } crease_pattern;
 };
 
 // Validates, subdivides and triangulates. Never throws on bad input: errors name the problem.
+// An unfolded crease pattern (creases meeting inside a flat sheet) is first folded by the crease
+// solver to options.fold_amount; `warm` (an earlier result's crease_pattern.state) starts it there.
 FoldResult fold(const Scene& scene, const FoldOptions& options);
+FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseState* warm);
 
 // The mesh of the recursion cut at `level` (0: no folds; < 0 or >= depth: the full mesh).
 FoldMesh mesh_at_level(const SubdivisionTree& tree, int level, const FoldOptions& options);
@@ -73,10 +59,5 @@ FoldMesh mesh_at_level(const SubdivisionTree& tree, int level, const FoldOptions
 // greedy sheet with more vertices, where the polish starts.
 FoldMesh refined_mesh(const SubdivisionTree& tree, const FoldMesh& surface, double max_edge, const FoldOptions& options);
 
-MeshStats compute_stats(const FoldMesh& mesh);
-
-// The same mesh at new vertex positions (an animation frame): lengths, errors, dihedral angles and
-// classes recomputed, fold membership and prescribed assignments kept.
-void reposition(FoldMesh& mesh, const std::vector<Vec3>& positions, double flat_angle_degrees);
 
 }  // namespace paperfold

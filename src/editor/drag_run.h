@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
-#include "core/types.h"
+#include "core/sheet/scene.h"
+#include "core/sheet/types.h"
 
 namespace paperfold::editor {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/sheet/scene.h"
 
 namespace paperfold::editor {
 

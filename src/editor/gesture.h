@@ -7,8 +7,8 @@
 #include <set>
 #include <vector>
 
-#include "core/scene.h"
-#include "core/subdivision.h"
+#include "core/sheet/scene.h"
+#include "core/method/subdivision.h"
 #include "editor/editor.h"
 #include "editor/paper_drag.h"
 

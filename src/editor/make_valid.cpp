@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/fold.h"
-#include "core/geometry.h"
-#include "core/polygon.h"
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
 #include "editor/paper_drag.h"
 
 namespace paperfold::editor {

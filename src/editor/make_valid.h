@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "core/scene.h"
+#include "core/sheet/scene.h"
 
 namespace paperfold::editor {
 

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "core/fold.h"
-#include "core/geometry.h"
-#include "core/polygon.h"
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
 
 namespace paperfold::editor {
 namespace {

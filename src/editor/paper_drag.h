@@ -14,8 +14,8 @@
 #include <set>
 #include <vector>
 
-#include "core/scene.h"
-#include "core/subdivision.h"
+#include "core/sheet/scene.h"
+#include "core/method/subdivision.h"
 
 namespace paperfold::editor {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "core/animation.h"
+#include "core/animation/animation.h"
 
 namespace paperfold::io {
 

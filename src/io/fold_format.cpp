@@ -1,6 +1,6 @@
 #include "io/fold_format.h"
 
-#include "core/polygon.h"
+#include "core/sheet/polygon.h"
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 

@@ -1,6 +1,6 @@
 #include "io/report.h"
 
-#include "core/self_intersection.h"
+#include "core/checks/self_intersection.h"
 
 #include <cmath>
 #include <map>

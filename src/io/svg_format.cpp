@@ -9,8 +9,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "core/crease_angles.h"
-#include "core/polygon.h"
+#include "core/creases/crease_angles.h"
+#include "core/sheet/polygon.h"
 #include "io/svg_paths.h"
 
 namespace paperfold::io {

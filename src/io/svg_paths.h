@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/types.h"
+#include "core/sheet/types.h"
 
 namespace paperfold::io::svg {
 

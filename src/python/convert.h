@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/options.h"
-#include "core/types.h"
+#include "core/sheet/options.h"
+#include "core/sheet/types.h"
 
 namespace paperfold::python {
 namespace py = pybind11;

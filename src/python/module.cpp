@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/animation.h"
-#include "core/examples.h"
+#include "core/animation/animation.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "editor/drag_run.h"
 #include "editor/make_valid.h"

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "app/studio.h"
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "editor/gesture.h"
 
 using namespace paperfold;

@@ -5,7 +5,7 @@
 #include <chrono>
 
 #include "app/worker.h"
-#include "core/examples.h"
+#include "core/examples/examples.h"
 
 using namespace paperfold;
 using namespace paperfold::app;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "baselines/baselines.h"
-#include "core/examples.h"
+#include "core/examples/examples.h"
 
 using namespace paperfold;
 using namespace paperfold::baselines;

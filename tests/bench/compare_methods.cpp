@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "baselines/baselines.h"
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 
 using namespace paperfold;

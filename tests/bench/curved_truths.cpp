@@ -1,4 +1,4 @@
-// Issue 11's fidelity table: the curved-fold ground truths (cylinders mirrored across a plane, whose
+// The curved-fold fidelity table: the curved-fold ground truths (cylinders mirrored across a plane, whose
 // creases are curved in the pattern; curved-fold-steep and curved-fold-wide were held out of the
 // tuning), folded by the default, with creases curved in the pattern, and with the polish. Distances
 // are two-sided and sampled (CGAL AABB tree, as in the published comparison), / the truth's diagonal.
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "baselines/baselines.h"
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 
 using namespace paperfold;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
-#include "core/options.h"
+#include "core/sheet/options.h"
 
 using namespace paperfold;
 

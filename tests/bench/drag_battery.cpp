@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
-#include "core/polygon.h"
+#include "core/sheet/polygon.h"
 #include "editor/gesture.h"
 #include "editor/make_valid.h"
 #include "editor/paper_drag.h"

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Frame time of the studio while a contour point is dragged (issue 3's target: median < 16 ms for
+# Frame time of the studio while a contour point is dragged (the target: median < 16 ms for
 # contours up to 256 points), on the example scenes, under Xvfb.
 #
 #   tests/bench/drag_frames.sh [BUILD_DIR] [RUNS] [FRAMES] [SIZE]

@@ -2,13 +2,13 @@
 // cubic solvers. Run: build/tests/fold_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "core/animation.h"
-#include "core/examples.h"
+#include "core/animation/animation.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
-#include "core/polish.h"
+#include "core/polish/polish.h"
 
 #include <Eigen/Geometry>
-#include "core/self_intersection.h"
+#include "core/checks/self_intersection.h"
 #include "editor/editor.h"
 
 using namespace paperfold;
@@ -70,7 +70,7 @@ static void BM_StronglyCompressed(benchmark::State& st) {
 }
 BENCHMARK(BM_StronglyCompressed)->Unit(benchmark::kMillisecond);
 
-// The length-preserving drag solver on a 256-point contour (issue 3: well under a millisecond).
+// The length-preserving drag solver on a 256-point contour (it should take well under a millisecond).
 static void BM_DragSolver(benchmark::State& st) {
   ExampleScene ex = make_example("cylinder", int(st.range(0)));
   editor::ContourDrag drag(ex.scene, {10}, editor::DragMode::Chain, {});
@@ -82,7 +82,7 @@ static void BM_DragSolver(benchmark::State& st) {
 }
 BENCHMARK(BM_DragSolver)->Arg(256)->Unit(benchmark::kMicrosecond);
 
-// The self-intersection check alone on the fold's mesh (issue 11's target: under 10 % of the fold).
+// The self-intersection check alone on the fold's mesh (it should cost under 10 % of the fold).
 static void self_intersections_of(benchmark::State& st, const char* name) {
   const FoldResult R = fold(make_example(name, int(st.range(0))).scene, {});
   SelfIntersections si;
@@ -103,7 +103,7 @@ BENCHMARK(BM_SelfIntersectionsLetterU)->Arg(1024)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_SelfIntersectionsCurved)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersectionsCompressed)->Arg(512)->Unit(benchmark::kMillisecond);
 
-// One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (issue 12's
+// One second at 24 fps (25 frames) of an animated example at st.range(0) contour points (the
 // target: under 1 s at 128 points). Keyframe times are scaled to span one second.
 static void animate_example(benchmark::State& st, const char* name) {
   AnimatedExample ex = make_animated_example(name, int(st.range(0)));
@@ -125,7 +125,7 @@ BENCHMARK(BM_AnimateOpeningAccordion)->Arg(128)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
 
-// The polish alone (issue 11's target: under 50 ms for 2,000 vertices), on the greedy mesh of a
+// The polish alone (the target: under 50 ms for 2,000 vertices), on the greedy mesh of a
 // strongly compressed sheet and on a curved fold whose non-rigid pieces were refined first.
 static void polish_of(benchmark::State& st, const char* name, double max_edge, int splits) {
   FoldOptions o;

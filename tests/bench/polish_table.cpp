@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "support/truth.h"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "support/truth.h"
 

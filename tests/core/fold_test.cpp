@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "support/truth.h"
 
@@ -29,7 +29,7 @@ TEST_P(ExactScenes, InterpolatesContourAndMatchesTruth) {
     EXPECT_EQ(R.mesh.position[i], ex.scene.contour[i]) << "contour point " << i;
     EXPECT_EQ(R.mesh.pattern[i], ex.scene.pattern[i]) << "pattern point " << i;
   }
-  // Targets of issue 2 for straight-fold scenes.
+  // The straight-fold scenes' targets.
   EXPECT_LT(R.stats.mean_rel_edge_error, 1e-3) << c.name;
   EXPECT_NEAR(R.stats.area_ratio, 1.0, 4e-3) << c.name;
   auto d = test_support::truth_distance(R.mesh, ex.truth);
@@ -147,7 +147,7 @@ TEST(Fold, CurvedFoldSceneMeetsTheCurvedTargetsAndIsComparedWithStraightOnly) {
     ASSERT_TRUE(a.ok && b.ok);
     EXPECT_GT(a.curved_folds + a.kinked_folds + a.curved_creases, 0) << n;
     EXPECT_EQ(b.curved_folds + b.kinked_folds + b.curved_creases, 0) << n;
-    // Issue 2's curved-fold targets, for the default run.
+    // The curved-fold targets, for the default run.
     EXPECT_LT(a.stats.mean_rel_edge_error, 0.01) << n;
     EXPECT_LT(a.stats.max_rel_edge_error, 0.08) << n;
     EXPECT_NEAR(a.stats.area_ratio, 1.0, 0.01) << n;

@@ -4,11 +4,11 @@
 
 #include <Eigen/Geometry>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
-#include "core/geometry.h"
-#include "core/polygon.h"
-#include "core/scene.h"
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
+#include "core/sheet/scene.h"
 #include "support/truth.h"
 
 using namespace paperfold;

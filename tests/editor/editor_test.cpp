@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "editor/editor.h"
 
 using namespace paperfold;

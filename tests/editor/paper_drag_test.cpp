@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "editor/gesture.h"
 #include "editor/make_valid.h"

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "core/animation.h"
-#include "core/examples.h"
+#include "core/animation/animation.h"
+#include "core/examples/examples.h"
 #include "io/animation_formats.h"
 
 using namespace paperfold;

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/fold.h"
-#include "core/geometry.h"
+#include "core/sheet/geometry.h"
 #include "io/fold_format.h"
 #include "io/mesh_formats.h"
 #include "support/truth.h"
@@ -37,10 +37,17 @@ TEST(FoldCreases, EveryTwoFrameFileFoldsToItsOwnFoldedForm) {
     const io::SceneLoad L = io::parse_fold(read(entry.path()), name, &form);
     ASSERT_TRUE(L.ok()) << name << ": " << L.errors[0].text;
     if (form.faces.empty()) continue;
-    const FoldResult R = fold(*L.scene, L.scene->settings);
+    // A crease pattern alone (no folded frame) has the flat sheet as its folded form: at fold amount
+    // 0 the crease solver lays it flat, exactly.
+    FoldOptions options = L.scene->settings;
+    bool flat_only = false;
+    for (const Message& w : L.warnings) flat_only |= w.code == "flat_only";
+    if (flat_only) options.fold_amount = 0;
+    const FoldResult R = fold(*L.scene, options);
     ASSERT_TRUE(R.ok) << name;
     EXPECT_EQ(R.anchor_error, 0) << name << ": anchors are mesh vertices at their positions";
-    EXPECT_EQ(R.prescribed_creases, int(L.scene->creases.size())) << name << ": every crease became a fold";
+    const Scene& folded = R.crease_pattern.solved ? R.crease_pattern.folded_frame : *L.scene;
+    EXPECT_EQ(R.prescribed_creases, int(folded.creases.size())) << name << ": every crease became a fold";
     // The file's folded form against the mesh, compared both ways at the same pattern points.
     const double worst = test_support::form_distance(R.mesh, form.flat, form.folded, form.faces);
     EXPECT_LT(worst, 2e-3) << name << ": " << 100 * worst << " % of the diagonal from its folded form";

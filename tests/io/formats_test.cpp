@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "io/fold_format.h"
 #include "io/mesh_formats.h"

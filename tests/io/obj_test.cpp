@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
 #include "io/obj.h"
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/examples.h"
+#include "core/examples/examples.h"
 #include "core/fold.h"
-#include "core/scene.h"
+#include "core/sheet/scene.h"
 #include "io/svg_format.h"
 #include "io/svg_paths.h"
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "core/geometry.h"
+#include "core/sheet/geometry.h"
 
 namespace paperfold::test_support {
 namespace {

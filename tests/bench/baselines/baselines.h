@@ -4,8 +4,8 @@
 #include <functional>
 #include <vector>
 
-#include "core/scene.h"
-#include "core/types.h"
+#include "core/sheet/scene.h"
+#include "core/sheet/types.h"
 
 namespace paperfold::baselines {
 

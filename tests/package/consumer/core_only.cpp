@@ -1,6 +1,6 @@
 // The engine alone (paperfold::core): no formats, no JSON.
 #include <cstdio>
-#include <paperfold/core/examples.h>
+#include <paperfold/core/examples/examples.h>
 #include <paperfold/core/fold.h>
 
 int main() {

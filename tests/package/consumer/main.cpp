@@ -1,6 +1,6 @@
 // Folds a scene read from JSON with the installed engine and writes an OBJ; exits 1 if anything is off.
 #include <cstdio>
-#include <paperfold/core/examples.h>
+#include <paperfold/core/examples/examples.h>
 #include <paperfold/core/fold.h>
 #include <paperfold/io/mesh_formats.h>
 #include <paperfold/io/scene_json.h>

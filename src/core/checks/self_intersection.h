@@ -1,0 +1,23 @@
+// Where a folded sheet passes through itself (paper §5: nothing detected it): pairs of mesh triangles
+// that intersect other than in a shared edge or vertex, found by CGAL's Polygon Mesh Processing.
+#pragma once
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/tree/tree.h"
+
+namespace paperfold {
+
+struct SelfIntersections {
+  int pairs = 0;              // intersecting pairs of triangles with no vertex in common: the sheet
+                              // passes through (or lies on) itself
+  int neighbour_pairs = 0;    // pairs around a shared vertex whose boxes overlap (not tested)
+  std::vector<int> triangles; // every triangle of `pairs`, ascending
+};
+
+// With `tree` (the mesh's subdivision), pairs inside one rigid region (stopped as planar or a
+// triangle: its triangulation mapped by a rigid motion cannot overlap itself) are not tested, which
+// keeps the check cheap on sheets of long, coplanar triangles.
+SelfIntersections find_self_intersections(const FoldMesh& mesh, const SubdivisionTree* tree = nullptr);
+
+}  // namespace paperfold

@@ -1,0 +1,76 @@
+#include "core/creases/crease_pattern.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/sheet/polygon.h"
+
+namespace paperfold {
+
+bool is_unfolded_crease_pattern(const Scene& s) {
+  if (s.creases.empty() || !s.anchors.empty() || s.pattern.size() < 3 || s.contour.size() != s.pattern.size())
+    return false;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : s.pattern) box.extend(p);
+  const double diag = box.diagonal().norm(), tol = 1e-9 * diag;
+  for (size_t i = 0; i < s.pattern.size(); ++i)
+    if ((s.contour[i] - Vec3(s.pattern[i].x(), s.pattern[i].y(), 0)).norm() > tol) return false;
+  for (const Crease& c : s.creases)
+    for (const Vec2& p : c.pattern)
+      if (point_in_polygon(s.pattern, p, 1e-6 * diag) > 0) return true;
+  return false;
+}
+
+CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
+  CreasePatternFold F;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : scene.pattern) box.extend(p);
+  F.sheet = build_crease_sheet(scene, options.crease_vertex_tolerance * box.diagonal().norm());
+  for (const Message& m : F.sheet.messages) (m.severity == Message::Severity::Error ? F.errors : F.warnings).push_back(m);
+  if (!F.sheet.ok()) {
+    if (F.errors.empty())
+      F.errors.push_back({Message::Severity::Error, "crease_arrangement", "the crease pattern has no facets", -1});
+    return F;
+  }
+  const CreaseSheet& C = F.sheet;
+  CreaseSolveOptions so;
+  so.fold_amount = options.fold_amount;
+  if (warm && warm->position.size() == C.pattern.size() && warm->angle.size() == C.hinges.size()) F.state = *warm;
+  else F.state = flat_state(C);
+  F.report = solve_crease_sheet(C, F.state, so);
+  if (!F.report.converged)
+    F.warnings.push_back({Message::Severity::Warning, "crease_solve_not_converged",
+                          "the crease solver stopped before the edge lengths and flat facets were met (largest edge "
+                          "error " + std::to_string(F.report.max_edge_error * 100) + " %)",
+                          -1});
+  if (!F.report.rigid)
+    F.warnings.push_back({Message::Severity::Warning, "facets_bend",
+                          "the crease pattern has no rigid state at this fold amount: facets bend by up to " +
+                              std::to_string(F.report.facet_bending_max) + " degrees",
+                          -1});
+  // The folded frame, with the scene's own orientation and its point 0 first.
+  Scene& S = F.scene;
+  S.name = scene.name;
+  S.settings = scene.settings;
+  std::vector<int> loop = C.border;
+  if (signed_area(scene.pattern) < 0) std::reverse(loop.begin() + 1, loop.end());
+  for (int v : loop) {
+    S.pattern.push_back(C.pattern[v]);
+    S.contour.push_back(F.state.position[v]);
+  }
+  for (size_t v = 0; v < C.pattern.size(); ++v)
+    if (!C.on_border[v]) S.anchors.push_back({C.pattern[v], F.state.position[v]});
+  for (const Hinge& H : C.hinges) {
+    if (H.assignment == 0) continue;  // a diagonal of a facet
+    Crease K;
+    K.pattern = {C.pattern[H.a], C.pattern[H.b]};
+    K.assignment = H.assignment;
+    if (H.kind == Hinge::Kind::Driven) K.angle = std::abs(H.target) * 180 / std::numbers::pi;
+    S.creases.push_back(std::move(K));
+  }
+  return F;
+}
+
+}  // namespace paperfold

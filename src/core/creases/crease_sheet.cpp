@@ -1,0 +1,306 @@
+#include "core/creases/crease_sheet.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
+#include "core/sheet/triangulation.h"
+
+namespace paperfold {
+namespace {
+
+// What a segment of the arrangement is: the border, or a piece of scene crease `crease`.
+struct ArrangementLabel {
+  char assignment = 'B';  // 'B', 'M', 'V', 'U', 'F'
+  double angle = 0;       // degrees, NaN when not given
+  int crease = -1;
+};
+
+struct ArrangementSegment {
+  int a, b;
+  ArrangementLabel label;
+  std::vector<std::pair<double, int>> on;  // points inside it, by share along it
+};
+
+// Points of the plane bucketed in square cells of side `cell`: merging within a radius, and the
+// segments near a point.
+class CellGrid {
+ public:
+  explicit CellGrid(double cell) : cell_(cell) {}
+  long long key(long long i, long long j) const { return (i << 32) ^ (j & 0xffffffff); }
+  long long cell_i(double v) const { return static_cast<long long>(std::floor(v / cell_)); }
+  void add(const Vec2& p, int id) { cells_[key(cell_i(p.x()), cell_i(p.y()))].push_back(id); }
+  // Every id in the cells that a box around [lo, hi] touches.
+  template <class F>
+  void visit(const Vec2& lo, const Vec2& hi, F f) const {
+    for (long long i = cell_i(lo.x()); i <= cell_i(hi.x()); ++i)
+      for (long long j = cell_i(lo.y()); j <= cell_i(hi.y()); ++j)
+        if (auto it = cells_.find(key(i, j)); it != cells_.end())
+          for (int id : it->second) f(id);
+  }
+  // Adds `id` to every cell that the segment's box touches.
+  void add_box(const Vec2& lo, const Vec2& hi, int id) {
+    for (long long i = cell_i(lo.x()); i <= cell_i(hi.x()); ++i)
+      for (long long j = cell_i(lo.y()); j <= cell_i(hi.y()); ++j) cells_[key(i, j)].push_back(id);
+  }
+
+ private:
+  double cell_;
+  std::unordered_map<long long, std::vector<int>> cells_;
+};
+
+class SheetBuilder {
+ public:
+  SheetBuilder(const Scene& s, double snap) : S_(s), points_grid_(1.0) {
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : s.pattern) box.extend(p);
+    diag_ = std::max(box.diagonal().norm(), 1e-300);
+    snap_ = snap > 0 ? snap : 1e-6 * diag_;
+    points_grid_ = CellGrid(std::max(snap_ * 4, 1e-300));
+  }
+
+  CreaseSheet run() {
+    CreaseSheet C;
+    const int n = int(S_.pattern.size());
+    border_poly_ = S_.pattern;
+    if (signed_area(border_poly_) < 0) std::reverse(border_poly_.begin(), border_poly_.end());
+    for (int i = 0; i < n; ++i) point(S_.pattern[i], i);
+    for (int i = 0; i < n; ++i) segs_.push_back({i, (i + 1) % n, ArrangementLabel{}, {}});
+    for (size_t c = 0; c < S_.creases.size(); ++c) {
+      const Crease& K = S_.creases[c];
+      const ArrangementLabel L{K.assignment, K.angle, int(c)};
+      for (size_t k = 0; k + 1 < K.pattern.size(); ++k) {
+        const int a = point(K.pattern[k]), b = point(K.pattern[k + 1]);
+        if (a != b) segs_.push_back({a, b, L, {}});
+      }
+    }
+    split_crossings();
+    split_at_points();
+    collect_edges();
+    label_dangling(C);
+    triangulate(C);
+    return C;
+  }
+
+ private:
+  const Scene& S_;
+  double diag_ = 1, snap_ = 1e-6;
+  std::vector<Vec2> border_poly_;
+  std::vector<Vec2> P_;
+  std::vector<int> scene_point_;
+  CellGrid points_grid_;
+  std::vector<ArrangementSegment> segs_;
+  std::map<std::pair<int, int>, ArrangementLabel> edges_;
+
+  // The point at p: an existing one within the snap, or a new one.
+  int point(const Vec2& p, int scene_point = -1) {
+    int found = -1;
+    double best = snap_;
+    points_grid_.visit(p - Vec2(snap_, snap_), p + Vec2(snap_, snap_), [&](int id) {
+      const double d = (P_[id] - p).norm();
+      if (d <= best) best = d, found = id;
+    });
+    if (found >= 0) return found;
+    P_.push_back(p);
+    scene_point_.push_back(scene_point);
+    points_grid_.add(p, int(P_.size()) - 1);
+    return int(P_.size()) - 1;
+  }
+
+  CellGrid segment_grid(double& cell) const {
+    cell = diag_ / std::max(1.0, std::sqrt(double(segs_.size())));
+    CellGrid g(cell);
+    for (int s = 0; s < int(segs_.size()); ++s) {
+      const Vec2 &a = P_[segs_[s].a], &b = P_[segs_[s].b];
+      g.add_box(a.cwiseMin(b), a.cwiseMax(b), s);
+    }
+    return g;
+  }
+
+  // Where two segments cross away from their ends, a point of both.
+  void split_crossings() {
+    double cell = 0;
+    const CellGrid g = segment_grid(cell);
+    std::unordered_set<long long> tried;
+    const int m = int(segs_.size());
+    for (int i = 0; i < m; ++i) {
+      const Vec2 a = P_[segs_[i].a], b = P_[segs_[i].b];
+      g.visit(a.cwiseMin(b), a.cwiseMax(b), [&](int j) {
+        if (j <= i || !tried.insert((static_cast<long long>(i) << 32) | j).second) return;
+        const ArrangementSegment &S = segs_[i], &T = segs_[j];
+        if (S.a == T.a || S.a == T.b || S.b == T.a || S.b == T.b) return;
+        const Vec2 c = P_[T.a], d = P_[T.b];
+        const double den = cross2(b - a, d - c);
+        if (std::abs(den) <= 1e-12 * (b - a).norm() * (d - c).norm()) return;
+        const double s = cross2(c - a, d - c) / den, t = cross2(c - a, b - a) / den;
+        const double es = snap_ / (b - a).norm(), et = snap_ / (d - c).norm();
+        if (s > es && s < 1 - es && t > et && t < 1 - et) point(a + s * (b - a));
+      });
+    }
+  }
+
+  // Every point within the snap of a segment's inside splits it; one near the border moves onto it.
+  void split_at_points() {
+    double cell = 0;
+    const CellGrid g = segment_grid(cell);
+    const int border_segments = int(S_.pattern.size());
+    for (int v = 0; v < int(P_.size()); ++v) {
+      const Vec2 p = P_[v];
+      int on_border = -1;
+      double border_t = 0;
+      g.visit(p - Vec2(snap_, snap_), p + Vec2(snap_, snap_), [&](int s) {
+        ArrangementSegment& S = segs_[s];
+        if (S.a == v || S.b == v) return;
+        double t = 0;
+        if (segment_distance(p, P_[S.a], P_[S.b], &t) > snap_ || t <= 0 || t >= 1) return;
+        for (const auto& [t2, w] : S.on)
+          if (w == v) return;
+        S.on.push_back({t, v});
+        if (s < border_segments) on_border = s, border_t = t;
+      });
+      if (on_border >= 0 && scene_point_[v] < 0) {
+        const ArrangementSegment& S = segs_[on_border];
+        P_[v] = (1 - border_t) * P_[S.a] + border_t * P_[S.b];
+      }
+    }
+  }
+
+  void collect_edges() {
+    for (ArrangementSegment& S : segs_) {
+      std::sort(S.on.begin(), S.on.end());
+      std::vector<int> chain{S.a};
+      for (const auto& [t, v] : S.on) chain.push_back(v);
+      chain.push_back(S.b);
+      for (size_t k = 0; k + 1 < chain.size(); ++k) {
+        if (chain[k] == chain[k + 1]) continue;
+        const auto key = std::minmax(chain[k], chain[k + 1]);
+        auto [it, fresh] = edges_.emplace(key, S.label);
+        if (!fresh && S.label.assignment == 'B') it->second = S.label;  // the border wins over a crease along it
+      }
+    }
+  }
+
+  // Crease pieces that end inside a facet (at a point no other crease or the border reaches) cannot
+  // turn: they stay as flat facet edges.
+  void label_dangling(CreaseSheet& C) {
+    std::vector<int> degree(P_.size(), 0);
+    std::vector<char> border(P_.size(), 0);
+    for (const auto& [k, L] : edges_) {
+      if (L.assignment == 'F') continue;
+      ++degree[k.first], ++degree[k.second];
+      if (L.assignment == 'B') border[k.first] = border[k.second] = 1;
+    }
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (auto& [k, L] : edges_) {
+        if (L.assignment == 'B' || L.assignment == 'F') continue;
+        const bool loose = (!border[k.first] && degree[k.first] == 1) || (!border[k.second] && degree[k.second] == 1);
+        if (!loose) continue;
+        L.assignment = 'F';
+        --degree[k.first], --degree[k.second];
+        ++C.dangling;
+        changed = true;
+      }
+    }
+    if (C.dangling > 0)
+      C.messages.push_back({Message::Severity::Warning, "crease_ends_inside",
+                            std::to_string(C.dangling) +
+                                " crease piece(s) end inside a facet, where no other crease meets them; they stay flat",
+                            -1});
+  }
+
+  void triangulate(CreaseSheet& C) {
+    std::vector<EdgeIds> segments;
+    segments.reserve(edges_.size());
+    for (const auto& [k, L] : edges_) segments.push_back({k.first, k.second});
+    C.pattern = P_;
+    C.scene_point = scene_point_;
+    C.triangles = constrained_triangulation(P_, segments, &border_poly_);
+    if (C.triangles.empty()) {
+      C.messages.push_back({Message::Severity::Error, "crease_arrangement",
+                            "the creases could not be triangulated: two of them overlap or cross where no point was "
+                            "found (try a larger vertex tolerance)",
+                            -1});
+      return;
+    }
+    // Edges and the triangles on each side.
+    std::unordered_map<long long, std::array<int, 2>> sides;  // edge -> {triangle with low->high, with high->low}
+    for (int t = 0; t < int(C.triangles.size()); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int u = C.triangles[t][k], v = C.triangles[t][(k + 1) % 3];
+        auto [it, fresh] = sides.emplace(edge_key(u, v), std::array<int, 2>{-1, -1});
+        it->second[u < v ? 0 : 1] = t;
+      }
+    auto third = [&](int t, int u, int v) {
+      for (int w : C.triangles[t])
+        if (w != u && w != v) return w;
+      return -1;
+    };
+    C.on_border.assign(P_.size(), 0);
+    std::vector<std::pair<int, int>> border_edges;
+    for (const auto& [key, tri] : sides) {
+      const int lo = int(key >> 32), hi = int(key & 0xffffffff);
+      C.edges.push_back({lo, hi});
+      if (tri[0] < 0 || tri[1] < 0) {
+        C.on_border[lo] = C.on_border[hi] = 1;
+        border_edges.push_back(tri[0] >= 0 ? std::pair{lo, hi} : std::pair{hi, lo});  // counter-clockwise
+        continue;
+      }
+      Hinge H;
+      H.a = lo, H.b = hi;
+      H.left = third(tri[0], lo, hi), H.right = third(tri[1], lo, hi);
+      const auto it = edges_.find({lo, hi});
+      if (it != edges_.end() && it->second.assignment != 'B') {
+        const ArrangementLabel& L = it->second;
+        H.assignment = L.assignment;
+        H.crease = L.crease;
+        if (L.assignment == 'M' || L.assignment == 'V') {
+          H.kind = Hinge::Kind::Driven;
+          const double deg = std::isfinite(L.angle) ? std::abs(L.angle) : 180.0;
+          H.target = (L.assignment == 'V' ? 1 : -1) * deg * std::numbers::pi / 180.0;
+        } else if (L.assignment == 'U') {
+          H.kind = Hinge::Kind::Free;
+        }
+      }
+      C.hinges.push_back(H);
+      if (H.kind == Hinge::Kind::Driven) ++C.driven;
+      else if (H.kind == Hinge::Kind::Free) ++C.free;
+      else ++C.facets;
+    }
+    std::sort(C.edges.begin(), C.edges.end());
+    std::sort(C.hinges.begin(), C.hinges.end(), [](const Hinge& x, const Hinge& y) {
+      return std::pair(x.a, x.b) < std::pair(y.a, y.b);
+    });
+    for (const EdgeIds& e : C.edges) C.rest_length.push_back((P_[e[0]] - P_[e[1]]).norm());
+    // The border loop, from scene point 0 on.
+    std::unordered_map<int, int> next;
+    for (const auto& [u, v] : border_edges) next[u] = v;
+    int start = 0;
+    for (int v = start;;) {
+      C.border.push_back(v);
+      auto it = next.find(v);
+      if (it == next.end() || it->second == start || C.border.size() > border_edges.size()) break;
+      v = it->second;
+    }
+    if (C.border.size() != border_edges.size())
+      C.messages.push_back({Message::Severity::Error, "crease_arrangement",
+                            "the creases cut the sheet apart or leave a hole: its border is not one loop", -1});
+    std::vector<char> creased(P_.size(), 0);
+    for (const Hinge& H : C.hinges)
+      if (H.kind != Hinge::Kind::Facet) creased[H.a] = creased[H.b] = 1;
+    for (size_t v = 0; v < P_.size(); ++v) C.interior_vertices += creased[v] && !C.on_border[v];
+  }
+};
+
+}  // namespace
+
+CreaseSheet build_crease_sheet(const Scene& scene, double snap) { return SheetBuilder(scene, snap).run(); }
+
+}  // namespace paperfold

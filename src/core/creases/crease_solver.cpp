@@ -1,0 +1,303 @@
+#include "core/creases/crease_solver.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace paperfold {
+namespace {
+
+
+// The residual weights of one phase. Lengths are relative (dimensionless), angles in radians.
+struct SolveWeights {
+  double length = 1, facet = 1, crease = 0.1;
+};
+
+// One hinge's angle and its gradient with respect to its four points (a, b, left, right).
+struct HingeGeometry {
+  double angle = 0;
+  Vec3 g[4];
+  bool ok = false;
+};
+
+HingeGeometry hinge_geometry(const Hinge& h, const std::vector<Vec3>& x) {
+  HingeGeometry G;
+  const Vec3 &p0 = x[h.a], &p1 = x[h.b], &p2 = x[h.left], &p3 = x[h.right];
+  const Vec3 e = p1 - p0;
+  const double e2 = e.squaredNorm();
+  const Vec3 n1 = e.cross(p2 - p0), n2 = (p3 - p0).cross(e);
+  const double m1 = n1.squaredNorm(), m2 = n2.squaredNorm();
+  if (e2 <= 0 || m1 <= 1e-30 * e2 * e2 || m2 <= 1e-30 * e2 * e2) return G;
+  const double el = std::sqrt(e2);
+  G.angle = std::atan2(e.dot(n2.cross(n1)) / el, n1.dot(n2));
+  const Vec3 g2 = el / m1 * n1, g3 = el / m2 * n2;
+  const double a2 = (p2 - p0).dot(e) / e2, a3 = (p3 - p0).dot(e) / e2;
+  G.g[0] = -((1 - a2) * g2 + (1 - a3) * g3);
+  G.g[1] = -(a2 * g2 + a3 * g3);
+  G.g[2] = g2;
+  G.g[3] = g3;
+  G.ok = true;
+  return G;
+}
+
+double wrap_near(double raw, double reference) {
+  return reference + std::remainder(raw - reference, 2 * std::numbers::pi);
+}
+
+class CreaseSolver {
+ public:
+  CreaseSolver(const CreaseSheet& S, CreaseState& state, const CreaseSolveOptions& o) : S_(S), st_(state), o_(o) {
+    const int n = int(S.pattern.size());
+    // The triangle nearest the pattern's centre stays put (the rigid motion is fixed).
+    Vec2 centre = Vec2::Zero();
+    for (const Vec2& p : S.pattern) centre += p;
+    centre /= std::max(1, n);
+    int pin = 0;
+    double best = 1e300;
+    for (int t = 0; t < int(S.triangles.size()); ++t) {
+      const Tri& T = S.triangles[t];
+      const double d = ((S.pattern[T[0]] + S.pattern[T[1]] + S.pattern[T[2]]) / 3.0 - centre).squaredNorm();
+      if (d < best) best = d, pin = t;
+    }
+    col_.assign(n, -1);
+    std::vector<char> pinned(n, 0);
+    if (!S.triangles.empty())
+      for (int v : S.triangles[pin]) pinned[v] = 1;
+    for (int v = 0; v < n; ++v)
+      if (!pinned[v]) col_[v] = unknowns_, unknowns_ += 3;
+    for (int h = 0; h < int(S.hinges.size()); ++h)
+      if (S.hinges[h].kind != Hinge::Kind::Free) rows_hinge_.push_back(h);
+    m_ = int(S.edges.size()) + int(rows_hinge_.size());
+    if (int(st_.angle.size()) != int(S.hinges.size())) {
+      st_.angle.assign(S.hinges.size(), 0.0);
+      for (size_t h = 0; h < S.hinges.size(); ++h) st_.angle[h] = hinge_angle(S.hinges[h], st_.position);
+    }
+  }
+
+  CreaseSolveReport run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    CreaseSolveReport R;
+    std::vector<double> final_target(S_.hinges.size(), 0.0);
+    for (size_t h = 0; h < S_.hinges.size(); ++h)
+      if (S_.hinges[h].kind == Hinge::Kind::Driven) final_target[h] = o_.fold_amount * S_.hinges[h].target;
+    const CreaseState start = st_;
+    const bool moved = solve_toward(final_target, SolveWeights{}, R);
+    project(true, R);
+    measure(final_target, R);
+    // A sheet that stays locked with flat facets has no rigid state near the targets: fold it again
+    // from the same start with facets that may bend, as little as the creases need.
+    if (R.crease_angle_rms_error > 0.5 * rms_degrees(final_target) && o_.fold_amount > 0 && S_.driven > 0) {
+      const CreaseState rigid = st_;
+      const CreaseSolveReport rigid_report = R;
+      st_ = start;
+      CreaseSolveReport B;
+      solve_toward(final_target, SolveWeights{1, 0.1, 0.1}, B);
+      project(false, B);
+      measure(final_target, B);
+      B.iterations += R.iterations;
+      if (B.crease_angle_rms_error < rigid_report.crease_angle_rms_error) {
+        R = B;
+      } else {
+        st_ = rigid;
+        R = rigid_report;
+      }
+    }
+    (void)moved;
+    R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return R;
+  }
+
+ private:
+  const CreaseSheet& S_;
+  CreaseState& st_;
+  const CreaseSolveOptions& o_;
+  std::vector<int> col_;
+  int unknowns_ = 0;  // 3 per free vertex
+  std::vector<int> rows_hinge_;
+  int m_ = 0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::Index analysed_nonzeros_ = -1;  // the pattern the factor was analysed for
+
+  static double rms_degrees(const std::vector<double>& v) {
+    double s = 0;
+    int k = 0;
+    for (double a : v)
+      if (a != 0) s += a * a, ++k;
+    return k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
+  }
+
+  // Residuals r and Jacobian J (m × unknowns) at positions x with hinge angles near `ref`; `target`
+  // per hinge. Returns the angles found.
+  void evaluate(const std::vector<Vec3>& x, const std::vector<double>& ref, const std::vector<double>& target,
+                const SolveWeights& w, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* J,
+                std::vector<double>* angles) const {
+    r.setZero(m_);
+    if (J) J->clear();
+    if (angles) *angles = ref;
+    auto put = [&](int row, int v, const Vec3& g, double s) {
+      if (!J || col_[v] < 0) return;
+      for (int k = 0; k < 3; ++k) J->emplace_back(row, col_[v] + k, s * g[k]);
+    };
+    for (int e = 0; e < int(S_.edges.size()); ++e) {
+      const int a = S_.edges[e][0], b = S_.edges[e][1];
+      const double L = S_.rest_length[e];
+      const Vec3 d = x[a] - x[b];
+      const double len = d.norm();
+      r[e] = w.length * (len - L) / L;
+      if (len > 0) {
+        const Vec3 u = d / len;
+        put(e, a, u, w.length / L);
+        put(e, b, u, -w.length / L);
+      }
+    }
+    for (int k = 0; k < int(rows_hinge_.size()); ++k) {
+      const int h = rows_hinge_[k];
+      const Hinge& H = S_.hinges[h];
+      const int row = int(S_.edges.size()) + k;
+      const HingeGeometry G = hinge_geometry(H, x);
+      if (!G.ok) continue;
+      const double theta = wrap_near(G.angle, ref[h]);
+      if (angles) (*angles)[h] = theta;
+      // A zero weight keeps its (zero) entries: the sparsity pattern, and so the ordering the
+      // Cholesky factor was analysed with, stays the same through every phase.
+      const double wk = H.kind == Hinge::Kind::Facet ? w.facet : w.crease;
+      r[row] = wk * (theta - target[h]);
+      const int ids[4] = {H.a, H.b, H.left, H.right};
+      for (int q = 0; q < 4; ++q) put(row, ids[q], G.g[q], wk);
+    }
+  }
+
+  std::vector<Vec3> step(const std::vector<Vec3>& x, const Eigen::VectorXd& dx) const {
+    std::vector<Vec3> y = x;
+    for (size_t v = 0; v < x.size(); ++v)
+      if (col_[v] >= 0) y[v] += dx.segment<3>(col_[v]);
+    return y;
+  }
+
+  // Levenberg–Marquardt at fixed targets. Returns the iterations taken.
+  int minimise(const std::vector<double>& target, const SolveWeights& w, int max_iterations, double tolerance) {
+    Eigen::VectorXd r;
+    std::vector<Eigen::Triplet<double>> trip;
+    std::vector<double> angles;
+    evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
+    st_.angle = angles;
+    double cost = r.squaredNorm();
+    double lambda = 1e-6;
+    int it = 0;
+    Eigen::SparseMatrix<double> J(m_, unknowns_), A;
+    for (; it < max_iterations && cost > tolerance; ++it) {
+      J.setFromTriplets(trip.begin(), trip.end());
+      A = J.transpose() * J;
+      const Eigen::VectorXd g = J.transpose() * r;
+      if (g.lpNorm<Eigen::Infinity>() < 1e-15) break;
+      Eigen::VectorXd diag = A.diagonal();
+      bool accepted = false;
+      for (int tries = 0; tries < 12 && !accepted; ++tries) {
+        Eigen::SparseMatrix<double> M = A;
+        for (int i = 0; i < unknowns_; ++i) M.coeffRef(i, i) += lambda * (diag[i] + 1e-9);
+        if (analysed_nonzeros_ != M.nonZeros()) ldlt_.analyzePattern(M), analysed_nonzeros_ = M.nonZeros();
+        ldlt_.factorize(M);
+        if (ldlt_.info() != Eigen::Success) {
+          lambda *= 10;
+          continue;
+        }
+        const Eigen::VectorXd dx = ldlt_.solve(-g);
+        const std::vector<Vec3> y = step(st_.position, dx);
+        Eigen::VectorXd r2;
+        evaluate(y, st_.angle, target, w, r2, nullptr, nullptr);
+        const double c2 = r2.squaredNorm();
+        if (std::isfinite(c2) && c2 < cost) {
+          st_.position = y;
+          evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
+          st_.angle = angles;
+          const double gain = cost - c2;
+          cost = r.squaredNorm();
+          lambda = std::max(lambda / 3, 1e-12);
+          accepted = true;
+          if (gain <= 1e-10 * cost) return it + 1;  // at rest: a stationary point of an inconsistent goal
+        } else {
+          lambda *= 4;
+        }
+      }
+      if (!accepted) break;
+    }
+    return it;
+  }
+
+  // Continuation: the targets move from the current angles to `target` by at most max_step_degrees
+  // per stage, each stage solved (loosely, but for the last).
+  bool solve_toward(const std::vector<double>& target, const SolveWeights& w, CreaseSolveReport& R) {
+    const std::vector<double> from = st_.angle;
+    double span = 0;
+    for (size_t h = 0; h < target.size(); ++h)
+      if (S_.hinges[h].kind == Hinge::Kind::Driven) span = std::max(span, std::abs(target[h] - from[h]));
+    const int stages = std::max(1, int(std::ceil(span * 180 / std::numbers::pi / std::max(1.0, o_.max_step_degrees))));
+    std::vector<double> t(target.size());
+    for (int k = 1; k <= stages; ++k) {
+      const double s = double(k) / stages;
+      for (size_t h = 0; h < target.size(); ++h)
+        t[h] = S_.hinges[h].kind == Hinge::Kind::Driven ? from[h] + s * (target[h] - from[h]) : 0.0;
+      const int budget = std::max(1, o_.max_iterations - R.iterations);
+      R.iterations += minimise(t, w, k == stages ? budget : std::min(budget, 12), k == stages ? 1e-28 : 1e-16);
+    }
+    return span > 0;
+  }
+
+  // The hard constraints alone, from where the soft solve ended: lengths, and with `facets` the flat
+  // facet edges, to the tolerance.
+  void project(bool facets, CreaseSolveReport& R) {
+    const std::vector<double> zero(S_.hinges.size(), 0.0);
+    const int budget = std::max(10, o_.max_iterations - R.iterations);
+    R.iterations += minimise(zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, budget, o_.tolerance);
+    Eigen::VectorXd r;
+    evaluate(st_.position, st_.angle, zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, r, nullptr, nullptr);
+    R.converged = r.squaredNorm() <= o_.tolerance && R.iterations < o_.max_iterations + 10;
+  }
+
+  void measure(const std::vector<double>& target, CreaseSolveReport& R) const {
+    double s = 0;
+    int k = 0;
+    R.crease_turn_min = 1e300, R.crease_turn_max = -1e300;
+    R.facet_bending_max = 0;
+    for (size_t h = 0; h < S_.hinges.size(); ++h) {
+      const Hinge& H = S_.hinges[h];
+      if (H.kind == Hinge::Kind::Facet) R.facet_bending_max = std::max(R.facet_bending_max, std::abs(st_.angle[h]));
+      if (H.kind != Hinge::Kind::Driven) continue;
+      s += (st_.angle[h] - target[h]) * (st_.angle[h] - target[h]), ++k;
+      if (H.target != 0) {
+        const double turn = st_.angle[h] / (o_.fold_amount > 0 ? target[h] : H.target);
+        R.crease_turn_min = std::min(R.crease_turn_min, turn);
+        R.crease_turn_max = std::max(R.crease_turn_max, turn);
+      }
+    }
+    if (R.crease_turn_min > R.crease_turn_max) R.crease_turn_min = R.crease_turn_max = 1;
+    R.crease_angle_rms_error = k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
+    R.facet_bending_max *= 180 / std::numbers::pi;
+    R.rigid = R.facet_bending_max < 1e-4;
+    R.max_edge_error = 0;
+    for (size_t e = 0; e < S_.edges.size(); ++e)
+      R.max_edge_error = std::max(R.max_edge_error, std::abs((st_.position[S_.edges[e][0]] - st_.position[S_.edges[e][1]]).norm() -
+                                                             S_.rest_length[e]) / S_.rest_length[e]);
+  }
+};
+
+}  // namespace
+
+double hinge_angle(const Hinge& h, const std::vector<Vec3>& position) { return hinge_geometry(h, position).angle; }
+
+CreaseState flat_state(const CreaseSheet& sheet) {
+  CreaseState s;
+  for (const Vec2& p : sheet.pattern) s.position.emplace_back(p.x(), p.y(), 0.0);
+  s.angle.assign(sheet.hinges.size(), 0.0);
+  return s;
+}
+
+CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options) {
+  if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
+  return CreaseSolver(sheet, state, options).run();
+}
+
+}  // namespace paperfold

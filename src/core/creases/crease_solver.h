@@ -1,0 +1,52 @@
+// Folding a crease sheet (core/creases/crease_sheet) toward fold_amount × its crease angles, as
+// rigid origami: the unknowns are the vertex positions; every edge keeps its pattern length and every
+// facet edge stays flat (hard: met to the solver's tolerance wherever the pattern has a rigid state
+// near the targets), while each driven crease turns toward its share of its angle (soft) and free
+// creases turn as they like. Levenberg–Marquardt over Eigen's sparse Cholesky, with continuation from
+// the current state: from the flat sheet the mountain and valley signs pick the branch.
+// Where no rigid state exists near the targets (a square twist), facets bend as little as they must,
+// and the result says how much.
+#pragma once
+#include <vector>
+
+#include "core/creases/crease_sheet.h"
+#include "core/sheet/types.h"
+
+namespace paperfold {
+
+// A folded state of a crease sheet: per vertex positions, and per hinge its signed angle (radians,
+// valley positive), tracked continuously through ±180°.
+struct CreaseState {
+  std::vector<Vec3> position;
+  std::vector<double> angle;
+};
+
+struct CreaseSolveOptions {
+  double fold_amount = 0.5;   // driven creases turn toward fold_amount × their angle
+  int max_iterations = 400;   // Levenberg–Marquardt steps over the whole solve
+  double tolerance = 1e-20;   // on the squared residual of the hard constraints (lengths, flat facets)
+  double max_step_degrees = 20;  // continuation: the targets move by at most this much per stage
+};
+
+struct CreaseSolveReport {
+  bool converged = false;        // the hard constraints met to tolerance, the last stage at rest
+  bool rigid = true;             // facets flat (false: the pattern has no rigid state near the targets)
+  double crease_angle_rms_error = 0;  // degrees, driven creases against fold_amount × angle
+  double crease_turn_min = 1, crease_turn_max = 1;  // achieved / target angle, over driven creases
+  double facet_bending_max = 0;  // degrees, largest fold of a facet edge
+  double max_edge_error = 0;     // largest |L - L̄| / L̄
+  int iterations = 0;
+  double time_ms = 0;
+};
+
+// The flat sheet (z = 0, every angle 0).
+CreaseState flat_state(const CreaseSheet& sheet);
+
+// Solves from `state` (the flat state, or a warm start: the last solve's state) and leaves the
+// result in it. The triangle nearest the pattern's centre stays where the start has it.
+CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options);
+
+// The signed fold angle of a hinge at `position` (radians, valley positive, in (-π, π]).
+double hinge_angle(const Hinge& h, const std::vector<Vec3>& position);
+
+}  // namespace paperfold

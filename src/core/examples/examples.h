@@ -1,0 +1,42 @@
+// Scenes made from exact isometries g of the plane (the ground truths of paper-like sheets):
+// rigid motions, folds along lines, generalised cylinders, cones, and a cylinder mirrored across a
+// plane (a curved fold). Used for the example assets, the tests and the benchmarks.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/sheet/scene.h"
+
+namespace paperfold {
+
+struct ExampleScene {
+  Scene scene;
+  std::function<Vec3(const Vec2&)> truth;  // the isometry g; empty when none is known
+  bool curved = false;                     // true when the truth has curved creases
+};
+
+// Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base,
+// the non-convex l-bracket, star, letter-u and star-cylinder, and creased-accordion (prescribed
+// creases and anchors).
+std::vector<std::string> example_names();
+// n = approximate number of contour points (crease ends and corners are always included).
+// Throws std::invalid_argument for an unknown name.
+ExampleScene make_example(const std::string& name, int n = 48);
+
+// Keyframed exact isometries, for animation: the scene (its contour is keyframe 0) and each key's truth.
+// Names: opening-fold (the oblique fold opening from flat to 150°), rolling-cylinder (a sheet rolled
+// on a cylinder whose radius shrinks), opening-accordion (an accordion closing).
+struct AnimatedExample {
+  Scene scene;
+  std::vector<std::function<Vec3(const Vec2&)>> truths;  // per keyframe
+};
+std::vector<std::string> animated_example_names();
+// Throws std::invalid_argument for an unknown name.
+AnimatedExample make_animated_example(const std::string& name, int n = 48);
+
+// Points along a simple polygon's boundary: its corners, the `extra` points (on its edges) and about
+// n points in all, evenly spaced by perimeter; counter-clockwise from corners[0].
+std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n);
+
+}  // namespace paperfold

@@ -1,0 +1,203 @@
+#include "core/method/curved_crease.h"
+
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "core/method/curved_fold.h"
+#include "core/sheet/geometry.h"
+#include "core/method/min_error_triangulation.h"
+#include "core/sheet/polygon.h"
+#include "core/sheet/triangulation.h"
+
+namespace paperfold {
+
+Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double beta, double s) {
+  const Vec2 d = q1 - q0;
+  const double len = d.norm();
+  const Vec2 n = len > 0 ? Vec2(-d.y() / len, d.x() / len) : Vec2::Zero();
+  return q0 + s * d + s * (1 - s) * (alpha + beta * s) * n;
+}
+
+namespace {
+
+// x = (alpha, beta, a, b). Residuals: L - L̄ on the problem's edges, then eight regularization terms.
+struct CreaseFunctor : Eigen::DenseFunctor<double> {
+  const CreaseProblem& P;
+  explicit CreaseFunctor(const CreaseProblem& p) : Eigen::DenseFunctor<double>(8, int(p.edges.size()) + 8), P(p) {}
+
+  int operator()(const InputType& x, ValueType& f) const {
+    const Vec3 a = x.segment<3>(2), b = x.segment<3>(5);
+    std::vector<Vec2> s2(P.s.size());
+    std::vector<Vec3> s3(P.s.size());
+    for (size_t k = 0; k < P.s.size(); ++k) {
+      s2[k] = crease_pattern_point(P.q0, P.q1, x[0], x[1], P.s[k]);
+      s3[k] = cubic_point(P.p0, P.p1, a, b, P.s[k]);
+    }
+    auto p2 = [&](int id) -> const Vec2& { return id >= 0 ? P.fixed2[id] : s2[-id - 1]; };
+    auto p3 = [&](int id) -> const Vec3& { return id >= 0 ? P.fixed3[id] : s3[-id - 1]; };
+    f.resize(values());
+    for (size_t e = 0; e < P.edges.size(); ++e) {
+      const int u = P.edges[e][0], v = P.edges[e][1];
+      f[e] = (p3(u) - p3(v)).norm() - (p2(u) - p2(v)).norm();
+    }
+    f.tail<8>() = std::sqrt(P.regularization) * x;
+    return 0;
+  }
+};
+
+double edge_error(const CreaseProblem& P, const Eigen::VectorXd& x) {
+  CreaseFunctor F(P);
+  Eigen::VectorXd f;
+  F(x, f);
+  return f.head(P.edges.size()).squaredNorm();
+}
+
+}  // namespace
+
+CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, double bulge, int max_iterations) {
+  CreaseFit best;
+  best.error = std::numeric_limits<double>::infinity();
+  CreaseFunctor F(P);
+  Eigen::NumericalDiff<CreaseFunctor> diff(F);
+  for (double shift : {0.0, bulge, -bulge}) {
+    Eigen::VectorXd x(8);
+    x << start.alpha + shift, start.beta, start.a, start.b;
+    Eigen::LevenbergMarquardt<Eigen::NumericalDiff<CreaseFunctor>> lm(diff);
+    lm.setMaxfev(max_iterations * 9);  // a forward-difference Jacobian costs eight evaluations
+    lm.minimize(x);
+    if (!x.allFinite()) continue;
+    const double e = edge_error(P, x);
+    if (e < best.error) {
+      best.error = e;
+      best.alpha = x[0];
+      best.beta = x[1];
+      best.a = x.segment<3>(2);
+      best.b = x.segment<3>(5);
+    }
+  }
+  best.error += P.fixed_error;
+  return best;
+}
+
+bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3) {
+  const int m = int(P2.size());
+  const int N = int(s.size()) + 1;
+  P = CreaseProblem{};
+  P.q0 = P2[ia];
+  P.q1 = P2[ib];
+  P.p0 = P3[ia];
+  P.p1 = P3[ib];
+  P.s = s;
+  P.fixed2 = P2;
+  P.fixed3 = P3;
+  std::vector<Vec2> path{P.q0};
+  for (double t : s) path.push_back(crease_pattern_point(P.q0, P.q1, alpha, beta, t));
+  path.push_back(P.q1);
+  const double tol = 1e-9 * spacing;
+  for (size_t k = 1; k + 1 < path.size(); ++k)
+    if (point_in_polygon(P2, path[k], 1e-3 * spacing) <= 0) return false;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {  // no crossing of a border edge away from the ends
+    for (int i = 0; i < m; ++i) {
+      const int j = (i + 1) % m;
+      const bool at_start = k == 0 && (i == ia || j == ia);
+      const bool at_end = k + 2 == path.size() && (i == ib || j == ib);
+      if (at_start || at_end) continue;
+      const Vec2 &a = path[k], &b = path[k + 1], &p = P2[i], &q = P2[j];
+      const double d1 = cross2(b - a, p - a), d2 = cross2(b - a, q - a), d3 = cross2(q - p, a - p), d4 = cross2(q - p, b - p);
+      if (((d1 > tol && d2 < -tol) || (d1 < -tol && d2 > tol)) && ((d3 > tol && d4 < -tol) || (d3 < -tol && d4 > tol)))
+        return false;
+    }
+  }
+  // Side polygons in local ids: border point i >= 0, sample k as -(k + 1) (path[k + 1]).
+  std::vector<int> sideA, sideB;
+  for (int i = ia;; i = (i + 1) % m) { sideA.push_back(i); if (i == ib) break; }
+  for (int k = N - 1; k >= 1; --k) sideA.push_back(-k);
+  for (int i = ib;; i = (i + 1) % m) { sideB.push_back(i); if (i == ia) break; }
+  for (int k = 1; k < N; ++k) sideB.push_back(-k);
+  auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2[id] : path[-id]; };
+  auto pos3 = [&](int id) -> Vec3 { return id >= 0 ? P3[id] : cubic_point(P.p0, P.p1, *a3, *b3, s[-id - 1]); };
+  std::set<std::pair<int, int>> seen;
+  for (const auto* side : {&sideA, &sideB}) {
+    std::vector<Vec2> pts;
+    for (int id : *side) pts.push_back(pos2(id));
+    // With a 3D path, the sides' least-error triangulations (as their leaves will be); else Delaunay.
+    std::vector<EdgeIds> side_edges;
+    if (a3 && b3) {
+      std::vector<Vec3> pts3;
+      for (int id : *side) pts3.push_back(pos3(id));
+      for (const Tri& t : min_error_triangulation(pts, pts3))
+        for (int k = 0; k < 3; ++k) side_edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+    }
+    if (side_edges.empty()) side_edges = polygon_edges(pts);
+    for (const auto& e : side_edges) {
+      const int u = (*side)[e[0]], v = (*side)[e[1]];
+      if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
+      if (u >= 0 && v >= 0) {
+        const double l = (P3[u] - P3[v]).norm() - (P2[u] - P2[v]).norm();
+        P.fixed_error += l * l;
+      } else {
+        P.edges.push_back({u, v});
+      }
+    }
+  }
+  const double scale = spacing * spacing;
+  P.regularization = 1e-8 * scale / (scale + 1.0);
+  return true;
+}
+
+double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
+                         CreaseProblem* final_problem, bool least_error_sides) {
+  CreaseFit fit;
+  fit.a = a;
+  fit.b = b;
+  const double d2 = (P2[ia] - P2[ib]).norm();
+  double bulge = 0.1 * d2;
+  CreaseProblem P;
+  const Vec3* a3 = least_error_sides ? &fit.a : nullptr;
+  const Vec3* b3 = least_error_sides ? &fit.b : nullptr;
+  for (int round = 0; round < 2; ++round) {
+    if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
+      return std::numeric_limits<double>::infinity();
+    fit = fit_curved_crease(P, fit, bulge, max_iterations);
+    bulge *= 0.25;
+  }
+  if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
+    return std::numeric_limits<double>::infinity();
+  Eigen::VectorXd x(8);
+  x << fit.alpha, fit.beta, fit.a, fit.b;
+  out = fit;
+  out.error = edge_error(P, x) + P.fixed_error;
+  if (final_problem) *final_problem = std::move(P);
+  return out.error;
+}
+
+double crease_rms_strain(const CreaseProblem& P, const CreaseFit& fit) {
+  std::vector<Vec2> s2(P.s.size());
+  std::vector<Vec3> s3(P.s.size());
+  for (size_t k = 0; k < P.s.size(); ++k) {
+    s2[k] = crease_pattern_point(P.q0, P.q1, fit.alpha, fit.beta, P.s[k]);
+    s3[k] = cubic_point(P.p0, P.p1, fit.a, fit.b, P.s[k]);
+  }
+  double sum2 = 0;
+  int count = 0;
+  for (const EdgeIds& e : P.edges) {
+    const int u = e[0], v = e[1];
+    const Vec2 du = u >= 0 ? P.fixed2[u] : s2[-u - 1], dv = v >= 0 ? P.fixed2[v] : s2[-v - 1];
+    const Vec3 xu = u >= 0 ? P.fixed3[u] : s3[-u - 1], xv = v >= 0 ? P.fixed3[v] : s3[-v - 1];
+    const double rest = (du - dv).norm();
+    if (!(rest > 0)) continue;
+    const double strain = ((xu - xv).norm() - rest) / rest;
+    sum2 += strain * strain;
+    ++count;
+  }
+  return count ? std::sqrt(sum2 / count) : 0.0;
+}
+
+}  // namespace paperfold

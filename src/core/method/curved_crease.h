@@ -1,0 +1,60 @@
+// A crease curved in the pattern as well as in space (a real curved crease is curved in
+// the pattern too). Its pattern path is a cubic with fixed ends, bulging off the chord along the
+// chord's normal n̄:  p̄(s) = Ā + s (B̄ - Ā) + s (1 - s) (α + β s) n̄,
+// and its 3D path the cubic of paper §3.2:  c(s) = P0 + s (P1 - P0) + s (1 - s) (a + b s).
+// Both are fitted on one E = Σ (L - L̄)² over the two sides' triangulations, whose rest lengths L̄
+// now move with the pattern path. The path is a graph over the chord, so it cannot cross itself.
+#pragma once
+#include <vector>
+
+#include "core/sheet/types.h"
+
+namespace paperfold {
+
+struct CreaseProblem {
+  Vec2 q0 = Vec2::Zero(), q1 = Vec2::Zero();  // pattern ends (fixed)
+  Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();  // 3D ends (fixed)
+  std::vector<double> s;       // shares of the free samples, increasing in (0, 1)
+  std::vector<Vec2> fixed2;    // the other points (the region's border), pattern
+  std::vector<Vec3> fixed3;    // and 3D
+  // Edges with a sample end: i >= 0 names fixed point i, i < 0 sample -i - 1.
+  std::vector<EdgeIds> edges;
+  double fixed_error = 0;      // Σ (L - L̄)² over the edges between fixed points
+  double regularization = 1e-8;
+};
+
+struct CreaseFit {
+  double alpha = 0, beta = 0;  // pattern bulge (lengths, along n̄)
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+  double error = 0;            // E at the solution, on the problem's edges (without regularization)
+};
+
+Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double beta, double s);
+
+// Levenberg-Marquardt (Eigen, forward-difference Jacobian) over the eight coefficients, from `start`
+// and from it with the pattern bulge α moved by ±bulge; the lowest E wins.
+CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start, double bulge, int max_iterations);
+
+// The problem of a crease curved in the pattern across a region (pattern P2, 3D P3, counter-clockwise)
+// from its vertex ia to its vertex ib, with samples at shares s on the path of bulge (alpha, beta):
+// the edges of both sides' constrained Delaunay triangulations with the samples there, or, given the
+// 3D cubic (a3, b3), their least-error triangulations. False when the path leaves the region or
+// crosses its border between its ends. `spacing` is the contour spacing.
+bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                           double alpha, double beta, double spacing, CreaseProblem& problem, const Vec3* a3 = nullptr,
+                           const Vec3* b3 = nullptr);
+
+// Fits a crease curved in the pattern from the 3D cubic (a, b) and the straight path, in two rounds
+// (the second on the sides' triangulation of the first round's path). Returns E on the final path's
+// own triangulation, also in out.error (infinite when no admissible path was found).
+// `final_problem`, when given, gets the problem on the final path's triangulation. With
+// `least_error_sides`, the sides are triangulated by least error on the current 3D path.
+double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                         const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
+                         CreaseProblem* final_problem = nullptr, bool least_error_sides = false);
+
+// The root mean square of the relative edge strains (L - L̄) / L̄ over the problem's edges (those
+// with a sample end).
+double crease_rms_strain(const CreaseProblem& problem, const CreaseFit& fit);
+
+}  // namespace paperfold

@@ -1,0 +1,61 @@
+// Scene: the input of the method (paper §3.1): a simple pattern polygon Γ̄ (convex or not, no holes)
+// and the 3D placement Γ of its contour; point i of `pattern` corresponds to point i of `contour`.
+#pragma once
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/sheet/options.h"
+#include "core/sheet/types.h"
+
+namespace paperfold {
+
+// A crease prescribed in the pattern: a polyline that runs from border to border or ends on another
+// crease, as in a crease pattern. Assignment 'M' mountain, 'V' valley, 'F' flat (a facet line), 'U'
+// unassigned; `angle` the fold angle in degrees when known (NaN otherwise).
+struct Crease {
+  std::vector<Vec2> pattern;
+  char assignment = 'U';
+  double angle = std::numeric_limits<double>::quiet_NaN();
+};
+
+// An interior point of the sheet with a known 3D position (a contour point is an anchor on the border).
+struct Anchor {
+  Vec2 pattern = Vec2::Zero();
+  Vec3 position = Vec3::Zero();
+};
+
+// A pose of the contour at a time (seconds): an animated scene's keyframe.
+struct Keyframe {
+  double time = 0;
+  std::vector<Vec3> contour;  // the pattern's point count
+};
+struct Scene {
+  std::string name;
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> contour;
+  std::vector<Crease> creases;  // optional: splits taken first (paper §5)
+  std::vector<Anchor> anchors;  // optional: interior points the sheet passes through
+  std::vector<Keyframe> keyframes;  // optional: 2 or more, increasing times (`contour` is the pose edited)
+  FoldOptions settings;         // fold options stored with the scene ("settings" in JSON)
+};
+
+struct Validation {
+  std::vector<Message> errors;    // the scene cannot be folded
+  std::vector<Message> warnings;  // folded anyway; shown to the user
+  bool ok() const { return errors.empty(); }
+};
+
+// Checks everything the engine relies on; every message names the problem and the point/edge index.
+// Errors: fewer than 3 points, counts that differ, non-finite or huge numbers, repeated consecutive
+// pattern points, zero-area (collinear) pattern, self-intersecting pattern (the two edges named),
+// creases or anchors outside the sheet, with too few points or an unknown assignment (index named),
+// keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
+// and point named).
+// Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance.
+Validation validate_scene(const Scene& scene, const FoldOptions& options);
+
+// Signed area of the pattern polygon (positive when counter-clockwise).
+double signed_area(const std::vector<Vec2>& polygon);
+
+}  // namespace paperfold

@@ -4,7 +4,7 @@
 #   core/sheet    the sheet's data and plane geometry (types, options, polygon, scene, CGAL triangulation)
 #   core/mesh     the fold mesh, its edges and statistics                                  <- sheet
 #   core/tree     the subdivision tree: regions and splits                                 <- sheet
-#   core/creases  crease patterns: prescribed creases, crease angles, the crease solver    <- tree, sheet
+#   core/creases  crease patterns: prescribed creases, crease angles, the crease solver    <- tree, mesh, sheet
 #   core/method   the paper's §3: the recursion and the fold kinds it splits with          <- creases, tree, sheet
 #   core/checks   self-intersections (CGAL)                                                <- mesh, tree
 #   core/polish   the global polish                                                        <- checks, mesh
@@ -25,7 +25,7 @@ pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp c
 pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp DEPENDS paperfold_core_sheet)
 pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
 pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_angles.cpp core/creases/crease_sheet.cpp
-  core/creases/crease_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_sheet)
+  core/creases/crease_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_mesh paperfold_core_sheet)
 pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
   core/method/sharp_crease.cpp core/method/curved_crease.cpp core/method/min_error_triangulation.cpp
   DEPENDS paperfold_core_creases paperfold_core_tree paperfold_core_sheet)
@@ -34,7 +34,7 @@ pf_core_room(core_checks SOURCES core/checks/self_intersection_cgal.cpp DEPENDS 
 pf_core_room(core_polish SOURCES core/polish/polish.cpp DEPENDS paperfold_core_checks paperfold_core_mesh)
 pf_core_room(core_fold SOURCES core/fold.cpp DEPENDS paperfold_core_polish paperfold_core_checks paperfold_core_method
   paperfold_core_mesh)
-pf_core_room(core_animation SOURCES core/animation/animation.cpp DEPENDS paperfold_core_fold)
+pf_core_room(core_animation SOURCES core/animation/animation.cpp core/animation/fold_sweep.cpp DEPENDS paperfold_core_fold)
 pf_core_room(core_examples SOURCES core/examples/examples.cpp DEPENDS paperfold_core_sheet)
 set(PF_CORE_ROOMS paperfold_core_sheet paperfold_core_mesh paperfold_core_tree paperfold_core_creases paperfold_core_method
   paperfold_core_checks paperfold_core_polish paperfold_core_fold paperfold_core_animation paperfold_core_examples

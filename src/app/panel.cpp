@@ -1,6 +1,7 @@
 // The studio's panel (Dear ImGui): scene, edit, levels, display, fold options, statistics, messages,
 // screenshots; and the unsaved-changes prompt.
 #include "app/studio.h"
+#include "core/creases/crease_pattern.h"
 
 
 #include <cstdio>
@@ -202,6 +203,27 @@ void panel(App& a) {
     else if (a.saved_cursor == std::string::npos || a.settings_changed) ImGui::TextDisabled("unsaved changes");
     else ImGui::TextDisabled("%zu edit%s since saved", c > a.saved_cursor ? c - a.saved_cursor : a.saved_cursor - c,
                              (c > a.saved_cursor ? c - a.saved_cursor : a.saved_cursor - c) == 1 ? "" : "s");
+  }
+  if (is_unfolded_crease_pattern(a.scene) && !a.options.ignore_creases &&
+      ImGui::CollapsingHeader("Crease pattern", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float amount = float(a.options.fold_amount);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderFloat("##fold_amount", &amount, 0.0f, 1.0f, "fold amount %.2f")) {
+      a.options.fold_amount = std::clamp(double(amount), 0.0, 1.0);
+      a.scene.settings = a.options;
+      a.settings_changed = true;
+      update_unsaved(a);
+      request_fold(a);
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("How far every mountain and valley turns toward its angle (0 flat, 1 fully),\n"
+                        "with rigid facets where the pattern allows it.");
+    if (a.have_result && a.result.crease_pattern.solved) {
+      const CreaseSolveReport& R = a.result.crease_pattern.report;
+      ImGui::TextDisabled("%s, creases %.2f deg rms from their goal", R.rigid ? "rigid" : "facets bend", R.crease_angle_rms_error);
+      if (!R.rigid) ImGui::TextDisabled("facets bend by up to %.2f deg", R.facet_bending_max);
+      if (!R.converged) ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "the solver did not converge");
+    }
   }
   if (ImGui::CollapsingHeader("Edit", ImGuiTreeNodeFlags_DefaultOpen)) {
     int mode = int(a.drag_mode);

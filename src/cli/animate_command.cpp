@@ -1,11 +1,14 @@
-// `paperfold animate SCENE [--fps F] -o OUT.glb [-o DIR/frame_%04d.obj] [-o OUT.fold] [--report R.json]`:
-// the scene's keyframes folded into frames of one mesh (core/animation), written as a glb with morph
-// targets and an animation, a FOLD file with a frame per frame, or an OBJ per frame.
+// `paperfold animate SCENE [--fps F] [--fold-sweep A,B --duration S] -o OUT.glb [-o DIR/frame_%04d.obj]
+// [-o OUT.fold] [--report R.json]`: the scene's keyframes (or a crease pattern's fold amount swept from
+// A to B) folded into frames of one mesh (core/animation), written as a glb with morph targets and an
+// animation, a FOLD file with a frame per frame, or an OBJ per frame.
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "core/animation/animation.h"
+#include "core/animation/fold_sweep.h"
 #include "editor/make_valid.h"
 #include "io/animation_formats.h"
 #include "io/files.h"
@@ -34,6 +37,18 @@ int run_animate(const AnimateArgs& a) {
       return refuse("unknown_extension", "an OBJ sequence needs one frame number field, as in frames/frame_%04d.obj, not '" + out + "'");
     return refuse("unknown_extension", "animate writes .glb, .fold or a frame_%04d.obj sequence, not '" + out + "'");
   }
+  FoldSweep sweep;
+  if (!a.fold_sweep.empty()) {
+    char comma = 0, extra = 0;
+    std::istringstream in(a.fold_sweep);
+    if (!(in >> sweep.from >> comma >> sweep.to) || comma != ',' || (in >> extra) || !(sweep.from >= 0 && sweep.from <= 1) ||
+        !(sweep.to >= 0 && sweep.to <= 1))
+      return refuse("bad_sweep", "--fold-sweep takes two fold amounts in [0, 1] as A,B, not '" + a.fold_sweep + "'");
+    if (!(a.duration > 0 && a.duration <= 3600))
+      return refuse("bad_sweep", "--duration must be in (0, 3600] seconds, not " + std::to_string(a.duration));
+    sweep.duration = a.duration;
+    sweep.fps = a.fps;
+  }
   io::SceneLoad L = io::load_any_scene(a.scene);
   for (const auto& m : L.warnings) std::cerr << "paperfold: warning [" << m.code << "]: " << m.text << "\n";
   if (!L.ok()) {
@@ -45,7 +60,7 @@ int run_animate(const AnimateArgs& a) {
   AnimationOptions ao;
   ao.fps = a.fps;
   ao.make_valid = editor::valid_contour;  // the drag's hinge solver, as `fold --make-valid`
-  const AnimatedFold A = animate(*L.scene, options, ao);
+  const AnimatedFold A = a.fold_sweep.empty() ? animate(*L.scene, options, ao) : sweep_fold_amount(*L.scene, options, sweep);
   if (!A.ok) {
     for (const auto& m : A.errors) std::cerr << "paperfold: error [" << m.code << "]: " << m.text << "\n";
     return 2;

@@ -43,7 +43,17 @@ int run_fold(const FoldArgs& a) {
   if (a.scene.empty()) {
     scene = io::default_scene();
   } else {
-    io::SceneLoad L = io::load_any_scene(a.scene);
+    // --crease-vertex-tolerance also closes an SVG's border and snaps its crease ends as it is read.
+    double vertex_tolerance = 0;
+    if (a.overrides.count("crease_vertex_tolerance")) {
+      FoldOptions probe;
+      if (std::string bad = apply_option_texts(a.overrides, probe); !bad.empty()) {
+        std::cerr << "paperfold: error [bad_option]: " << bad << "\n";
+        return 2;
+      }
+      vertex_tolerance = probe.crease_vertex_tolerance;
+    }
+    io::SceneLoad L = io::load_any_scene(a.scene, vertex_tolerance);
     print_messages(L.warnings, "warning");
     if (!L.ok()) {
       print_messages(L.errors, "error");

@@ -39,6 +39,8 @@ struct AnimateArgs {
   std::vector<std::string> outputs;  // .glb, .fold, or frame_%04d.obj
   std::string report;
   double fps = 24;
+  std::string fold_sweep;  // "A,B": a crease pattern folding from fold amount A to B
+  double duration = 2;     // seconds, with fold_sweep
   OptionOverrides overrides;
 };
 int run_animate(const AnimateArgs& args);

@@ -78,11 +78,13 @@ int main(int argc, char** argv) {
   paperfold::cli::AnimateArgs animate_args;
   std::vector<std::string> animate_storage;
   auto* animate = app.add_subcommand("animate", "fold a scene's keyframes into an animation of one mesh");
-  animate->add_option("scene", animate_args.scene, "scene with \"keyframes\": .json")->required();
+  animate->add_option("scene", animate_args.scene, "scene with \"keyframes\" (.json), or a crease pattern with --fold-sweep")->required();
   animate->add_option("-o,--output", animate_args.outputs,
                       "file to write: .glb (morph targets and animation), .fold (a frame per frame) or DIR/frame_%04d.obj; may be repeated");
   animate->add_option("--fps", animate_args.fps, "frames per second (default 24): round(duration x fps) + 1 frames");
   animate->add_option("--report", animate_args.report, "report JSON path ('-' for stdout; stdout when no -o)");
+  animate->add_option("--fold-sweep", animate_args.fold_sweep, "A,B: a crease pattern folding from fold amount A to B");
+  animate->add_option("--duration", animate_args.duration, "seconds of the --fold-sweep (default 2)");
   add_option_flags(animate, animate_args.overrides, animate_storage);
 
 #ifdef PAPERFOLD_HAS_STUDIO

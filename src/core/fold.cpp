@@ -303,9 +303,9 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
     R.errors = v.errors;
     return R;
   }
+  std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
   if (!options.ignore_creases && is_unfolded_crease_pattern(scene)) {
-    // The crease solver gives the folded frame, with every crease point placed; the engine folds
-    // that as it folds a two-frame FOLD file.
+    // A crease pattern: the crease solver folds it, and its solved sheet is the mesh.
     CreasePatternFold F;
     try {
       F = fold_crease_pattern(scene, options, warm);
@@ -317,97 +317,97 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
       R.errors = F.errors;
       return R;
     }
-    FoldResult Q = fold(F.scene, options, nullptr);
-    Q.warnings.insert(Q.warnings.begin(), F.warnings.begin(), F.warnings.end());
-    Q.warnings.insert(Q.warnings.begin(), R.warnings.begin(), R.warnings.end());
-    Q.crease_pattern.solved = true;
-    Q.crease_pattern.fold_amount = options.fold_amount;
-    Q.crease_pattern.report = F.report;
-    Q.crease_pattern.state = std::move(F.state);
-    Q.crease_pattern.folded_frame = std::move(F.scene);
-    Q.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return Q;
-  }
-  std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
-  try {
-    R.tree = build_subdivision(scene, options);
-    R.mesh = mesh_at_level(R.tree, -1, options);
-    const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
-      return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked || s.kind == SplitKind::CurvedCrease;
-    });
-    if (bent && options.compare_straight) {
-      // A bent fold has to earn its place: fold again with straight folds only and keep the run
-      // whose edges keep their pattern lengths better (lower rms edge error).
-      FoldOptions straight = options;
-      straight.curved_folds = straight.kinked_folds = false;
-      SubdivisionTree t = build_subdivision(scene, straight);
-      FoldMesh m = mesh_at_level(t, -1, straight);
-      const double bent_rms = compute_stats(R.mesh).rms_edge_error, straight_rms = compute_stats(m).rms_edge_error;
-      bool take = straight_rms < bent_rms;
-      // A sheet that does not pass through itself is preferred to one that does, when its error
-      // is within the option's ratio of the other's.
-      if (!take && options.check_self_intersections && options.intersection_free_ratio > 1 &&
-          straight_rms <= options.intersection_free_ratio * bent_rms) {
-        SelfIntersections bent_si = find_self_intersections(R.mesh, &R.tree);
-        if (bent_si.pairs > 0 && find_self_intersections(m, &t).pairs == 0) take = true, R.preferred_intersection_free = true;
-        else kept_si = std::move(bent_si);  // the check below would find the same
-      }
-      if (take) {
-        R.tree = std::move(t);
-        R.mesh = std::move(m);
-      }
-    }
-  } catch (const std::exception& e) {
-    R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
-    return R;
-  }
-  for (const auto& m : R.tree.messages) R.warnings.push_back(m);
-  for (const auto& s : R.tree.splits) {
-    if (s.kind == SplitKind::Straight) ++R.straight_folds;
-    else if (s.kind == SplitKind::Curved) ++R.curved_folds;
-    else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
-    else if (s.kind == SplitKind::CurvedCrease) ++R.curved_creases;
-  }
-  const MeshStats greedy = compute_stats(R.mesh);
-  R.greedy_rms_edge_error = greedy.rms_edge_error;
-  const double greedy_max_edge_error = greedy.max_rel_edge_error;
-  if (options.polish) {
+    R.warnings.insert(R.warnings.end(), F.warnings.begin(), F.warnings.end());
+    R.mesh = std::move(F.mesh);
+    R.tree = std::move(F.tree);
+    R.prescribed_creases = F.creases_used;
+    R.greedy_rms_edge_error = compute_stats(R.mesh).rms_edge_error;
+    R.crease_pattern.solved = true;
+    R.crease_pattern.fold_amount = options.fold_amount;
+    R.crease_pattern.report = F.report;
+    R.crease_pattern.state = std::move(F.state);
+    R.crease_pattern.folded_frame = std::move(F.scene);
+  } else {
     try {
-      FoldMesh m = options.polish_max_edge > 0
-                       ? refined_mesh(R.tree, R.mesh, options.polish_max_edge * pattern_diagonal(R.tree), options)
-                       : R.mesh;
-      // Anchors are placed points: they stay.
-      std::vector<int> pinned;
-      for (size_t v = 0; v < m.vertex_point.size(); ++v)
-        if (m.vertex_point[v] >= 0 &&
-            std::find(R.tree.anchor_point.begin(), R.tree.anchor_point.end(), m.vertex_point[v]) != R.tree.anchor_point.end())
-          pinned.push_back(int(v));
-      const PolishStats P = polish_mesh(m, options, pinned);
-      R.polish_iterations = P.iterations;
-      R.polish_added_points = P.added_points;
-      // The polish has to beat the greedy mesh, with no edge worse off than the greedy mesh's worst
-      // (a refined start is measured against the greedy mesh, not against itself).
-      if (P.rms_edge_error < R.greedy_rms_edge_error &&
-          compute_stats(m).max_rel_edge_error <= std::max(greedy_max_edge_error, 1e-9)) {
-        R.mesh = std::move(m);
-        R.polished = true;
+      R.tree = build_subdivision(scene, options);
+      R.mesh = mesh_at_level(R.tree, -1, options);
+      const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
+        return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked || s.kind == SplitKind::CurvedCrease;
+      });
+      if (bent && options.compare_straight) {
+        // A bent fold has to earn its place: fold again with straight folds only and keep the run
+        // whose edges keep their pattern lengths better (lower rms edge error).
+        FoldOptions straight = options;
+        straight.curved_folds = straight.kinked_folds = false;
+        SubdivisionTree t = build_subdivision(scene, straight);
+        FoldMesh m = mesh_at_level(t, -1, straight);
+        const double bent_rms = compute_stats(R.mesh).rms_edge_error, straight_rms = compute_stats(m).rms_edge_error;
+        bool take = straight_rms < bent_rms;
+        // A sheet that does not pass through itself is preferred to one that does, when its error
+        // is within the option's ratio of the other's.
+        if (!take && options.check_self_intersections && options.intersection_free_ratio > 1 &&
+            straight_rms <= options.intersection_free_ratio * bent_rms) {
+          SelfIntersections bent_si = find_self_intersections(R.mesh, &R.tree);
+          if (bent_si.pairs > 0 && find_self_intersections(m, &t).pairs == 0) take = true, R.preferred_intersection_free = true;
+          else kept_si = std::move(bent_si);  // the check below would find the same
+        }
+        if (take) {
+          R.tree = std::move(t);
+          R.mesh = std::move(m);
+        }
       }
     } catch (const std::exception& e) {
-      R.warnings.push_back({Message::Severity::Warning, "polish_failed", std::string("the polish failed: ") + e.what(), -1});
+      R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
+      return R;
     }
-  }
-  std::vector<char> used(scene.creases.size(), 0);
-  for (const PrescribedEdge& e : R.tree.prescribed)
-    if (e.crease >= 0 && e.crease < int(used.size())) used[e.crease] = 1;
-  R.prescribed_creases = int(std::count(used.begin(), used.end(), 1));
-  // Anchors are mesh vertices: how far each is from its position (0 unless one could not be placed,
-  // then its distance to the nearest mesh vertex at its pattern point's place is not defined: NaN).
-  for (size_t k = 0; k < scene.anchors.size(); ++k) {
-    const int id = k < R.tree.anchor_point.size() ? R.tree.anchor_point[k] : -1;
-    double d = std::numeric_limits<double>::quiet_NaN();
-    for (size_t v = 0; v < R.mesh.vertex_point.size() && id >= 0; ++v)
-      if (R.mesh.vertex_point[v] == id) d = (R.mesh.position[v] - scene.anchors[k].position).norm();
-    R.anchor_error = std::isnan(d) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN() : std::max(R.anchor_error, d);
+    for (const auto& m : R.tree.messages) R.warnings.push_back(m);
+    for (const auto& s : R.tree.splits) {
+      if (s.kind == SplitKind::Straight) ++R.straight_folds;
+      else if (s.kind == SplitKind::Curved) ++R.curved_folds;
+      else if (s.kind == SplitKind::Kinked) ++R.kinked_folds;
+      else if (s.kind == SplitKind::CurvedCrease) ++R.curved_creases;
+    }
+    const MeshStats greedy = compute_stats(R.mesh);
+    R.greedy_rms_edge_error = greedy.rms_edge_error;
+    const double greedy_max_edge_error = greedy.max_rel_edge_error;
+    if (options.polish) {
+      try {
+        FoldMesh m = options.polish_max_edge > 0
+                         ? refined_mesh(R.tree, R.mesh, options.polish_max_edge * pattern_diagonal(R.tree), options)
+                         : R.mesh;
+        // Anchors are placed points: they stay.
+        std::vector<int> pinned;
+        for (size_t v = 0; v < m.vertex_point.size(); ++v)
+          if (m.vertex_point[v] >= 0 &&
+              std::find(R.tree.anchor_point.begin(), R.tree.anchor_point.end(), m.vertex_point[v]) != R.tree.anchor_point.end())
+            pinned.push_back(int(v));
+        const PolishStats P = polish_mesh(m, options, pinned);
+        R.polish_iterations = P.iterations;
+        R.polish_added_points = P.added_points;
+        // The polish has to beat the greedy mesh, with no edge worse off than the greedy mesh's worst
+        // (a refined start is measured against the greedy mesh, not against itself).
+        if (P.rms_edge_error < R.greedy_rms_edge_error &&
+            compute_stats(m).max_rel_edge_error <= std::max(greedy_max_edge_error, 1e-9)) {
+          R.mesh = std::move(m);
+          R.polished = true;
+        }
+      } catch (const std::exception& e) {
+        R.warnings.push_back({Message::Severity::Warning, "polish_failed", std::string("the polish failed: ") + e.what(), -1});
+      }
+    }
+    std::vector<char> used(scene.creases.size(), 0);
+    for (const PrescribedEdge& e : R.tree.prescribed)
+      if (e.crease >= 0 && e.crease < int(used.size())) used[e.crease] = 1;
+    R.prescribed_creases = int(std::count(used.begin(), used.end(), 1));
+    // Anchors are mesh vertices: how far each is from its position (0 unless one could not be placed,
+    // then its distance to the nearest mesh vertex at its pattern point's place is not defined: NaN).
+    for (size_t k = 0; k < scene.anchors.size(); ++k) {
+      const int id = k < R.tree.anchor_point.size() ? R.tree.anchor_point[k] : -1;
+      double d = std::numeric_limits<double>::quiet_NaN();
+      for (size_t v = 0; v < R.mesh.vertex_point.size() && id >= 0; ++v)
+        if (R.mesh.vertex_point[v] == id) d = (R.mesh.position[v] - scene.anchors[k].position).norm();
+      R.anchor_error = std::isnan(d) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN() : std::max(R.anchor_error, d);
+    }
   }
   R.depth = R.tree.depth;
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -360,7 +360,7 @@ std::string write_mesh_file(const std::string& path, const FoldMesh& mesh, const
   return "cannot write '" + path + "': unknown extension '." + ext + "' (supported: " + supported_mesh_extensions() + ")";
 }
 
-SceneLoad load_any_scene(const std::string& path) {
+SceneLoad load_any_scene(const std::string& path, double vertex_tolerance) {
   const std::string ext = extension(path);
   if (ext != "fold" && ext != "svg") return load_scene_file(path);
   std::string text;
@@ -369,7 +369,7 @@ SceneLoad load_any_scene(const std::string& path) {
     L.errors.push_back({Message::Severity::Error, "cannot_open", path + ": cannot open the file", -1});
     return L;
   }
-  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_scene(text, path);
+  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_scene(text, path, vertex_tolerance);
   if (L.scene && (L.scene->name.empty() || L.scene->name == path))
     L.scene->name = std::filesystem::path(path).stem().string();
   return L;

@@ -51,6 +51,6 @@ const char* supported_mesh_extensions();  // "obj, glb, ply, fold, svg"
 bool can_write_mesh(const std::string& path);  // the extension is one of those
 
 // Any scene file by extension: .json (scene), .fold, .svg.
-SceneLoad load_any_scene(const std::string& path);
+SceneLoad load_any_scene(const std::string& path, double vertex_tolerance = 0);
 
 }  // namespace paperfold::io

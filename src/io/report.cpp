@@ -33,6 +33,16 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["polished"] = full && R.polished;
   j["preferred_intersection_free"] = full && R.preferred_intersection_free;
   j["self_intersections"] = full ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
+  // A crease pattern folded by the crease solver (null otherwise): the fold amount, how far the
+  // driven creases are from fold_amount × their angles (degrees, rms), the largest bend of a facet
+  // (degrees; 0 for a rigid state) and whether the hard constraints were met.
+  const auto& C = R.crease_pattern;
+  const nlohmann::json none(nullptr);
+  j["fold_amount"] = C.solved ? nlohmann::json(C.fold_amount) : none;
+  j["crease_angle_rms_error"] = C.solved ? nlohmann::json(C.report.crease_angle_rms_error) : none;
+  j["facet_bending_max"] = C.solved ? nlohmann::json(C.report.facet_bending_max) : none;
+  j["converged"] = C.solved ? nlohmann::json(C.report.converged) : none;
+  j["crease_solve_ms"] = C.solved ? nlohmann::json(C.report.time_ms) : none;
   j["level"] = level;
   j["edges"] = S.edges;
   std::map<std::string, int> classes;

@@ -9,7 +9,6 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "core/creases/crease_angles.h"
 #include "core/sheet/polygon.h"
 #include "io/svg_paths.h"
 
@@ -119,6 +118,8 @@ class Reader {
  private:
   ClassRules rules_;
   int elements_ = 0;
+  int uses_ = 0;
+  static constexpr int kMaxUses = 100000;  // a <use> of a group of <use>s of ... stays bounded
 
   static std::string local(const char* name) {
     std::string n = name;
@@ -134,13 +135,20 @@ class Reader {
 
   bool walk(const pugi::xml_node& node, const Affine& parent, const Style& inherited, int depth) {
     if (depth > kMaxDepth) return fail("too_deep", "groups nested more than " + std::to_string(kMaxDepth) + " deep");
-    for (pugi::xml_node n = node.first_child(); n; n = n.next_sibling()) {
-      if (n.type() != pugi::node_element) continue;
+    for (pugi::xml_node n = node.first_child(); n; n = n.next_sibling())
+      if (n.type() == pugi::node_element && !element(n, parent, inherited, depth, false)) return false;
+    return true;
+  }
+
+  // One element and what it draws. `referenced`: reached through a <use>, so a <symbol> draws too.
+  bool element(const pugi::xml_node& n, const Affine& parent, const Style& inherited, int depth, bool referenced) {
+    if (depth > kMaxDepth) return fail("too_deep", "groups and uses nested more than " + std::to_string(kMaxDepth) + " deep");
+    {
       const std::string tag = local(n.name());
       static const std::set<std::string> skipped{"defs", "clipPath", "mask", "symbol", "marker", "pattern",
                                                  "style", "metadata", "title", "desc", "text", "linearGradient",
                                                  "radialGradient", "filter", "foreignObject"};
-      if (skipped.count(tag)) continue;
+      if (skipped.count(tag) && !(referenced && tag == "symbol")) return true;
       ++elements_;
       std::string where = "<" + tag;
       if (const char* id = n.attribute("id").value(); *id) where += std::string(" id=\"") + id + "\"";
@@ -159,16 +167,52 @@ class Reader {
         if (auto it = rules_.find(c); it != rules_.end())
           for (const auto& [p, v] : it->second) apply(s, p, v);
       for (const auto& [p, v] : declarations(n.attribute("style").value())) apply(s, p, v);
-      if (tag == "g" || tag == "svg" || tag == "a" || tag == "switch") {
-        if (!walk(n, M, s, depth + 1)) return false;
-        continue;
+      if (tag == "g" || tag == "svg" || tag == "a" || tag == "switch" || tag == "symbol") return walk(n, M, s, depth + 1);
+      if (tag == "use") {
+        // A copy of the element it names (#id), moved by its x and y.
+        const char* href = n.attribute("href").value();
+        if (!*href) href = n.attribute("xlink:href").value();
+        if (*href != '#') return true;
+        const pugi::xml_node target = n.root().find_node([&](const pugi::xml_node& t) {
+          return t.type() == pugi::node_element && std::string(t.attribute("id").value()) == href + 1;
+        });
+        if (!target) return true;
+        if (++uses_ > kMaxUses) return fail("too_many_uses", where + ": more than " + std::to_string(kMaxUses) + " <use> copies");
+        Affine T;
+        T.e = num(n, "x"), T.f = num(n, "y");
+        return element(target, M * T, s, depth + 1, true);
       }
       Shape shape;
       shape.where = where;
       try {
         if (tag == "rect") {
           const double x = num(n, "x"), y = num(n, "y"), w = num(n, "width"), h = num(n, "height");
-          if (w > 0 && h > 0) shape.lines.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}, true});
+          double rx = num(n, "rx"), ry = num(n, "ry");
+          if (!n.attribute("rx")) rx = ry;
+          if (!n.attribute("ry")) ry = rx;
+          rx = std::clamp(rx, 0.0, w / 2), ry = std::clamp(ry, 0.0, h / 2);
+          if (w > 0 && h > 0 && (rx > 0 && ry > 0)) {
+            // Rounded corners: the outline as path data with quarter arcs.
+            std::ostringstream d;
+            d.precision(17);
+            d << "M" << x + rx << "," << y << " H" << x + w - rx << " A" << rx << "," << ry << " 0 0 1 " << x + w << ","
+              << y + ry << " V" << y + h - ry << " A" << rx << "," << ry << " 0 0 1 " << x + w - rx << "," << y + h
+              << " H" << x + rx << " A" << rx << "," << ry << " 0 0 1 " << x << "," << y + h - ry << " V" << y + ry
+              << " A" << rx << "," << ry << " 0 0 1 " << x + rx << "," << y << " Z";
+            shape.lines = svg::parse_path(d.str());
+          } else if (w > 0 && h > 0) {
+            shape.lines.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}, true});
+          }
+        } else if (tag == "circle" || tag == "ellipse") {
+          const double cx = num(n, "cx"), cy = num(n, "cy");
+          const double rx = tag == "circle" ? num(n, "r") : num(n, "rx"), ry = tag == "circle" ? rx : num(n, "ry");
+          if (rx > 0 && ry > 0) {
+            std::ostringstream d;  // two half arcs
+            d.precision(17);
+            d << "M" << cx - rx << "," << cy << " A" << rx << "," << ry << " 0 1 0 " << cx + rx << "," << cy << " A" << rx
+              << "," << ry << " 0 1 0 " << cx - rx << "," << cy << " Z";
+            shape.lines = svg::parse_path(d.str());
+          }
         } else if (tag == "line") {
           shape.lines.push_back({{{num(n, "x1"), num(n, "y1")}, {num(n, "x2"), num(n, "y2")}}, false});
         } else if (tag == "polyline" || tag == "polygon") {
@@ -176,7 +220,7 @@ class Reader {
         } else if (tag == "path") {
           shape.lines = svg::parse_path(n.attribute("d").value());
         } else {
-          continue;  // circles, ellipses, images, uses: not crease-pattern strokes
+          return true;  // images and the like: not crease-pattern strokes
         }
       } catch (const svg::SyntaxError& e) {
         return fail("malformed_path", where + ": " + e.what());
@@ -210,7 +254,7 @@ struct Border {
   std::vector<std::vector<Vec2>> loops;
   std::string code, error;
 };
-Border chain_border(const std::vector<Shape>& shapes) {
+Border chain_border(const std::vector<Shape>& shapes, double tolerance) {
   Border B;
   std::vector<Vec2> node;
   struct Seg {
@@ -232,7 +276,7 @@ Border chain_border(const std::vector<Shape>& shapes) {
     }
   }
   if (raw.empty()) return B;
-  const double eps = std::max(1e-6 * box.diagonal().norm(), 1e-12);
+  const double eps = std::max(tolerance * box.diagonal().norm(), 1e-12);
   // Points within eps are one node (a grid of 2 eps cells, neighbours searched).
   std::unordered_map<long long, std::vector<int>> grid;
   auto key = [&](long long i, long long j) { return (i << 32) ^ (j & 0xffffffffLL); };
@@ -308,7 +352,8 @@ Border chain_border(const std::vector<Shape>& shapes) {
 
 }  // namespace
 
-SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::string& source) {
+SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::string& source, double vertex_tolerance) {
+  if (!(vertex_tolerance > 0)) vertex_tolerance = kSvgVertexTolerance;
   SvgCreasePattern out;
   SceneLoad& L = out.load;
   auto fail = [&](const std::string& code, const std::string& msg) {
@@ -320,7 +365,7 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
   if (!parsed) return fail("malformed_svg", std::string("not well-formed XML at byte ") + std::to_string(parsed.offset) + ": " + parsed.description());
   Reader R;
   if (!R.read(doc)) return fail(R.code_, R.error_);
-  const Border border = chain_border(R.shapes_);
+  const Border border = chain_border(R.shapes_, vertex_tolerance);
   if (!border.code.empty()) return fail(border.code, border.error);
   std::vector<Vec2> outline;
   if (border.loops.size() > 1) {
@@ -375,14 +420,40 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
       if (c.pattern.size() >= 2) out.creases.push_back(std::move(c));
     }
   }
+  // Crease points within the tolerance of the border lie on it (files round their coordinates).
+  const std::vector<Vec2>& P = L.scene->pattern;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : P) box.extend(p);
+  const double eps = vertex_tolerance * box.diagonal().norm();
+  int snapped = 0;
+  for (SvgCrease& c : out.creases)
+    for (Vec2& p : c.pattern) {
+      double best = eps;
+      Vec2 onto = p;
+      for (size_t i = 0; i < P.size(); ++i) {
+        double t = 0;
+        const double d = segment_distance(p, P[i], P[(i + 1) % P.size()], &t);
+        if (d <= best && d > 0) best = d, onto = (1 - t) * P[i] + t * P[(i + 1) % P.size()];
+      }
+      if (onto != p) p = onto, ++snapped;
+    }
+  L.scene->settings.crease_vertex_tolerance = vertex_tolerance;
+  out.vertex_tolerance = eps;
+  if (snapped > 0) {
+    std::ostringstream t;
+    t.precision(3);
+    t << source << ": " << snapped << " crease end" << (snapped == 1 ? "" : "s") << " within the vertex tolerance ("
+      << eps << " units, " << 100 * vertex_tolerance << " % of the diagonal) moved onto the border";
+    L.warnings.push_back({Message::Severity::Warning, "vertex_tolerance", t.str(), -1});
+  }
   if (cuts > 0)
     L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
                           source + ": " + std::to_string(cuts) + " green cut stroke" + (cuts == 1 ? " was" : "s were") + " ignored", -1});
   return out;
 }
 
-SceneLoad parse_svg_scene(const std::string& text, const std::string& source) {
-  SvgCreasePattern P = parse_svg_crease_pattern(text, source);
+SceneLoad parse_svg_scene(const std::string& text, const std::string& source, double vertex_tolerance) {
+  SvgCreasePattern P = parse_svg_crease_pattern(text, source, vertex_tolerance);
   if (P.load.ok())
     for (const SvgCrease& c : P.creases) {
       Crease k;
@@ -391,13 +462,8 @@ SceneLoad parse_svg_scene(const std::string& text, const std::string& source) {
       if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
       P.load.scene->creases.push_back(std::move(k));
     }
-  // No 3D positions: the crease angles place the sheet where each crease is a hinge.
-  if (P.load.ok()) {
-    if (const std::string why = place_by_crease_angles(*P.load.scene); !why.empty())
-      P.load.warnings.push_back({Message::Severity::Warning, "needs_folded_positions",
-                                 source + ": opened flat: " + why + "; the angles alone do not place such a sheet (a FOLD file's folded frame gives the positions)",
-                                 -1});
-  }
+  // No 3D positions: the sheet stays flat here, and the fold folds it by its crease angles to the
+  // scene's fold amount (core/creases/crease_pattern).
   return std::move(P.load);
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/creases/crease_pattern.h"
 #include "core/fold.h"
 #include "core/sheet/geometry.h"
 #include "io/fold_format.h"
@@ -37,12 +38,10 @@ TEST(FoldCreases, EveryTwoFrameFileFoldsToItsOwnFoldedForm) {
     const io::SceneLoad L = io::parse_fold(read(entry.path()), name, &form);
     ASSERT_TRUE(L.ok()) << name << ": " << L.errors[0].text;
     if (form.faces.empty()) continue;
-    // A crease pattern alone (no folded frame) has the flat sheet as its folded form: at fold amount
-    // 0 the crease solver lays it flat, exactly.
+    // A crease pattern alone (no folded frame, or a folded form that lies flat) has the flat sheet as
+    // its folded form: at fold amount 0 the crease solver lays it flat, exactly.
     FoldOptions options = L.scene->settings;
-    bool flat_only = false;
-    for (const Message& w : L.warnings) flat_only |= w.code == "flat_only";
-    if (flat_only) options.fold_amount = 0;
+    if (is_unfolded_crease_pattern(*L.scene)) options.fold_amount = 0;
     const FoldResult R = fold(*L.scene, options);
     ASSERT_TRUE(R.ok) << name;
     EXPECT_EQ(R.anchor_error, 0) << name << ": anchors are mesh vertices at their positions";

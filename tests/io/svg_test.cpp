@@ -113,33 +113,39 @@ TEST(SvgCreasePattern, BlackStrokesInAnyPiecesChainIntoTheBorder) {
   EXPECT_EQ(L.scene->creases[0].angle, 90);
   const FoldResult R = fold(*L.scene, FoldOptions{});
   ASSERT_TRUE(R.ok) << R.errors[0].text;
-  // The magenta one ends inside the sheet (x = 0.5 at y = 0.8 is in the left arm): not a fold, and said.
+  // The magenta one ends inside the sheet (x = 0.5 at y = 0.8 is in the left arm): it stays flat, and said.
   EXPECT_EQ(R.prescribed_creases, 3);
-  EXPECT_TRUE(std::any_of(R.warnings.begin(), R.warnings.end(), [](const Message& w) { return w.code == "creases_not_used"; }));
+  EXPECT_TRUE(std::any_of(R.warnings.begin(), R.warnings.end(), [](const Message& w) { return w.code == "crease_ends_inside"; }));
   int m = 0, v = 0;
   for (EdgeClass c : R.mesh.edge_class) m += c == EdgeClass::Mountain, v += c == EdgeClass::Valley;
   EXPECT_EQ(m, 1);
   EXPECT_EQ(v, 1);
 }
 
-TEST(SvgCreasePattern, TheAnglesPlaceASheetWhoseCreasesRunFromBorderToBorder) {
+TEST(SvgCreasePattern, ASheetReadFlatFoldsByItsAngles) {
   // A blue line at half opacity across a black square: a 90 degree valley, the far half turned up.
   io::SceneLoad L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
       <line stroke="#0000ff" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/></svg>)", "v.svg");
   ASSERT_TRUE(L.ok()) << L.errors[0].text;
-  double top = 0;
-  for (const Vec3& x : L.scene->contour) top = std::max(top, x.z());
-  EXPECT_NEAR(top, 5, 1e-9);
-  const FoldResult R = fold(*L.scene, FoldOptions{});
+  for (const Vec3& x : L.scene->contour) EXPECT_EQ(x.z(), 0);  // read flat; the fold turns it
+  FoldOptions full;
+  full.fold_amount = 1;
+  const FoldResult R = fold(*L.scene, full);
   ASSERT_TRUE(R.ok);
   EXPECT_LT(R.stats.max_rel_edge_error, 1e-12);
-  // Creases that meet inside the sheet: opened flat, and said.
+  double extent = 0;  // one half turned by 90 degrees stands 5 above (or below) the other
+  for (const Vec3& x : R.mesh.position) extent = std::max(extent, std::abs(x.z()));
+  EXPECT_NEAR(extent, 5, 1e-6);
+  // Creases that meet inside the sheet fold too, by the crease solver.
   L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
       <line stroke="#0000ff" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/>
-      <line stroke="#ff0000" stroke-opacity="0.5" x1="0" y1="5" x2="10" y2="5"/></svg>)", "x.svg");
+      <line stroke="#ff0000" stroke-opacity="0.5" x1="0" y1="5" x2="5" y2="5"/>
+      <line stroke="#0000ff" stroke-opacity="0.5" x1="5" y1="5" x2="10" y2="5"/></svg>)", "x.svg");
   ASSERT_TRUE(L.ok());
-  for (const Vec3& x : L.scene->contour) EXPECT_EQ(x.z(), 0);
-  EXPECT_TRUE(std::any_of(L.warnings.begin(), L.warnings.end(), [](const Message& m) { return m.code == "needs_folded_positions"; }));
+  const FoldResult X = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(X.ok);
+  EXPECT_TRUE(X.crease_pattern.solved && X.crease_pattern.report.converged);
+  EXPECT_LT(X.stats.max_rel_edge_error, 1e-6);
 }
 
 TEST(SvgCreasePattern, ABlackRectIsABorderAndAPlainShapeIsAnOutline) {

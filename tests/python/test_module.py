@@ -25,7 +25,7 @@ def same_values(a, b, key=""):
     if isinstance(a, dict):
         assert list(a) == list(b), key
         for k in a:
-            if k != "time_ms":
+            if not k.endswith("_ms"):  # times differ run to run
                 same_values(a[k], b[k], key + "." + k)
     elif isinstance(a, list):
         assert len(a) == len(b), key
@@ -309,3 +309,28 @@ def test_animate_is_the_cli_animate(tmp_path):
     with pytest.raises(paperfold.Error) as e:
         paperfold.animate(paperfold.example("accordion", 32))
     assert e.value.code == "no_keyframes"
+
+
+CREASE_SVG = (
+    '<svg><rect stroke="#000" width="10" height="10"/>'
+    '<line stroke="#00f" stroke-opacity="0.5" x1="5" y1="0" x2="5" y2="10"/>'
+    '<line stroke="#f00" stroke-opacity="0.5" x1="0" y1="5" x2="5" y2="5"/>'
+    '<line stroke="#00f" stroke-opacity="0.5" x1="5" y1="5" x2="10" y2="5"/></svg>'
+)
+
+
+def test_a_crease_pattern_folds_by_its_fold_amount_as_the_cli_does(tmp_path):
+    path = tmp_path / "cp.svg"
+    path.write_text(CREASE_SVG)
+    scene = paperfold.load(str(path))
+    flat = paperfold.fold_scene(scene, fold_amount=0.0)
+    assert flat.report["fold_amount"] == 0.0
+    assert flat.report["max_rel_edge_error"] == 0.0
+    half = paperfold.fold_scene(scene, fold_amount=0.5)
+    assert half.report["fold_amount"] == 0.5
+    assert half.report["converged"] is True
+    assert half.report["max_rel_edge_error"] < 1e-6
+    same_values(half.report, cli_report(str(path), "--fold-amount", "0.5"))
+    with pytest.raises(paperfold.Error) as e:
+        paperfold.fold_scene(scene, fold_amount=1.5)
+    assert e.value.code == "bad_option"

@@ -3,9 +3,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <unordered_map>
 #include <numbers>
 
-#include "core/sheet/polygon.h"
+#include "core/mesh/mesh_edges.h"
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"  // signed_area
 
 namespace paperfold {
 
@@ -17,10 +21,7 @@ bool is_unfolded_crease_pattern(const Scene& s) {
   const double diag = box.diagonal().norm(), tol = 1e-9 * diag;
   for (size_t i = 0; i < s.pattern.size(); ++i)
     if ((s.contour[i] - Vec3(s.pattern[i].x(), s.pattern[i].y(), 0)).norm() > tol) return false;
-  for (const Crease& c : s.creases)
-    for (const Vec2& p : c.pattern)
-      if (point_in_polygon(s.pattern, p, 1e-6 * diag) > 0) return true;
-  return false;
+  return true;
 }
 
 CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
@@ -70,6 +71,47 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
     if (H.kind == Hinge::Kind::Driven) K.angle = std::abs(H.target) * 180 / std::numbers::pi;
     S.creases.push_back(std::move(K));
   }
+  // The mesh: the border loop first (the folded frame's contour order), then the inside points.
+  std::vector<int> vertex_of(C.pattern.size(), -1), order = loop;
+  for (size_t v = 0; v < C.pattern.size(); ++v)
+    if (!C.on_border[v]) order.push_back(int(v));
+  for (size_t k = 0; k < order.size(); ++k) vertex_of[order[k]] = int(k);
+  FoldMesh& M = F.mesh;
+  for (int v : order) {
+    M.position.push_back(F.state.position[v]);
+    M.pattern.push_back(C.pattern[v]);
+    M.vertex_point.push_back(vertex_of[v]);
+  }
+  for (const Tri& t : C.triangles) {
+    M.triangles.push_back({vertex_of[t[0]], vertex_of[t[1]], vertex_of[t[2]]});
+    M.triangle_region.push_back(0);
+  }
+  build_edges(M, {}, options.flat_angle_degrees);
+  std::unordered_map<long long, char> assignment;
+  std::vector<char> used(scene.creases.size(), 0);
+  for (const Hinge& H : C.hinges)
+    if (H.assignment != 0) {
+      assignment[edge_key(vertex_of[H.a], vertex_of[H.b])] = H.assignment;
+      if (H.crease >= 0 && H.crease < int(used.size())) used[H.crease] = 1;
+    }
+  apply_assignments(M, assignment);
+  F.creases_used = int(std::count(used.begin(), used.end(), 1));
+  // The tree of the one region, over the mesh's points.
+  SubdivisionTree& T = F.tree;
+  T.pattern = M.pattern;
+  T.position = M.position;
+  T.point_split.assign(M.pattern.size(), -1);
+  T.contour_points = int(loop.size());
+  Region root;
+  for (size_t k = 0; k < loop.size(); ++k) root.boundary.push_back(int(k)), root.on_contour.push_back(1);
+  root.stop = StopReason::NoGain;  // not one rigid piece: the self-intersection check searches it whole
+  T.regions.push_back(std::move(root));
+  for (const Hinge& H : C.hinges)
+    if (H.assignment != 0)
+      T.prescribed.push_back({vertex_of[H.a], vertex_of[H.b], H.assignment,
+                              H.kind == Hinge::Kind::Driven ? std::abs(H.target) * 180 / std::numbers::pi
+                                                            : std::numeric_limits<double>::quiet_NaN(),
+                              H.crease});
   return F;
 }
 

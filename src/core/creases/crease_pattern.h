@@ -1,33 +1,42 @@
-// A crease pattern folded by its angles: a flat scene whose creases meet inside the sheet has no
-// folded positions to fold from, so the crease solver (core/creases/crease_solver) finds its folded
+// A crease pattern folded by its angles: a flat scene with creases has no folded positions to fold
+// from, so the crease solver (core/creases/crease_solver) finds its folded
 // state, and that state becomes the scene's folded frame. The contour is the solved border (crease
 // ends on border edges become contour points), the anchors are the solved crease points inside the
 // sheet, and the creases are the arrangement's edges with their assignments and angles: the scene a
-// two-frame FOLD file gives, which the engine folds as it folds those.
+// two-frame FOLD file gives. The fold's mesh is the solved sheet itself, exact where it is rigid.
 #pragma once
 #include <vector>
 
 #include "core/creases/crease_sheet.h"
 #include "core/creases/crease_solver.h"
+#include "core/mesh/mesh.h"
 #include "core/sheet/options.h"
 #include "core/sheet/scene.h"
+#include "core/tree/tree.h"
 
 namespace paperfold {
 
-// True for a scene that needs the crease solver: creases meet or end inside the sheet, the contour
-// is the flat pattern itself (z = 0, the pattern's x and y) and no anchor gives a folded position.
+// True for a scene that needs the crease solver: it has creases, its contour is the flat pattern
+// itself (z = 0, the pattern's x and y) and no anchor gives a folded position.
 bool is_unfolded_crease_pattern(const Scene& scene);
 
 struct CreasePatternFold {
   Scene scene;                 // the folded frame (valid only when errors is empty)
   CreaseSheet sheet;
+  // The solved sheet as the fold's mesh: its vertices 0 .. n-1 the folded frame's contour points,
+  // every crease an edge with its assignment, every facet triangle as the solver has it; and a tree
+  // of the one region (no splits: the creases are given, not found).
+  FoldMesh mesh;
+  SubdivisionTree tree;
+  int creases_used = 0;        // scene creases that are mesh edges
   CreaseState state;           // the solver's state: a warm start for the next fold amount
   CreaseSolveReport report;
   std::vector<Message> errors, warnings;
 };
 
 // Folds `scene` (see is_unfolded_crease_pattern) to options.fold_amount. With `warm` (the state of an
-// earlier fold of the same pattern), the solve starts there.
+// earlier fold of the same pattern), the solve starts there. The mesh's edges are classed with
+// options.flat_angle_degrees.
 CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm = nullptr);
 
 }  // namespace paperfold

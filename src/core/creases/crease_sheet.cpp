@@ -204,6 +204,7 @@ class SheetBuilder {
         const bool loose = (!border[k.first] && degree[k.first] == 1) || (!border[k.second] && degree[k.second] == 1);
         if (!loose) continue;
         L.assignment = 'F';
+        L.crease = -1;  // no longer the scene's crease: it is not a fold
         --degree[k.first], --degree[k.second];
         ++C.dangling;
         changed = true;

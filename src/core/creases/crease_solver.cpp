@@ -84,28 +84,30 @@ class CreaseSolver {
     for (size_t h = 0; h < S_.hinges.size(); ++h)
       if (S_.hinges[h].kind == Hinge::Kind::Driven) final_target[h] = o_.fold_amount * S_.hinges[h].target;
     const CreaseState start = st_;
-    const bool moved = solve_toward(final_target, SolveWeights{}, R);
+    // Rigid first: stiff facets, then the hard constraints alone (lengths, flat facets).
+    solve_toward(final_target, SolveWeights{1, 1, 0.1}, R);
     project(true, R);
     measure(final_target, R);
-    // A sheet that stays locked with flat facets has no rigid state near the targets: fold it again
-    // from the same start with facets that may bend, as little as the creases need.
-    if (R.crease_angle_rms_error > 0.5 * rms_degrees(final_target) && o_.fold_amount > 0 && S_.driven > 0) {
+    // A sheet that stays locked with flat facets (or cannot meet them) has no rigid state near the
+    // targets: fold it again from the same start with facets that bend, less readily than creases
+    // turn, and keep the edge lengths alone exact.
+    const bool locked = R.crease_angle_rms_error > 0.5 * rms_degrees(final_target) || !R.converged;
+    if (locked && o_.fold_amount > 0 && S_.driven > 0) {
       const CreaseState rigid = st_;
       const CreaseSolveReport rigid_report = R;
       st_ = start;
       CreaseSolveReport B;
-      solve_toward(final_target, SolveWeights{1, 0.1, 0.1}, B);
+      B.iterations = R.iterations;
+      solve_toward(final_target, SolveWeights{1, 0.5, 0.1}, B);
       project(false, B);
       measure(final_target, B);
-      B.iterations += R.iterations;
-      if (B.crease_angle_rms_error < rigid_report.crease_angle_rms_error) {
+      if (B.converged && (B.crease_angle_rms_error < rigid_report.crease_angle_rms_error || !rigid_report.converged)) {
         R = B;
       } else {
         st_ = rigid;
         R = rigid_report;
       }
     }
-    (void)moved;
     R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return R;
   }
@@ -254,7 +256,7 @@ class CreaseSolver {
     R.iterations += minimise(zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, budget, o_.tolerance);
     Eigen::VectorXd r;
     evaluate(st_.position, st_.angle, zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, r, nullptr, nullptr);
-    R.converged = r.squaredNorm() <= o_.tolerance && R.iterations < o_.max_iterations + 10;
+    R.converged = r.squaredNorm() <= o_.tolerance;
   }
 
   void measure(const std::vector<double>& target, CreaseSolveReport& R) const {

@@ -23,7 +23,7 @@ struct CreaseState {
 
 struct CreaseSolveOptions {
   double fold_amount = 0.5;   // driven creases turn toward fold_amount × their angle
-  int max_iterations = 400;   // Levenberg–Marquardt steps over the whole solve
+  int max_iterations = 1000;  // Levenberg–Marquardt steps over the whole solve
   double tolerance = 1e-20;   // on the squared residual of the hard constraints (lengths, flat facets)
   double max_step_degrees = 20;  // continuation: the targets move by at most this much per stage
 };

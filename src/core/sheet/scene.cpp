@@ -176,6 +176,13 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
       v.errors.push_back(error("unknown_assignment", at + ": assignment '" + std::string(1, K.assignment) + "' is not M, V, F or U"));
       return v;
     }
+    // NaN is "no angle" (a mountain or valley then folds toward 180°); anything else is degrees.
+    if (!std::isnan(K.angle) && (!std::isfinite(K.angle) || std::abs(K.angle) > 360)) {
+      std::ostringstream s;
+      s << at << ": angle " << K.angle << " is not a fold angle in degrees (at most 360 either way)";
+      v.errors.push_back(error("bad_crease_angle", s.str()));
+      return v;
+    }
     for (size_t k = 0; k < K.pattern.size(); ++k) {
       const Vec2& p = K.pattern[k];
       if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {

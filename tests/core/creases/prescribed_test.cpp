@@ -128,12 +128,19 @@ TEST(Prescribed, ContradictionsAreNamedNotHidden) {
   R = fold(s, FoldOptions{});
   ASSERT_TRUE(R.ok);
   EXPECT_TRUE(warned(R, "contradicted_crease"));
-  // A crease that ends inside the sheet, with no way on to the border.
+  // A crease that ends inside the sheet, with no way on to the border: on a folded contour it is not
+  // used; on the flat sheet (a crease pattern) it stays flat inside its facet. Both say so.
   s = flat_square();
+  s.contour[0].z() += 1e-3;
   s.creases.push_back({{{-1, 0}, {0, 0}}, 'M', 90});
   R = fold(s, FoldOptions{});
   ASSERT_TRUE(R.ok);
   EXPECT_TRUE(warned(R, "creases_not_used"));
+  EXPECT_EQ(R.prescribed_creases, 0);
+  s.contour[0].z() -= 1e-3;
+  R = fold(s, FoldOptions{});
+  ASSERT_TRUE(R.ok);
+  EXPECT_TRUE(warned(R, "crease_ends_inside"));
   EXPECT_EQ(R.prescribed_creases, 0);
 }
 

@@ -68,8 +68,6 @@ class SheetBuilder {
   CreaseSheet run() {
     CreaseSheet C;
     const int n = int(S_.pattern.size());
-    border_poly_ = S_.pattern;
-    if (signed_area(border_poly_) < 0) std::reverse(border_poly_.begin(), border_poly_.end());
     for (int i = 0; i < n; ++i) point(S_.pattern[i], i);
     for (int i = 0; i < n; ++i) segs_.push_back({i, (i + 1) % n, ArrangementLabel{}, {}});
     for (size_t c = 0; c < S_.creases.size(); ++c) {
@@ -91,7 +89,6 @@ class SheetBuilder {
  private:
   const Scene& S_;
   double diag_ = 1, snap_ = 1e-6;
-  std::vector<Vec2> border_poly_;
   std::vector<Vec2> P_;
   std::vector<int> scene_point_;
   CellGrid points_grid_;
@@ -217,13 +214,46 @@ class SheetBuilder {
                             -1});
   }
 
+  // The triangles inside the border: those not reached from the outside (the hull's edges) without
+  // crossing a border edge. Robust where a centroid test is not: slivers along the border, between a
+  // border point and a crease end put onto it, are told apart by the border edges themselves.
+  std::vector<Tri> inside_triangles(const std::vector<Tri>& all) const {
+    std::unordered_map<long long, std::vector<int>> by_edge;
+    for (int t = 0; t < int(all.size()); ++t)
+      for (int k = 0; k < 3; ++k) by_edge[edge_key(all[t][k], all[t][(k + 1) % 3])].push_back(t);
+    auto border_edge = [&](int u, int v) {
+      const auto it = edges_.find(std::minmax(u, v));
+      return it != edges_.end() && it->second.assignment == 'B';
+    };
+    std::vector<char> outside(all.size(), 0);
+    std::vector<int> stack;
+    for (const auto& [key, ts] : by_edge) {
+      const int u = int(key >> 32), v = int(key & 0xffffffff);
+      if (ts.size() == 1 && !border_edge(u, v) && !outside[ts[0]]) outside[ts[0]] = 1, stack.push_back(ts[0]);
+    }
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int u = all[t][k], v = all[t][(k + 1) % 3];
+        if (border_edge(u, v)) continue;
+        for (int w : by_edge[edge_key(u, v)])
+          if (!outside[w]) outside[w] = 1, stack.push_back(w);
+      }
+    }
+    std::vector<Tri> in;
+    for (size_t t = 0; t < all.size(); ++t)
+      if (!outside[t]) in.push_back(all[t]);
+    return in;
+  }
+
   void triangulate(CreaseSheet& C) {
     std::vector<EdgeIds> segments;
     segments.reserve(edges_.size());
     for (const auto& [k, L] : edges_) segments.push_back({k.first, k.second});
     C.pattern = P_;
     C.scene_point = scene_point_;
-    C.triangles = constrained_triangulation(P_, segments, &border_poly_);
+    C.triangles = inside_triangles(constrained_triangulation(P_, segments));
     if (C.triangles.empty()) {
       C.messages.push_back({Message::Severity::Error, "crease_arrangement",
                             "the creases could not be triangulated: two of them overlap or cross where no point was "

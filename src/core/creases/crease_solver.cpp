@@ -83,25 +83,26 @@ class CreaseSolver {
     std::vector<double> final_target(S_.hinges.size(), 0.0);
     for (size_t h = 0; h < S_.hinges.size(); ++h)
       if (S_.hinges[h].kind == Hinge::Kind::Driven) final_target[h] = o_.fold_amount * S_.hinges[h].target;
-    const CreaseState start = st_;
-    // Rigid first: stiff facets, then the hard constraints alone (lengths, flat facets).
+    // The soft solve: stiff facets, creases pulled toward their targets (facets bend a little where
+    // the targets disagree with every rigid state).
     solve_toward(final_target, SolveWeights{1, 1, 0.1}, R);
+    const CreaseState soft = st_;
+    CreaseSolveReport S = R;
+    measure(final_target, S);
+    // Rigid: the hard constraints alone (lengths, flat facets) from there. Kept when a rigid state
+    // lies near (the creases stay about where the soft solve had them); otherwise the pattern has no
+    // rigid state near the targets, and the facets keep their bends with only the lengths made exact.
     project(true, R);
     measure(final_target, R);
-    // A sheet that stays locked with flat facets (or cannot meet them) has no rigid state near the
-    // targets: fold it again from the same start with facets that bend, less readily than creases
-    // turn, and keep the edge lengths alone exact.
-    const bool locked = R.crease_angle_rms_error > 0.5 * rms_degrees(final_target) || !R.converged;
-    if (locked && o_.fold_amount > 0 && S_.driven > 0) {
+    const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
+    if (!(R.max_edge_error <= 1e-5 && R.facet_bending_max <= 0.01 && near)) {
       const CreaseState rigid = st_;
       const CreaseSolveReport rigid_report = R;
-      st_ = start;
-      CreaseSolveReport B;
-      B.iterations = R.iterations;
-      solve_toward(final_target, SolveWeights{1, 0.5, 0.1}, B);
+      st_ = soft;
+      CreaseSolveReport B = S;
       project(false, B);
       measure(final_target, B);
-      if (B.converged && (B.crease_angle_rms_error < rigid_report.crease_angle_rms_error || !rigid_report.converged)) {
+      if (B.max_edge_error <= rigid_report.max_edge_error || !near) {
         R = B;
       } else {
         st_ = rigid;
@@ -122,14 +123,6 @@ class CreaseSolver {
   int m_ = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::Index analysed_nonzeros_ = -1;  // the pattern the factor was analysed for
-
-  static double rms_degrees(const std::vector<double>& v) {
-    double s = 0;
-    int k = 0;
-    for (double a : v)
-      if (a != 0) s += a * a, ++k;
-    return k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
-  }
 
   // Residuals r and Jacobian J (m × unknowns) at positions x with hinge angles near `ref`; `target`
   // per hinge. Returns the angles found.
@@ -179,8 +172,11 @@ class CreaseSolver {
     return y;
   }
 
-  // Levenberg–Marquardt at fixed targets. Returns the iterations taken.
-  int minimise(const std::vector<double>& target, const SolveWeights& w, int max_iterations, double tolerance) {
+  // Levenberg–Marquardt at fixed targets, until the cost is below `tolerance`, a step gains less than
+  // `rest` of the cost (at rest: a stationary point of a goal that cannot be met), or the budget ends.
+  // Returns the iterations taken.
+  int minimise(const std::vector<double>& target, const SolveWeights& w, int max_iterations, double tolerance,
+               double rest) {
     Eigen::VectorXd r;
     std::vector<Eigen::Triplet<double>> trip;
     std::vector<double> angles;
@@ -190,11 +186,25 @@ class CreaseSolver {
     double lambda = 1e-6;
     int it = 0;
     Eigen::SparseMatrix<double> J(m_, unknowns_), A;
+    // Moves to `y` when it lowers the cost; returns the gain (0: refused).
+    auto try_step = [&](const Eigen::VectorXd& dx) {
+      const std::vector<Vec3> y = step(st_.position, dx);
+      Eigen::VectorXd r2;
+      evaluate(y, st_.angle, target, w, r2, nullptr, nullptr);
+      const double c2 = r2.squaredNorm();
+      if (!(std::isfinite(c2) && c2 < cost)) return 0.0;
+      st_.position = y;
+      evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
+      st_.angle = angles;
+      const double gain = cost - c2;
+      cost = r.squaredNorm();
+      return gain;
+    };
     for (; it < max_iterations && cost > tolerance; ++it) {
       J.setFromTriplets(trip.begin(), trip.end());
-      A = J.transpose() * J;
       const Eigen::VectorXd g = J.transpose() * r;
       if (g.lpNorm<Eigen::Infinity>() < 1e-15) break;
+      A = J.transpose() * J;
       Eigen::VectorXd diag = A.diagonal();
       bool accepted = false;
       for (int tries = 0; tries < 12 && !accepted; ++tries) {
@@ -206,20 +216,12 @@ class CreaseSolver {
           lambda *= 10;
           continue;
         }
-        const Eigen::VectorXd dx = ldlt_.solve(-g);
-        const std::vector<Vec3> y = step(st_.position, dx);
-        Eigen::VectorXd r2;
-        evaluate(y, st_.angle, target, w, r2, nullptr, nullptr);
-        const double c2 = r2.squaredNorm();
-        if (std::isfinite(c2) && c2 < cost) {
-          st_.position = y;
-          evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
-          st_.angle = angles;
-          const double gain = cost - c2;
-          cost = r.squaredNorm();
+        const double before = cost;
+        const double gain = try_step(ldlt_.solve(-g));
+        if (gain > 0) {
           lambda = std::max(lambda / 3, 1e-12);
           accepted = true;
-          if (gain <= 1e-10 * cost) return it + 1;  // at rest: a stationary point of an inconsistent goal
+          if (gain <= rest * before) return it + 1;
         } else {
           lambda *= 4;
         }
@@ -228,6 +230,7 @@ class CreaseSolver {
     }
     return it;
   }
+
 
   // Continuation: the targets move from the current angles to `target` by at most max_step_degrees
   // per stage, each stage solved (loosely, but for the last).
@@ -242,8 +245,11 @@ class CreaseSolver {
       const double s = double(k) / stages;
       for (size_t h = 0; h < target.size(); ++h)
         t[h] = S_.hinges[h].kind == Hinge::Kind::Driven ? from[h] + s * (target[h] - from[h]) : 0.0;
+      // The stages on the way only need to stay on the branch; the last one is solved to rest (the
+      // projection afterwards meets the hard constraints exactly).
       const int budget = std::max(1, o_.max_iterations - R.iterations);
-      R.iterations += minimise(t, w, k == stages ? budget : std::min(budget, 12), k == stages ? 1e-28 : 1e-16);
+      R.iterations += k == stages ? minimise(t, w, std::min(budget, 200), 1e-28, 1e-3)
+                                  : minimise(t, w, std::min(budget, 5), 1e-16, 1e-2);
     }
     return span > 0;
   }
@@ -253,10 +259,9 @@ class CreaseSolver {
   void project(bool facets, CreaseSolveReport& R) {
     const std::vector<double> zero(S_.hinges.size(), 0.0);
     const int budget = std::max(10, o_.max_iterations - R.iterations);
-    R.iterations += minimise(zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, budget, o_.tolerance);
+    R.iterations += minimise(zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, std::min(budget, 200), o_.tolerance, 1e-12);
     Eigen::VectorXd r;
     evaluate(st_.position, st_.angle, zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, r, nullptr, nullptr);
-    R.converged = r.squaredNorm() <= o_.tolerance;
   }
 
   void measure(const std::vector<double>& target, CreaseSolveReport& R) const {
@@ -283,6 +288,8 @@ class CreaseSolver {
     for (size_t e = 0; e < S_.edges.size(); ++e)
       R.max_edge_error = std::max(R.max_edge_error, std::abs((st_.position[S_.edges[e][0]] - st_.position[S_.edges[e][1]]).norm() -
                                                              S_.rest_length[e]) / S_.rest_length[e]);
+    // Met: every edge keeps its length, and facets are flat or plainly bent (not caught between).
+    R.converged = R.max_edge_error <= 1e-6 && (R.rigid || R.facet_bending_max > 0.01);
   }
 };
 

@@ -2,10 +2,12 @@
 // rigid origami: the unknowns are the vertex positions; every edge keeps its pattern length and every
 // facet edge stays flat (hard: met to the solver's tolerance wherever the pattern has a rigid state
 // near the targets), while each driven crease turns toward its share of its angle (soft) and free
-// creases turn as they like. Levenberg–Marquardt over Eigen's sparse Cholesky, with continuation from
-// the current state: from the flat sheet the mountain and valley signs pick the branch.
-// Where no rigid state exists near the targets (a square twist), facets bend as little as they must,
-// and the result says how much.
+// creases turn as they like. Levenberg–Marquardt over Eigen's sparse Cholesky (LDLT), with
+// continuation from the current state: from the flat sheet the mountain and valley signs pick the
+// branch. A soft solve (stiff facets, creases pulled toward their targets) is followed by the hard
+// constraints alone: with flat facets when a rigid state lies near, otherwise with the lengths alone,
+// so that where no rigid state exists near the targets (a square twist) facets bend as little as
+// the soft solve let them, and the result says how much.
 #pragma once
 #include <vector>
 
@@ -25,7 +27,7 @@ struct CreaseSolveOptions {
   double fold_amount = 0.5;   // driven creases turn toward fold_amount × their angle
   int max_iterations = 1000;  // Levenberg–Marquardt steps over the whole solve
   double tolerance = 1e-20;   // on the squared residual of the hard constraints (lengths, flat facets)
-  double max_step_degrees = 20;  // continuation: the targets move by at most this much per stage
+  double max_step_degrees = 30;  // continuation: the targets move by at most this much per stage
 };
 
 struct CreaseSolveReport {

@@ -6,6 +6,7 @@
 #include "core/examples/examples.h"
 #include "core/fold.h"
 #include "core/polish/polish.h"
+#include "support/crease_truths.h"
 
 #include <Eigen/Geometry>
 #include "core/checks/self_intersection.h"
@@ -122,6 +123,36 @@ static void BM_AnimateRollingCylinder(benchmark::State& st) { animate_example(st
 static void BM_AnimateOpeningAccordion(benchmark::State& st) { animate_example(st, "opening-accordion"); }
 BENCHMARK(BM_AnimateRollingCylinder)->Arg(128)->Arg(512)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnimateOpeningAccordion)->Arg(128)->Unit(benchmark::kMillisecond);
+
+// Crease patterns: an n x n Miura-ori (its truth's angles) folded from flat to fold amount 0.5, the
+// crease solve included (the target: 20 x 20 in 50 ms); and one step of the studio's slider (+0.02,
+// warm-started from the state before; the target: under 16 ms up to 1,000 crease edges).
+static void BM_CreasePatternMiura(benchmark::State& st) {
+  const paperfold::testing::CreaseTruth T = paperfold::testing::miura_truth(int(st.range(0)), int(st.range(0)), 1, 1, 20, 50);
+  paperfold::FoldOptions o;
+  o.fold_amount = 0.5;
+  o.check_self_intersections = false;
+  paperfold::FoldResult R;
+  for (auto _ : st) benchmark::DoNotOptimize(R = paperfold::fold(T.scene, o));
+  st.counters["creases"] = R.prescribed_creases;
+  st.counters["solve_ms"] = R.crease_pattern.report.time_ms;
+  st.counters["iterations"] = R.crease_pattern.report.iterations;
+}
+BENCHMARK(BM_CreasePatternMiura)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+
+static void BM_CreaseSliderStep(benchmark::State& st) {
+  const paperfold::testing::CreaseTruth T = paperfold::testing::miura_truth(int(st.range(0)), int(st.range(0)), 1, 1, 20, 50);
+  paperfold::FoldOptions o;
+  o.fold_amount = 0.5;
+  o.check_self_intersections = false;
+  const paperfold::FoldResult start = paperfold::fold(T.scene, o);
+  o.fold_amount = 0.52;
+  paperfold::FoldResult R;
+  for (auto _ : st) benchmark::DoNotOptimize(R = paperfold::fold(T.scene, o, &start.crease_pattern.state));
+  st.counters["creases"] = R.prescribed_creases;
+  st.counters["iterations"] = R.crease_pattern.report.iterations;
+}
+BENCHMARK(BM_CreaseSliderStep)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
 

@@ -115,15 +115,7 @@ FoldOptions options_from(const FoldOptions& base, const py::kwargs& options) {
     if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
       raise_error("bad_option", name + " takes a number, not " + std::string(py::repr(value)));
     const double d = value.cast<double>();
-    if (!(d >= f->min_value && d <= f->max_value))
-      raise_error("bad_option", name + " = " + number_text(d) + " is outside [" + number_text(f->min_value) + ", " +
-                                    number_text(f->max_value) + "]");
-    if (f->as_double) {
-      *f->as_double(o) = d;
-    } else {
-      if (d != std::floor(d)) raise_error("bad_option", name + " takes a whole number, not " + number_text(d));
-      *f->as_int(o) = int(d);
-    }
+    if (std::string bad = set_option_number(*f, d, name, number_text(d), o); !bad.empty()) raise_error("bad_option", bad);
   }
   if (std::string bad = validate_options(o); !bad.empty()) raise_error("bad_option", bad);
   return o;

@@ -123,6 +123,20 @@ std::string option_flag_name(const std::string& field) {
   return s;
 }
 
+std::string set_option_number(const OptionField& f, double value, const std::string& shown, const std::string& value_text,
+                              FoldOptions& options) {
+  if (!(value >= f.min_value && value <= f.max_value))
+    return shown + " = " + value_text + " is outside [" + (std::ostringstream() << f.min_value).str() + ", " +
+           (std::ostringstream() << f.max_value).str() + "]";
+  if (f.as_double) {
+    *f.as_double(options) = value;
+  } else if (f.as_int) {
+    if (value != std::floor(value)) return shown + " takes a whole number, not " + value_text;
+    *f.as_int(options) = int(value);
+  }
+  return {};
+}
+
 std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options) {
   for (const auto& [field, value] : texts) {
     const OptionField* f = find_option_field(field);
@@ -138,11 +152,7 @@ std::string apply_option_texts(const std::map<std::string, std::string>& texts, 
       }
       double d = std::stod(value, &used);
       if (used != value.size()) throw std::invalid_argument(value);
-      if (!(d >= f->min_value && d <= f->max_value))
-        return "--" + name + " = " + value + " is outside [" + (std::ostringstream() << f->min_value).str() + ", " +
-               (std::ostringstream() << f->max_value).str() + "]";
-      if (f->as_double) *f->as_double(options) = d;
-      else *f->as_int(options) = int(d);
+      if (std::string bad = set_option_number(*f, d, "--" + name, value, options); !bad.empty()) return bad;
     } catch (const std::exception&) {
       return "--" + name + " takes a number, not '" + value + "'";
     }

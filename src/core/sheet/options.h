@@ -131,6 +131,11 @@ const OptionField* find_option_field(const std::string& name);
 // Checks ranges; returns an empty string when valid, otherwise a message naming the field.
 std::string validate_options(const FoldOptions& options);
 
+// Sets a number-valued field (double or int) after checking its range, and for an int that it is
+// whole: the one check the CLI's flags and the Python module's keywords share. Returns an empty
+// string, or a message that names the option as `shown` (--max-depth, max_depth) with `value_text`.
+std::string set_option_number(const OptionField& f, double value, const std::string& shown, const std::string& value_text,
+                              FoldOptions& options);
 // Sets fields from text, as the CLI's --flags give them (name: snake_case field; value: a number, or
 // true/false/1/0/on/off for a switch). Returns an empty string, or a message naming the bad flag.
 std::string apply_option_texts(const std::map<std::string, std::string>& texts, FoldOptions& options);

@@ -55,3 +55,33 @@ TEST(FoldWorker, AnUnchangedSceneIsNotFoldedAgainAndALevelIsCut) {
   EXPECT_EQ(second->level, 1);
   EXPECT_LT(second->level_mesh.triangles.size(), first->result.mesh.triangles.size());
 }
+
+TEST(FoldWorker, TheFoldAmountSliderRefoldsACreasePatternFromItsLastState) {
+  // A flat 3 x 3 grid of mountains and valleys: a crease pattern the solver folds.
+  Scene s;
+  s.pattern = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  for (int k = 1; k < 3; ++k) {
+    s.creases.push_back({{{double(k), 0}, {double(k), 3}}, k == 1 ? 'V' : 'M', 90});
+  }
+  FoldWorker w;
+  FoldOptions o;
+  o.fold_amount = 0.4;
+  w.submit(FoldJob{s, o, -1});
+  w.wait_idle();
+  const auto first = w.take();
+  ASSERT_TRUE(first && first->result.ok && first->result.crease_pattern.solved);
+  o.fold_amount = 0.42;
+  w.submit(FoldJob{s, o, -1});
+  w.wait_idle();
+  const auto warm = w.take();
+  ASSERT_TRUE(warm && warm->result.ok);
+  const FoldResult cold = fold(s, o);
+  EXPECT_LE(warm->result.crease_pattern.report.iterations, cold.crease_pattern.report.iterations);
+  EXPECT_NEAR(warm->result.crease_pattern.report.crease_angle_rms_error, cold.crease_pattern.report.crease_angle_rms_error, 1e-6);
+  EXPECT_LT(warm->result.stats.max_rel_edge_error, 1e-9);
+  // Another scene is not warm-started from this one's state.
+  w.submit(job("accordion", 52));
+  w.wait_idle();
+  EXPECT_TRUE(w.take()->result.ok);
+}

@@ -4,7 +4,7 @@
 #   core/sheet    the sheet's data and plane geometry (types, options, polygon, scene, CGAL triangulation)
 #   core/mesh     the fold mesh, its edges and statistics                                  <- sheet
 #   core/tree     the subdivision tree: regions and splits                                 <- sheet
-#   core/creases  crease patterns: prescribed creases, crease angles, the crease solver    <- tree, mesh, sheet
+#   core/creases  crease patterns: prescribed creases, the crease arrangement and its solver    <- tree, mesh, sheet
 #   core/method   the paper's §3: the recursion and the fold kinds it splits with          <- creases, tree, sheet
 #   core/checks   self-intersections (CGAL)                                                <- mesh, tree
 #   core/polish   the global polish                                                        <- checks, mesh
@@ -24,7 +24,7 @@ pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp c
   core/sheet/triangulation_cgal.cpp PRIVATE pf_cgal)
 pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp DEPENDS paperfold_core_sheet)
 pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
-pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_angles.cpp core/creases/crease_sheet.cpp
+pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_sheet.cpp
   core/creases/crease_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_mesh paperfold_core_sheet)
 pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
   core/method/sharp_crease.cpp core/method/curved_crease.cpp core/method/min_error_triangulation.cpp

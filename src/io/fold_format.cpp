@@ -338,7 +338,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     s.contour.push_back(folded >= 0 ? folded_coords[v] : flat_coords[v]);
   }
   if (folded < 0)
-    L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; opened as a flat sheet", -1});
+    L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; the crease pattern is folded by its crease angles", -1});
   // The file's interior creases are prescribed creases (the FOLD angle: valley positive, degrees),
   // and its folded frame's interior vertices anchors.
   const json* angles = F.contains("edges_foldAngle") && F["edges_foldAngle"].is_array() ? &F["edges_foldAngle"] : nullptr;

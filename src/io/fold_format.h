@@ -11,8 +11,9 @@ namespace paperfold::io {
 
 // The border loop (edges "B", in order) of the flat frame is the pattern; the same vertices in the
 // folded frame (3D, in the key frame or in file_frames) are the contour. A file with only a flat frame
-// opens as a flat sheet. Its interior creases (M, V, F, U; J as F) are the scene's prescribed creases,
-// with |edges_foldAngle| as their angle, and the folded frame's interior vertices its anchors.
+// is read flat, and fold() folds it by its crease angles (core/creases/crease_pattern). Its interior
+// creases (M, V, F, U; J as F) are the scene's prescribed creases, with |edges_foldAngle| as their
+// angle, and the folded frame's interior vertices its anchors.
 // Problems are named with the field and index.
 // With `form`, also the file's own folded form: every vertex flat and folded, and the flat frame's
 // faces (to compare a fold with it).

@@ -398,7 +398,7 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
     s.contour.emplace_back(p.x(), -p.y(), 0.0);
   }
   L.scene = std::move(s);
-  L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG crease pattern opens as a flat sheet", -1});
+  L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG crease pattern has no 3D positions; it is folded by its crease angles", -1});
   int cuts = 0;
   for (const Shape& sh : R.shapes_) {
     char a = 0;

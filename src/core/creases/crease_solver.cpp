@@ -234,7 +234,7 @@ class CreaseSolver {
 
   // Continuation: the targets move from the current angles to `target` by at most max_step_degrees
   // per stage, each stage solved (loosely, but for the last).
-  bool solve_toward(const std::vector<double>& target, const SolveWeights& w, CreaseSolveReport& R) {
+  void solve_toward(const std::vector<double>& target, const SolveWeights& w, CreaseSolveReport& R) {
     const std::vector<double> from = st_.angle;
     double span = 0;
     for (size_t h = 0; h < target.size(); ++h)
@@ -251,7 +251,6 @@ class CreaseSolver {
       R.iterations += k == stages ? minimise(t, w, std::min(budget, 200), 1e-28, 1e-3)
                                   : minimise(t, w, std::min(budget, 5), 1e-16, 1e-2);
     }
-    return span > 0;
   }
 
   // The hard constraints alone, from where the soft solve ended: lengths, and with `facets` the flat
@@ -260,8 +259,6 @@ class CreaseSolver {
     const std::vector<double> zero(S_.hinges.size(), 0.0);
     const int budget = std::max(10, o_.max_iterations - R.iterations);
     R.iterations += minimise(zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, std::min(budget, 200), o_.tolerance, 1e-12);
-    Eigen::VectorXd r;
-    evaluate(st_.position, st_.angle, zero, SolveWeights{1, facets ? 1.0 : 0.0, 0}, r, nullptr, nullptr);
   }
 
   void measure(const std::vector<double>& target, CreaseSolveReport& R) const {

@@ -18,11 +18,9 @@ std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon);
 
 // The constrained Delaunay triangulation of a planar straight-line graph: `points` with `segments`
 // between them that meet only at their ends (a crease arrangement with its border). Returns every
-// finite triangle, counter-clockwise, in point ids; with `inside` (a simple polygon) only those whose
-// centroid lies in it. Empty when a segment runs through a point or crosses another (CGAL would add a
-// point there).
-std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, const std::vector<EdgeIds>& segments,
-                                           const std::vector<Vec2>* inside = nullptr);
+// finite triangle, counter-clockwise, in point ids (the caller tells inside from outside). Empty
+// when a segment runs through a point or crosses another (CGAL would add a point there).
+std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, const std::vector<EdgeIds>& segments);
 
 struct PlanarMesh {
   std::vector<Vec2> pattern;     // per vertex

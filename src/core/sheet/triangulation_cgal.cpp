@@ -102,8 +102,7 @@ std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon) {
   return out;
 }
 
-std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, const std::vector<EdgeIds>& segments,
-                                           const std::vector<Vec2>* inside) {
+std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, const std::vector<EdgeIds>& segments) {
   CDT cdt;
   std::vector<std::pair<K::Point_2, VInfo>> pts;
   pts.reserve(points.size());
@@ -124,10 +123,6 @@ std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, cons
   out.reserve(2 * points.size());
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const Tri t{f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id};
-    if (inside) {
-      const Vec2 c = (points[t[0]] + points[t[1]] + points[t[2]]) / 3.0;
-      if (point_in_polygon(*inside, c, 0.0) <= 0) continue;
-    }
     out.push_back(t);  // CGAL's faces are counter-clockwise
   }
   std::sort(out.begin(), out.end());  // canonical: CGAL's own order depends on addresses

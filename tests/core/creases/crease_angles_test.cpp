@@ -51,9 +51,8 @@ TEST(CreaseAngles, HingesTurnByTheirAnglesValleysUpMountainsDown) {
   for (size_t v = 0; v < R.mesh.pattern.size(); ++v) {
     const Vec2 p = R.mesh.pattern[v];
     const double h = n.dot(R.mesh.position[v] - o);
-    if (p.x() <= 1) EXPECT_NEAR(h, 0, 1e-9) << v;
-    else if (p.x() <= 3) EXPECT_NEAR(h, p.x() - 1, 1e-9) << v;
-    else EXPECT_NEAR(h, 2, 1e-9) << v;
+    const double want = p.x() <= 1 ? 0.0 : p.x() <= 3 ? p.x() - 1 : 2.0;
+    EXPECT_NEAR(h, want, 1e-9) << v;
   }
 }
 
@@ -68,8 +67,12 @@ TEST(CreaseAngles, ANonConvexSheetTurnsItsArmAndCreasesMeetingInsideFoldToo) {
   for (size_t v = 0; v < R.mesh.pattern.size(); ++v) {
     const Vec2 p = R.mesh.pattern[v];
     const double h = n.dot(R.mesh.position[v] - o);
-    if (p.y() > 1.4 + 1e-9 && p.x() < 1.5) EXPECT_NEAR(h, -(p.y() - 1.4) * std::sin(M_PI / 3), 1e-9) << v;
-    if (p.x() > 1.5 || p.y() < 1.4 - 1e-9) EXPECT_NEAR(h, 0, 1e-9) << v;
+    if (p.y() > 1.4 + 1e-9 && p.x() < 1.5) {
+      EXPECT_NEAR(h, -(p.y() - 1.4) * std::sin(M_PI / 3), 1e-9) << v;
+    }
+    if (p.x() > 1.5 || p.y() < 1.4 - 1e-9) {
+      EXPECT_NEAR(h, 0, 1e-9) << v;
+    }
   }
   // Creases that meet inside the sheet fold as well (two straight lines: rigid along one of them
   // at a time, so the solver reports how it met the other).

@@ -51,7 +51,7 @@ add_library(paperfold_io STATIC io/files.cpp io/scene_json.cpp io/obj.cpp io/rep
 target_include_directories(paperfold_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf pf_pugixml paperfold_assets)
 
-add_library(paperfold_editor STATIC editor/editor.cpp editor/paper_drag.cpp editor/paper_drag_solver.cpp editor/make_valid.cpp editor/gesture.cpp editor/drag_run.cpp)
+add_library(paperfold_editor STATIC editor/editor.cpp editor/paper_drag.cpp editor/paper_drag_solver.cpp editor/make_valid.cpp editor/gesture.cpp editor/crease_drag.cpp editor/drag_run.cpp)
 target_include_directories(paperfold_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_editor PUBLIC paperfold_core PRIVATE pf_json)
 

@@ -19,8 +19,8 @@ target_link_libraries(io_tests PRIVATE paperfold_io paperfold_testing pf_json pf
 target_compile_definitions(io_tests PRIVATE PAPERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-add_executable(editor_tests editor/editor_test.cpp editor/paper_drag_test.cpp)
-target_link_libraries(editor_tests PRIVATE paperfold_editor GTest::gtest_main)
+add_executable(editor_tests editor/editor_test.cpp editor/paper_drag_test.cpp editor/crease_drag_test.cpp)
+target_link_libraries(editor_tests PRIVATE paperfold_editor paperfold_testing GTest::gtest_main)
 gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # CLI tests run the real binary on the assets and read its report.

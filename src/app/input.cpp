@@ -118,8 +118,10 @@ void handle_mouse(App& a) {
                              std::equal(a.scene.pattern.begin(), a.scene.pattern.end(), T.pattern.begin()) &&
                              std::equal(a.scene.contour.begin(), a.scene.contour.end(), T.position.begin());
         const vec3 n = glm::normalize(eye3(a) - a.cam3.target);
+        // A crease pattern's drag starts from the solved state on screen.
+        const CreaseState* solved = a.have_result && a.result.crease_pattern.solved ? &a.result.crease_pattern.state : nullptr;
         a.drag.gesture.emplace(editor::DragGesture::press_sheet(a.scene, current ? &T : nullptr, grabbed, hit, a.pinned,
-                                                                a.drag_mode, mouse_ray(a, m), Vec3(n.x, n.y, n.z)));
+                                                                a.drag_mode, mouse_ray(a, m), Vec3(n.x, n.y, n.z), solved));
       } else {
         const vec2 at = to_pattern(a, m);
         a.drag.gesture.emplace(editor::DragGesture::press_pattern(a.scene, grabbed, Vec2(at.x, at.y)));

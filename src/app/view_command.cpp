@@ -33,12 +33,16 @@ void bench_drag(App& a, int n) {
   std::printf("paperfold: renderer %s, window %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
               a.width, a.height);
   // The studio's own gesture in its default mode (paper): the solver's time is part of each frame.
-  editor::DragGesture drag = editor::DragGesture::press_sheet(a.scene, &a.result.tree, {0}, 0, {}, a.drag_mode);
+  editor::DragGesture drag = editor::DragGesture::press_sheet(
+      a.scene, &a.result.tree, {0}, 0, {}, a.drag_mode, {}, Vec3::UnitZ(),
+      a.result.crease_pattern.solved ? &a.result.crease_pattern.state : nullptr);
   const double diag = bounds3(a).diagonal().norm();
   auto edit = [&](int i) {  // the drag's i-th mouse move, folded as a drag does (a draft)
     drag.move_by(Vec3(0, 0, 0.05 * diag * std::sin(0.2 * (i + 1))));
     a.scene.pattern = drag.scene().pattern;
     a.scene.contour = drag.scene().contour;
+    a.scene.anchors = drag.scene().anchors;  // a crease drag moves the crease points inside
+    a.scene.creases = drag.scene().creases;
     return request_fold(a, true);
   };
   auto present = [&] {

@@ -59,11 +59,16 @@ DragRun run_drag(const Scene& scene, const DragRequest& a) {
   base_options.check_self_intersections = false;  // only the tree is used
   const FoldResult base = fold(scene, base_options);
   if (!base.ok) return run.errors = base.errors, run;
-  const Vec3 offset = a.by ? *a.by : Vec3(*a.to - scene.contour[grabbed[0]]);
   std::vector<double> ms;
   std::vector<int> idx, inserted_after;
   run.mode = a.mode;
-  run.made_valid = mode == DragMode::Paper && offset.norm() == 0;
+  // The gesture at press: where the points are as the drag sees them (a crease pattern's folded state).
+  DragGesture g = DragGesture::press_sheet(scene, &base.tree, grabbed, grabbed[0], pins, mode, {}, Vec3::UnitZ(),
+                                           base.crease_pattern.solved ? &base.crease_pattern.state : nullptr);
+  const std::vector<Vec3> at_press = g.start_positions();
+  const Vec3 offset = a.by ? *a.by : Vec3(*a.to - at_press[grabbed[0]]);
+  run.crease_drag = g.crease_drag();
+  run.made_valid = mode == DragMode::Paper && offset.norm() == 0 && !run.crease_drag;
   run.steps = run.made_valid ? 0 : a.steps;
   if (run.made_valid) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -74,7 +79,6 @@ DragRun run_drag(const Scene& scene, const DragRequest& a) {
     idx = std::move(mv.index_of_start);
     inserted_after = std::move(mv.inserted_after);
   } else {
-    DragGesture g = DragGesture::press_sheet(scene, &base.tree, grabbed, grabbed[0], pins, mode);
     for (int k = 1; k <= a.steps; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       g.move_by(offset * (double(k) / a.steps));
@@ -87,12 +91,12 @@ DragRun run_drag(const Scene& scene, const DragRequest& a) {
   }
   for (int i = 0; i < n; ++i)
     if (run.made_valid || std::find(grabbed.begin(), grabbed.end(), i) == grabbed.end())
-      run.max_move = std::max(run.max_move, (run.scene.contour[idx[i]] - scene.contour[i]).norm());
+      run.max_move = std::max(run.max_move, (run.scene.contour[idx[i]] - at_press[i]).norm());
   const ContourValidity v = contour_validity(run.scene);
   std::sort(ms.begin(), ms.end());
   run.solve_ms = ms[ms.size() / 2];
   run.solve_ms_max = ms.back();
-  run.reach_error = (run.scene.contour[idx[grabbed[0]]] - (scene.contour[grabbed[0]] + offset)).norm();
+  run.reach_error = (run.scene.contour[idx[grabbed[0]]] - (at_press[grabbed[0]] + offset)).norm();
   run.max_edge_error = v.max_edge_error;
   run.max_chord_stretch = v.max_chord_stretch;
   std::vector<char> original(run.scene.pattern.size(), 0);
@@ -107,6 +111,7 @@ std::string drag_report_json(const DragRun& run) {
   r["mode"] = run.mode;
   r["steps"] = run.steps;
   r["made_valid"] = run.made_valid;
+  r["crease_drag"] = run.crease_drag;
   r["solve_ms"] = run.solve_ms;
   r["solve_ms_max"] = run.solve_ms_max;
   r["reach_error"] = run.reach_error;

@@ -32,6 +32,7 @@ struct DragRun {
   std::string mode;
   int steps = 0;
   bool made_valid = false;      // a zero move in paper mode: the nearest contour a simple sheet has
+  bool crease_drag = false;     // paper mode on creases meeting inside: rigid origami (editor/crease_drag)
   double solve_ms = 0, solve_ms_max = 0;  // median and largest time per frame
   double reach_error = 0;       // first grabbed point to its target, scene units
   double max_edge_error = 0, max_chord_stretch = 0;  // contour_validity of the result

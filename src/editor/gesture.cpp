@@ -5,7 +5,8 @@
 namespace paperfold::editor {
 
 DragGesture DragGesture::press_sheet(const Scene& scene, const SubdivisionTree* tree, std::vector<int> grabbed, int hit,
-                                     std::set<int> pinned, DragMode mode, const Ray& ray, const Vec3& plane_normal) {
+                                     std::set<int> pinned, DragMode mode, const Ray& ray, const Vec3& plane_normal,
+                                     const CreaseState* crease_state) {
   DragGesture g;
   g.view_ = View::Sheet;
   g.mode_ = mode;
@@ -13,14 +14,18 @@ DragGesture DragGesture::press_sheet(const Scene& scene, const SubdivisionTree* 
   g.grabbed_ = std::move(grabbed);
   for (size_t i = 0; i < scene.pattern.size(); ++i) g.index_.push_back(int(i));
   const int n = int(scene.contour.size());
-  g.plane_point_ = hit >= 0 && hit < n ? scene.contour[hit] : Vec3::Zero();
+  if (mode == DragMode::Paper) {
+    g.crease_ = CreaseDrag::make(scene, crease_state, g.grabbed_, pinned);
+    if (!g.crease_) g.paper_ = std::make_shared<PaperDrag>(scene, tree, g.grabbed_, pinned);
+  }
+  const std::vector<Vec3>& at = g.start_positions();
+  g.plane_point_ = hit >= 0 && hit < n ? at[hit] : Vec3::Zero();
   g.plane_normal_ = plane_normal.norm() > 0 ? plane_normal.normalized() : Vec3::UnitZ();
   const double den = ray.direction.dot(g.plane_normal_);
   g.start_hit_ = std::abs(den) > 1e-12
                      ? Vec3(ray.origin + ray.direction * ((g.plane_point_ - ray.origin).dot(g.plane_normal_) / den))
                      : g.plane_point_;
-  if (mode == DragMode::Paper) g.paper_ = std::make_shared<PaperDrag>(scene, tree, g.grabbed_, pinned);
-  else g.chain_ = std::make_shared<ContourDrag>(scene, g.grabbed_, mode, pinned);
+  if (mode != DragMode::Paper) g.chain_ = std::make_shared<ContourDrag>(scene, g.grabbed_, mode, pinned);
   return g;
 }
 
@@ -72,8 +77,8 @@ bool DragGesture::move_by(const Vec3& offset) {
     return true;
   }
   Scene next;
-  if (paper_) {
-    PaperFrame f = paper_->solve(offset);
+  if (paper_ || crease_) {
+    PaperFrame f = crease_ ? crease_->solve(offset) : paper_->solve(offset);
     next = std::move(f.scene);
     index_ = std::move(f.index_of_start);
     inserted_after_ = std::move(f.inserted_after);
@@ -82,14 +87,15 @@ bool DragGesture::move_by(const Vec3& offset) {
   } else {
     next = chain_->moved(offset);
   }
-  if (next.pattern == scene_.pattern && next.contour == scene_.contour) return false;
+  // (A crease drag also moves the anchors: its frames always count.)
+  if (!crease_ && next.pattern == scene_.pattern && next.contour == scene_.contour) return false;
   scene_ = std::move(next);
   return true;
 }
 
 bool DragGesture::settle(int frames) {
   bool changed = false;
-  for (int k = 0; k < frames && paper_ && limited_; ++k) changed |= move_by(offset_);
+  for (int k = 0; k < frames && (paper_ || crease_) && limited_; ++k) changed |= move_by(offset_);
   return changed;
 }
 

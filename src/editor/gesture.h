@@ -9,6 +9,7 @@
 
 #include "core/sheet/scene.h"
 #include "core/method/subdivision.h"
+#include "editor/crease_drag.h"
 #include "editor/editor.h"
 #include "editor/paper_drag.h"
 
@@ -26,9 +27,11 @@ class DragGesture {
   // Press on contour point `hit` of the 3D view; `grabbed` (the selection, holding `hit`) moves. The
   // drag plane passes through the hit point with normal `plane_normal` (the view direction); `ray` is
   // the mouse ray at press. `tree` is the fold of `scene` (the sheet a paper drag moves); null folds it.
+  // A paper drag of a sheet whose creases meet inside it is a crease drag (editor/crease_drag), which
+  // starts from `crease_state` (the solved state of an unfolded crease pattern on screen) when given.
   static DragGesture press_sheet(const Scene& scene, const SubdivisionTree* tree, std::vector<int> grabbed, int hit,
                                  std::set<int> pinned, DragMode mode, const Ray& ray = {},
-                                 const Vec3& plane_normal = Vec3::UnitZ());
+                                 const Vec3& plane_normal = Vec3::UnitZ(), const CreaseState* crease_state = nullptr);
   // Press on pattern point `hit` of the 2D view at pattern position `at`.
   static DragGesture press_pattern(const Scene& scene, std::vector<int> grabbed, const Vec2& at);
   // Press on anchor k: in the sheet view its 3D position follows the mouse on the drag plane (in every
@@ -57,6 +60,10 @@ class DragGesture {
   const std::vector<int>& index_of_start() const { return index_; }
   const std::vector<int>& inserted_after() const { return inserted_after_; }
   const Vec3& offset() const { return offset_; }
+  // Where the start's contour points are as the drag sees them: the folded state for a crease drag
+  // (an unfolded crease pattern's contour is flat), else the start's contour.
+  const std::vector<Vec3>& start_positions() const { return crease_ ? crease_->start_positions() : start_.contour; }
+  bool crease_drag() const { return bool(crease_); }
   double reach_error() const { return reach_error_; }  // first grabbed point from its target (paper mode)
   // The command that turns start() into scene(); empty() when nothing changed.
   EditCommand release(const std::string& label) const { return diff_command(label, start_, scene_); }
@@ -74,6 +81,7 @@ class DragGesture {
   int anchor_ = -1;
   std::shared_ptr<ContourDrag> chain_;  // chain and free modes
   std::shared_ptr<PaperDrag> paper_;    // paper mode
+  std::shared_ptr<CreaseDrag> crease_;  // paper mode, creases meeting inside the sheet
 };
 
 }  // namespace paperfold::editor

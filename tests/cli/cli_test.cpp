@@ -228,6 +228,24 @@ TEST(Cli, DragToATargetInsertsCreaseEndsBetweenNeighbours) {
   std::remove(report.c_str());
 }
 
+TEST(Cli, ADragOfACreasePatternMovesItAsRigidOrigamiAndFoldsBackExactly) {
+  const std::string out = tmp("miura_dragged.json"), report = tmp("miura_drag_report.json");
+  CliRun r = run("drag " + asset("miura-ori.json") + " --point 0 --by=0.3,0.3,0.4 -o " + out + " --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream rin(report), oin(out);
+  const auto j = nlohmann::json::parse(rin);
+  const auto d = nlohmann::json::parse(oin);
+  EXPECT_TRUE(j["crease_drag"].get<bool>());
+  EXPECT_LT(j["max_edge_error"].get<double>(), 1e-8);
+  EXPECT_GT(j["max_move"].get<double>(), 0.01) << "the rest of the sheet folds along";
+  // The dragged scene is the folded frame: crease points inside as anchors, no new creases.
+  EXPECT_GT(d["anchors"].size(), 0u);
+  CliRun f = run("fold " + out);
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_LT(nlohmann::json::parse(f.out)["max_rel_edge_error"].get<double>(), 1e-8);
+  for (const auto& x : {out, report}) std::remove(x.c_str());
+}
+
 TEST(Cli, MakeValidFoldsTheNearestSheetAndADragWithNoMoveWritesIt) {
   const std::string bad = tmp("chain_dragged.json"), valid = tmp("made_valid.json"), report = tmp("mv_report.json");
   ASSERT_EQ(run("drag " + asset("accordion.json") + " --point 0 --by=0,0,0.4 --mode chain -o " + bad + " --report " + report).code, 0);

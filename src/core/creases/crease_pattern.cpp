@@ -24,6 +24,56 @@ bool is_unfolded_crease_pattern(const Scene& s) {
   return true;
 }
 
+std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& C) {
+  std::vector<int> loop = C.border;
+  if (signed_area(scene.pattern) < 0) std::reverse(loop.begin() + 1, loop.end());
+  return loop;
+}
+
+Scene folded_frame(const Scene& scene, const CreaseSheet& C, const CreaseState& state) {
+  Scene S;
+  S.name = scene.name;
+  S.settings = scene.settings;
+  for (int v : frame_loop(scene, C)) {
+    S.pattern.push_back(C.pattern[v]);
+    S.contour.push_back(state.position[v]);
+  }
+  for (size_t v = 0; v < C.pattern.size(); ++v)
+    if (!C.on_border[v]) S.anchors.push_back({C.pattern[v], state.position[v]});
+  for (const Hinge& H : C.hinges) {
+    if (H.assignment == 0) continue;  // a diagonal of a facet
+    Crease K;
+    K.pattern = {C.pattern[H.a], C.pattern[H.b]};
+    K.assignment = H.assignment;
+    if (H.kind == Hinge::Kind::Driven) K.angle = std::abs(H.target) * 180 / std::numbers::pi;
+    S.creases.push_back(std::move(K));
+  }
+  return S;
+}
+
+bool state_of_frame(const Scene& frame, const CreaseSheet& C, double tolerance, CreaseState& state) {
+  state.position.assign(C.pattern.size(), Vec3::Zero());
+  state.angle.clear();
+  const double tol2 = tolerance * tolerance;
+  for (size_t v = 0; v < C.pattern.size(); ++v) {
+    const int p = C.scene_point[v];
+    if (p >= 0 && p < int(frame.contour.size())) {
+      state.position[v] = frame.contour[p];
+      continue;
+    }
+    int best = -1;
+    double d2 = tol2;
+    for (size_t k = 0; k < frame.anchors.size(); ++k) {
+      const double d = (frame.anchors[k].pattern - C.pattern[v]).squaredNorm();
+      if (d <= d2) d2 = d, best = int(k);
+    }
+    if (best < 0) return false;
+    state.position[v] = frame.anchors[best].position;
+  }
+  for (const Hinge& H : C.hinges) state.angle.push_back(hinge_angle(H, state.position));
+  return true;
+}
+
 CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
   CreasePatternFold F;
   Eigen::AlignedBox2d box;
@@ -52,25 +102,8 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
                               std::to_string(F.report.facet_bending_max) + " degrees",
                           -1});
   // The folded frame, with the scene's own orientation and its point 0 first.
-  Scene& S = F.scene;
-  S.name = scene.name;
-  S.settings = scene.settings;
-  std::vector<int> loop = C.border;
-  if (signed_area(scene.pattern) < 0) std::reverse(loop.begin() + 1, loop.end());
-  for (int v : loop) {
-    S.pattern.push_back(C.pattern[v]);
-    S.contour.push_back(F.state.position[v]);
-  }
-  for (size_t v = 0; v < C.pattern.size(); ++v)
-    if (!C.on_border[v]) S.anchors.push_back({C.pattern[v], F.state.position[v]});
-  for (const Hinge& H : C.hinges) {
-    if (H.assignment == 0) continue;  // a diagonal of a facet
-    Crease K;
-    K.pattern = {C.pattern[H.a], C.pattern[H.b]};
-    K.assignment = H.assignment;
-    if (H.kind == Hinge::Kind::Driven) K.angle = std::abs(H.target) * 180 / std::numbers::pi;
-    S.creases.push_back(std::move(K));
-  }
+  F.scene = folded_frame(scene, C, F.state);
+  std::vector<int> loop = frame_loop(scene, C);
   // The mesh: the border loop first (the folded frame's contour order), then the inside points.
   std::vector<int> vertex_of(C.pattern.size(), -1), order = loop;
   for (size_t v = 0; v < C.pattern.size(); ++v)

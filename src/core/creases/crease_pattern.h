@@ -34,6 +34,16 @@ struct CreasePatternFold {
   std::vector<Message> errors, warnings;
 };
 
+// The border loop of `sheet` in the folded frame's order: the scene's orientation, its point 0 first.
+std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& sheet);
+// The folded frame of `scene`'s crease sheet in `state`: contour = the solved border in frame_loop's
+// order, anchors = the solved points inside, creases = the sheet's crease edges with their angles.
+Scene folded_frame(const Scene& scene, const CreaseSheet& sheet, const CreaseState& state);
+// The state a folded frame (or any scene whose contour and anchors place every point of its crease
+// sheet) gives `sheet`, built from that scene: each vertex at its contour point or at the anchor on
+// its pattern position (within `tolerance`). False when a vertex has neither.
+bool state_of_frame(const Scene& frame, const CreaseSheet& sheet, double tolerance, CreaseState& state);
+
 // Folds `scene` (see is_unfolded_crease_pattern) to options.fold_amount. With `warm` (the state of an
 // earlier fold of the same pattern), the solve starts there. The mesh's edges are classed with
 // options.flat_angle_degrees.

@@ -14,6 +14,14 @@ namespace {
 // The residual weights of one phase. Lengths are relative (dimensionless), angles in radians.
 struct SolveWeights {
   double length = 1, facet = 1, crease = 0.1;
+  double goal = 0, stay = 0;  // a drag: its goals (per diagonal), every free vertex's move (per diagonal)
+};
+
+// What a drag adds to the residuals: goals for some vertices, and the move of every free vertex
+// from where the frame started (the least motion that fixes the sheet's free directions).
+struct DragTerms {
+  std::vector<CreaseGoal> goals;
+  std::vector<Vec3> stay;  // per vertex, the frame's start
 };
 
 // One hinge's angle and its gradient with respect to its four points (a, b, left, right).
@@ -47,30 +55,45 @@ double wrap_near(double raw, double reference) {
   return reference + std::remainder(raw - reference, 2 * std::numbers::pi);
 }
 
+// The triangle nearest the pattern's centre: the one a fold holds still.
+int centre_triangle(const CreaseSheet& S) {
+  Vec2 centre = Vec2::Zero();
+  for (const Vec2& p : S.pattern) centre += p;
+  centre /= std::max<size_t>(1, S.pattern.size());
+  int pin = 0;
+  double best = 1e300;
+  for (int t = 0; t < int(S.triangles.size()); ++t) {
+    const Tri& T = S.triangles[t];
+    const double d = ((S.pattern[T[0]] + S.pattern[T[1]] + S.pattern[T[2]]) / 3.0 - centre).squaredNorm();
+    if (d < best) best = d, pin = t;
+  }
+  return pin;
+}
+
 class CreaseSolver {
  public:
-  CreaseSolver(const CreaseSheet& S, CreaseState& state, const CreaseSolveOptions& o) : S_(S), st_(state), o_(o) {
+  // `pin`: the triangle that stays where the start has it (fixing the rigid motion); -1 holds none
+  // (a drag's stay term fixes it).
+  CreaseSolver(const CreaseSheet& S, CreaseState& state, const CreaseSolveOptions& o, int pin,
+               const DragTerms* drag = nullptr)
+      : S_(S), st_(state), o_(o), drag_(drag) {
     const int n = int(S.pattern.size());
-    // The triangle nearest the pattern's centre stays put (the rigid motion is fixed).
-    Vec2 centre = Vec2::Zero();
-    for (const Vec2& p : S.pattern) centre += p;
-    centre /= std::max(1, n);
-    int pin = 0;
-    double best = 1e300;
-    for (int t = 0; t < int(S.triangles.size()); ++t) {
-      const Tri& T = S.triangles[t];
-      const double d = ((S.pattern[T[0]] + S.pattern[T[1]] + S.pattern[T[2]]) / 3.0 - centre).squaredNorm();
-      if (d < best) best = d, pin = t;
-    }
     col_.assign(n, -1);
     std::vector<char> pinned(n, 0);
-    if (!S.triangles.empty())
+    if (pin >= 0 && pin < int(S.triangles.size()))
       for (int v : S.triangles[pin]) pinned[v] = 1;
     for (int v = 0; v < n; ++v)
       if (!pinned[v]) col_[v] = unknowns_, unknowns_ += 3;
     for (int h = 0; h < int(S.hinges.size()); ++h)
       if (S.hinges[h].kind != Hinge::Kind::Free) rows_hinge_.push_back(h);
     m_ = int(S.edges.size()) + int(rows_hinge_.size());
+    if (drag_) {
+      double diag = 0;
+      for (const Vec2& p : S.pattern) diag = std::max(diag, (p - S.pattern[0]).norm());
+      inv_scale_ = 1 / std::max(diag, 1e-300);
+      rows_goal_ = m_, m_ += 3 * int(drag_->goals.size());
+      rows_stay_ = m_, m_ += unknowns_;
+    }
     if (int(st_.angle.size()) != int(S.hinges.size())) {
       st_.angle.assign(S.hinges.size(), 0.0);
       for (size_t h = 0; h < S.hinges.size(); ++h) st_.angle[h] = hinge_angle(S.hinges[h], st_.position);
@@ -113,6 +136,24 @@ class CreaseSolver {
     return R;
   }
 
+  // A drag's soft solve: no crease targets (creases turn freely from their current angles).
+  CreaseSolveReport drag(const CreaseDragOptions& o) {
+    CreaseSolveReport R;
+    const std::vector<double> zero(S_.hinges.size(), 0.0);
+    R.iterations = minimise(zero, SolveWeights{o.stiffness, o.stiffness, 0, 1, o.stay_weight}, o.max_iterations, 1e-28, 1e-4);
+    return R;
+  }
+
+  // The hard constraints of a drag: lengths, and with `facets` flat facets.
+  CreaseSolveReport project_drag(bool facets, const std::vector<double>& start_angles, int iterations_before) {
+    CreaseSolveReport R;
+    R.iterations = iterations_before;
+    project(facets, R);
+    measure(start_angles, R);
+    if (!facets) R.converged = R.max_edge_error <= 1e-6;
+    return R;
+  }
+
  private:
   const CreaseSheet& S_;
   CreaseState& st_;
@@ -121,6 +162,9 @@ class CreaseSolver {
   int unknowns_ = 0;  // 3 per free vertex
   std::vector<int> rows_hinge_;
   int m_ = 0;
+  const DragTerms* drag_ = nullptr;
+  double inv_scale_ = 1;          // goals and moves are measured in units of the sheet's size
+  int rows_goal_ = 0, rows_stay_ = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::Index analysed_nonzeros_ = -1;  // the pattern the factor was analysed for
 
@@ -162,6 +206,25 @@ class CreaseSolver {
       r[row] = wk * (theta - target[h]);
       const int ids[4] = {H.a, H.b, H.left, H.right};
       for (int q = 0; q < 4; ++q) put(row, ids[q], G.g[q], wk);
+    }
+    if (!drag_) return;
+    for (size_t k = 0; k < drag_->goals.size(); ++k) {
+      const CreaseGoal& g = drag_->goals[k];
+      const double wg = w.goal * g.weight * inv_scale_;
+      for (int c = 0; c < 3; ++c) {
+        const int row = rows_goal_ + 3 * int(k) + c;
+        r[row] = wg * (x[g.vertex][c] - g.target[c]);
+        put(row, g.vertex, Vec3::Unit(c), wg);
+      }
+    }
+    const double ws = w.stay * inv_scale_;
+    for (size_t v = 0; v < x.size(); ++v) {
+      if (col_[v] < 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int row = rows_stay_ + col_[v] + c;
+        r[row] = ws * (x[v][c] - drag_->stay[v][c]);
+        if (J) J->emplace_back(row, col_[v] + c, ws);
+      }
     }
   }
 
@@ -303,7 +366,39 @@ CreaseState flat_state(const CreaseSheet& sheet) {
 
 CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options) {
   if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
-  return CreaseSolver(sheet, state, options).run();
+  return CreaseSolver(sheet, state, options, centre_triangle(sheet)).run();
+}
+
+CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,
+                                    const CreaseDragOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
+  DragTerms terms{goals, state.position};
+  const std::vector<double> start_angles = state.angle;
+  CreaseSolveOptions so;
+  so.max_iterations = options.max_iterations;
+  // The soft solve: lengths and flat facets stiff, the goals pulling, every vertex held back a little.
+  CreaseSolver soft(sheet, state, so, options.hold_triangle, &terms);
+  CreaseSolveReport R = soft.drag(options);
+  // The hard constraints from there, holding the triangle the soft solve held. (Any other would keep
+  // the soft solve's small length errors in its own edges; without one, the damping fixes the rigid
+  // motion.)
+  const int hold = options.hold_triangle;
+  const CreaseState after_soft = state;
+  CreaseSolver hard(sheet, state, so, hold);
+  R = hard.project_drag(true, start_angles, R.iterations);
+  double diag = 0, moved = 0;
+  for (const Vec2& p : sheet.pattern) diag = std::max(diag, (p - sheet.pattern[0]).norm());
+  for (size_t v = 0; v < state.position.size(); ++v) moved = std::max(moved, (state.position[v] - after_soft.position[v]).norm());
+  if (!R.converged || moved > options.rigid_reach * diag) {
+    // No rigid state near (the sheet bent already, or the rigid state lies far from where the drag
+    // led): the facets keep the soft solve's bends, and only the lengths are met.
+    state = after_soft;
+    CreaseSolver bend(sheet, state, so, hold);
+    R = bend.project_drag(false, start_angles, R.iterations);
+  }
+  R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return R;
 }
 
 }  // namespace paperfold

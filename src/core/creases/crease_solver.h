@@ -48,6 +48,29 @@ CreaseState flat_state(const CreaseSheet& sheet);
 // result in it. The triangle nearest the pattern's centre stays where the start has it.
 CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options);
 
+// A drag of a folded crease sheet, as the studio's paper drag does it: grabbed vertices pulled toward
+// their targets (soft), every edge keeping its length and every facet flat (hard, where a rigid state
+// lies near; otherwise the facets bend as little as the pull makes them), creases turning freely from
+// their current angles, and the rest moving as little as it can from where the frame starts.
+struct CreaseGoal {
+  int vertex = -1;
+  Vec3 target = Vec3::Zero();
+  double weight = 1;  // against the others' (a pinned point: large)
+};
+
+struct CreaseDragOptions {
+  int hold_triangle = -1;   // a triangle that stays put (-1: none; the least motion fixes the sheet)
+  double stiffness = 10;    // lengths and flat facets against the goals in the soft solve
+  double stay_weight = 0.05;  // every vertex's move from the frame's start, per sheet size
+  int max_iterations = 100;  // per solve (soft, then hard)
+  double rigid_reach = 0.02;  // a rigid state this far (share of the sheet's size) from the soft one is not near
+};
+
+// Moves `state` (a solved state of `sheet`) toward `goals`; the report as for a fold (its crease
+// angle error is against the start's angles).
+CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,
+                                    const CreaseDragOptions& options = {});
+
 // The signed fold angle of a hinge at `position` (radians, valley positive, in (-π, π]).
 double hinge_angle(const Hinge& h, const std::vector<Vec3>& position);
 

@@ -4,6 +4,8 @@
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -102,10 +104,36 @@ std::string read_faces(const json& frame, int nv, std::vector<std::vector<int>>&
   return {};
 }
 
+// Vertices closer than `tolerance` (absolute) in the flat frame, and in the folded one where there is
+// one (a cut's two lips coincide flat but part when folded), are one: each vertex's representative
+// is the first vertex of its group.
+std::vector<int> merge_near_vertices(const std::vector<Vec3>& flat, const std::vector<Vec3>* folded, double tolerance) {
+  std::vector<int> rep(flat.size());
+  for (size_t v = 0; v < flat.size(); ++v) rep[v] = int(v);
+  if (!(tolerance > 0)) return rep;
+  std::map<std::pair<long long, long long>, std::vector<int>> grid;
+  auto cell = [&](double x) { return (long long)std::floor(x / tolerance); };
+  for (size_t v = 0; v < flat.size(); ++v) {
+    const long long cx = cell(flat[v].x()), cy = cell(flat[v].y());
+    for (long long dx = -1; dx <= 1 && rep[v] == int(v); ++dx)
+      for (long long dy = -1; dy <= 1 && rep[v] == int(v); ++dy) {
+        auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (int w : it->second)
+          if ((flat[w] - flat[v]).norm() <= tolerance && (!folded || ((*folded)[w] - (*folded)[v]).norm() <= 2 * tolerance)) {
+            rep[v] = rep[w];
+            break;
+          }
+      }
+    grid[{cx, cy}].push_back(int(v));
+  }
+  return rep;
+}
+
 }  // namespace
 
 namespace {
-SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source, FoldForm* form) {
+SceneLoad parse_fold_unguarded(const std::string& text, const std::string& source, FoldForm* form, double vertex_tolerance) {
   SceneLoad L;
   std::optional<json> parsed = parse_json(text, source, L.errors);
   if (!parsed) return L;
@@ -247,6 +275,20 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       return L;
     }
   }
+  // Vertices a rounding error apart are one (as Origami Simulator merges them), in the flat frame's
+  // share of its diagonal; an edge between two of them is dropped, and a repeated edge is read once
+  // (a border edge before a crease).
+  std::vector<int> rep;
+  {
+    Eigen::AlignedBox2d box;
+    for (const Vec3& p : flat_coords) box.extend(Vec2(p.x(), p.y()));
+    const double share = vertex_tolerance > 0 ? vertex_tolerance : kFoldVertexTolerance;
+    rep = merge_near_vertices(flat_coords, folded >= 0 && !unfolded ? &folded_coords : nullptr,
+                              box.isEmpty() ? 0.0 : share * box.diagonal().norm());
+  }
+  int merged = 0;
+  for (int v = 0; v < nv; ++v) merged += rep[v] != v;
+  std::map<std::pair<int, int>, size_t> edge_at;  // merged vertex pair -> its edge
   static const std::set<std::string> known{"B", "M", "V", "F", "U", "C", "J", "b", "m", "v", "f", "u", "c", "j"};
   std::map<int, std::vector<int>> border;  // vertex -> border neighbours
   int border_edges = 0;
@@ -268,14 +310,32 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
                                                               " is not one of B, M, V, F, U, C, J", int(e)));
       return L;
     }
-    if (A[e] == "B" || A[e] == "b") {
-      border[u].push_back(v);
-      border[v].push_back(u);
+    const int ru = rep[u], rv = rep[v];
+    if (ru == rv) continue;  // its ends merged
+    const bool is_border = A[e] == "B" || A[e] == "b";
+    const auto key = std::minmax(ru, rv);
+    if (auto it = edge_at.find(key); it != edge_at.end()) {
+      const bool first_border = A[it->second] == "B" || A[it->second] == "b";
+      if (!is_border || first_border) continue;
+      // A border edge repeats a crease: the border wins.
+      for (size_t k = 0; k < crease_edges.size(); ++k)
+        if (crease_edges[k][2] == int(it->second)) crease_edges.erase(crease_edges.begin() + long(k)), --k;
+    }
+    edge_at[key] = e;
+    if (is_border) {
+      border[ru].push_back(rv);
+      border[rv].push_back(ru);
       ++border_edges;
     } else if (A[e] != "C" && A[e] != "c") {
-      crease_edges.push_back({u, v, int(e)});
+      crease_edges.push_back({ru, rv, int(e)});
     }
   }
+  if (merged > 0)
+    L.warnings.push_back({Message::Severity::Warning, "vertex_tolerance",
+                          source + ": " + std::to_string(merged) + (merged == 1 ? " vertex" : " vertices") +
+                              " within the vertex tolerance (" + std::to_string(100 * (vertex_tolerance > 0 ? vertex_tolerance : kFoldVertexTolerance)) +
+                              " % of the diagonal) merged with a neighbour",
+                          -1});
   if (border_edges == 0) {
     L.errors.push_back(file_error(source, "no_border", "no border edges (edges_assignment \"B\")"));
     return L;
@@ -368,9 +428,9 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
 
 }  // namespace
 
-SceneLoad parse_fold(const std::string& text, const std::string& source, FoldForm* form) {
+SceneLoad parse_fold(const std::string& text, const std::string& source, FoldForm* form, double vertex_tolerance) {
   try {
-    return parse_fold_unguarded(text, source, form);
+    return parse_fold_unguarded(text, source, form, vertex_tolerance);
   } catch (const nlohmann::json::exception& e) {
     // A field of an unexpected type that no check above names (found by fuzzing): still a message.
     SceneLoad L;

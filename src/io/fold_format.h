@@ -22,7 +22,12 @@ struct FoldForm {
   std::vector<Vec3> folded;
   std::vector<std::vector<int>> faces;
 };
-SceneLoad parse_fold(const std::string& text, const std::string& source = "fold", FoldForm* form = nullptr);
+// Vertices closer than `vertex_tolerance` (a share of the flat frame's diagonal; <= 0:
+// kFoldVertexTolerance), in the flat frame and in the folded one, merge, with a `vertex_tolerance`
+// warning: files slightly off (a border vertex written twice) still close their border.
+inline constexpr double kFoldVertexTolerance = 1e-4;
+SceneLoad parse_fold(const std::string& text, const std::string& source = "fold", FoldForm* form = nullptr,
+                     double vertex_tolerance = 0);
 
 struct FoldExportOptions {
   bool join_flat_edges = false;  // other triangulation edges as "J" (join) instead of "F" (flat)

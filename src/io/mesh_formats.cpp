@@ -369,7 +369,7 @@ SceneLoad load_any_scene(const std::string& path, double vertex_tolerance) {
     L.errors.push_back({Message::Severity::Error, "cannot_open", path + ": cannot open the file", -1});
     return L;
   }
-  SceneLoad L = ext == "fold" ? parse_fold(text, path) : parse_svg_scene(text, path, vertex_tolerance);
+  SceneLoad L = ext == "fold" ? parse_fold(text, path, nullptr, vertex_tolerance) : parse_svg_scene(text, path, vertex_tolerance);
   if (L.scene && (L.scene->name.empty() || L.scene->name == path))
     L.scene->name = std::filesystem::path(path).stem().string();
   return L;

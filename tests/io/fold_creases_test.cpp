@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "core/creases/crease_pattern.h"
@@ -81,4 +82,36 @@ TEST(FoldCreases, AssignmentsAndAnglesReachTheExports) {
   int m2 = 0;
   for (const Crease& c : again.scene->creases) m2 += c.assignment == 'M';
   EXPECT_EQ(m2, given_m);
+}
+
+// A crease pattern whose border vertex is written twice, a rounding error apart: the two merge (a
+// `vertex_tolerance` warning), the border closes, and the pattern folds as the clean file does.
+// Farther apart than the tolerance, they stay two and the border is refused.
+TEST(FoldCreases, VerticesARoundingErrorApartMergeAndTheBorderCloses) {
+  auto file = [](double gap) {
+    const std::string g = std::to_string(gap);
+    return std::string(R"({"file_spec": 1.2, "vertices_coords": [[0,0],[1,0],[1,1],[0,1],[0.4,0.5],[1,)") + g +
+           R"(]], "edges_vertices": [[0,1],[5,2],[2,3],[3,0],[4,0],[4,1],[4,2],[4,3]],
+        "edges_assignment": ["B","B","B","B","M","M","V","M"], "edges_foldAngle": [0,0,0,0,-90,-90,90,-90]})";
+  };
+  const io::SceneLoad clean = io::parse_fold(std::regex_replace(file(0), std::regex(R"(\[5,2\])"), "[1,2]"), "clean");
+  ASSERT_TRUE(clean.ok()) << clean.errors[0].text;
+  const io::SceneLoad off = io::parse_fold(file(1e-7), "off");
+  ASSERT_TRUE(off.ok()) << off.errors[0].text;
+  bool warned = false;
+  for (const Message& m : off.warnings) warned |= m.code == "vertex_tolerance";
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(off.scene->pattern.size(), clean.scene->pattern.size());
+  EXPECT_EQ(off.scene->creases.size(), clean.scene->creases.size());
+  FoldOptions o;
+  o.fold_amount = 0.5;
+  const FoldResult a = fold(*clean.scene, o), b = fold(*off.scene, o);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(a.mesh.triangles.size(), b.mesh.triangles.size());
+  EXPECT_LT(b.stats.max_rel_edge_error, 1e-6);
+  const io::SceneLoad far = io::parse_fold(file(0.01), "far");
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.errors[0].code, "bad_border");
+  // A larger tolerance, as --crease-vertex-tolerance gives it, merges them too.
+  EXPECT_TRUE(io::parse_fold(file(0.01), "far", nullptr, 0.02).ok());
 }

@@ -173,18 +173,7 @@ void upload_mesh(App& a) {
 void upload_points(App& a) {
   std::vector<Vec3> anchors;
   for (const Anchor& k : a.scene.anchors) anchors.push_back(k.position);
-  // The contour where it is shown: the edited pose, an animation frame's, or a crease pattern's
-  // folded border (each pattern point where the crease solver put it).
-  std::vector<Vec3> contour = a.scene.contour;
-  if (a.have_result && a.result.crease_pattern.solved) {
-    const Scene& F = a.result.crease_pattern.folded_frame;
-    for (size_t i = 0, j = 0; i < contour.size() && j < F.pattern.size(); ++j)
-      if (F.pattern[j] == a.scene.pattern[i]) contour[i++] = F.contour[j];
-  }
-  const Timeline& T = a.timeline;
-  const bool frame = T.showing && T.animation && T.animation->contour_vertex.size() == contour.size();
-  if (frame)
-    for (size_t i = 0; i < contour.size(); ++i) contour[i] = T.frame.position[T.animation->contour_vertex[i]];
+  const std::vector<Vec3> contour = shown_contour(a);
   // Triangles where the sheet passes through itself (the full fold's, when it is the one shown).
   const FoldMesh& shown = shown_mesh(a);
   const bool full = a.have_result && &shown == &a.result.mesh;

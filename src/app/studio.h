@@ -212,6 +212,11 @@ void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int
 void layout_views(App& a);
 void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {});
 glm::vec2 project(const glm::mat4& vp, const Rect& r, const glm::vec3& p);
+// The contour where the sheet view shows it: the edited pose, an animation frame's, or a crease
+// pattern's folded border (each pattern point where the crease solver put it).
+std::vector<Vec3> shown_contour(const App& a);
+// Contour points on screen, in the pattern view or where the sheet view shows them (picking and box
+// selection use what is drawn).
 std::vector<Vec2> screen_points(const App& a, ViewId v);
 std::vector<Vec2> anchor_screen_points(const App& a, ViewId v);  // the scene's anchors, same view
 void ray3(const App& a, glm::vec2 m, glm::vec3& origin, glm::vec3& dir);

@@ -196,6 +196,19 @@ vec2 project(const mat4& vp, const Rect& r, const vec3& p) {
   return vec2(r.x + (ndc.x * 0.5f + 0.5f) * r.w, r.y + (0.5f - ndc.y * 0.5f) * r.h);
 }
 
+std::vector<Vec3> shown_contour(const App& a) {
+  std::vector<Vec3> contour = a.scene.contour;
+  if (a.have_result && a.result.crease_pattern.solved) {
+    const Scene& F = a.result.crease_pattern.folded_frame;
+    for (size_t i = 0, j = 0; i < contour.size() && j < F.pattern.size(); ++j)
+      if (F.pattern[j] == a.scene.pattern[i]) contour[i++] = F.contour[j];
+  }
+  const Timeline& T = a.timeline;
+  if (T.showing && T.animation && T.animation->contour_vertex.size() == contour.size())
+    for (size_t i = 0; i < contour.size(); ++i) contour[i] = T.frame.position[T.animation->contour_vertex[i]];
+  return contour;
+}
+
 std::vector<Vec2> screen_points(const App& a, ViewId v) {
   std::vector<Vec2> s;
   if (v == ViewId::Pattern) {
@@ -206,7 +219,7 @@ std::vector<Vec2> screen_points(const App& a, ViewId v) {
     }
   } else {
     mat4 vp = view_proj3(a, a.rect3.w / a.rect3.h);
-    for (const auto& p : a.scene.contour) {
+    for (const auto& p : shown_contour(a)) {
       vec2 q = project(vp, a.rect3, to_glm(p));
       s.emplace_back(q.x, q.y);
     }

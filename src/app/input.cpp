@@ -162,6 +162,7 @@ void handle_mouse(App& a) {
     a.scene.pattern = g.scene().pattern;
     a.scene.contour = g.scene().contour;
     a.scene.anchors = g.scene().anchors;
+    a.scene.creases = g.scene().creases;  // a crease drag's frame has the sheet's own creases
     const auto& idx = g.index_of_start();
     a.selection.points.clear();
     for (int i : a.drag.start_selection) a.selection.points.insert(idx[i]);

@@ -4,6 +4,7 @@
 
 #include <stb_image_write.h>
 #include <cstdio>
+#include <filesystem>
 
 namespace paperfold::app {
 
@@ -45,12 +46,21 @@ std::string screenshot(App& a, const std::string& path, int target, int scale) {
   return save_png(path, w, h, px);
 }
 
+std::string next_shot_path(const std::string& dir, int& counter) {
+  for (;;) {
+    char name[64];
+    std::snprintf(name, sizeof name, "paperfold-%03d.png", ++counter);
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return path;
+  }
+}
+
 void take_screenshot(App& a) {
-  char name[64];
-  std::snprintf(name, sizeof name, "paperfold-%03d.png", ++a.shot_counter);
-  std::string path = a.shot_dir + "/" + name;
+  const std::string path = next_shot_path(a.shot_dir, a.shot_counter);
   std::string err = screenshot(a, path, a.shot_target, a.shot_scale);
   a.last_shot = err.empty() ? "saved " + shown_path(path) : err;
+  set_status(a, err.empty() ? "screenshot saved to " + shown_path(path) : err, !err.empty());
 }
 
 }  // namespace paperfold::app

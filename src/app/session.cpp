@@ -44,6 +44,9 @@ std::uint64_t request_fold(App& a, bool draft) {
   return a.worker.submit(std::move(job));
 }
 
+// Everything the old scene had goes: its fold and what is drawn of it, creases, anchors, keyframes,
+// settings, pins, selection, undo history, messages and the image on the sheet. Folds asked for the
+// old scene that finish later are not shown (collect skips jobs older than this scene's first).
 void set_scene(App& a, const Scene& s, const std::string& path) {
   a.scene = s;
   a.timeline = {};
@@ -52,20 +55,32 @@ void set_scene(App& a, const Scene& s, const std::string& path) {
   std::snprintf(a.path_buffer, sizeof a.path_buffer, "%s", path.c_str());
   a.history = {};
   a.file_warnings.clear();
+  a.messages.clear();
   a.selection.clear();
   a.pinned.clear();
+  a.hovered = a.hovered_anchor = -1;
+  a.drag = {};
+  a.result = {};
+  a.level_mesh = {};
   a.have_result = false;
+  a.mesh_dirty = true;
+  a.points_key = {};
   a.stepper = {};
+  a.image.reset();
+  a.image_path.clear();
+  a.image_buffer[0] = 0;
+  a.uv_offset = glm::vec2(0.0f);
+  a.uv_scale = 1;
   a.settings_changed = false;
   a.saved_cursor = 0;
   update_unsaved(a);
-  request_fold(a);
+  a.scene_first_job = request_fold(a);
 }
 
 // Moves the result of the worker onto the screen; a failed fold keeps the last good mesh.
 void collect(App& a) {
   auto out = a.worker.take();
-  if (!out) return;
+  if (!out || out->id < a.scene_first_job) return;  // a fold of the scene that was open before
   if (!out->result.ok) {
     a.messages = a.file_warnings;
     a.messages.insert(a.messages.end(), out->result.errors.begin(), out->result.errors.end());
@@ -183,7 +198,13 @@ bool load_initial(App& a, const std::string& path, std::string& error) {
 // ends) leaves indices that no longer match: the selection is cleared and pins beyond the end dropped.
 void step_history(App& a, bool redo) {
   const size_t before = a.scene.pattern.size();
+  const std::vector<Keyframe> keys = a.scene.keyframes;
   if (!(redo ? a.history.redo(a.scene) : a.history.undo(a.scene))) return;
+  if (!same_keyframes(keys, a.scene.keyframes)) {
+    a.timeline.animation.reset();
+    a.timeline.key_pattern.clear();
+    if (a.timeline.showing) timeline_show(a, a.timeline.time);
+  }
   if (a.scene.pattern.size() != before) {
     a.selection.clear();
     for (auto it = a.pinned.begin(); it != a.pinned.end();) it = *it >= int(a.scene.pattern.size()) ? a.pinned.erase(it) : std::next(it);

@@ -115,6 +115,7 @@ struct App {
   Scene scene;                 // what the user edits
   Timeline timeline;
   std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
+  std::uint64_t scene_first_job = 0;  // the first fold asked for the open scene (older ones are not shown)
   bool fold_requested = false;  // a fold was asked for since the last frame was drawn
   std::string scene_path;      // where Save writes
   char path_buffer[512] = {0};
@@ -239,6 +240,10 @@ void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
 const SubdivisionTree& shown_tree(const App& a);
 void timeline_panel(App& a);
 void timeline_tick(App& a, double dt);
+// Sets (or replaces) the key at the timeline's time from the contour on screen (the shown frame
+// becomes the edited pose); one undo step unless `commit` is false (a recording drag's release is).
+void set_key(App& a, bool commit = true);
+void delete_key(App& a);  // the key nearest the timeline's time, one undo step
 void timeline_show(App& a, double t);     // shows the frame at t (folding the keyframes if needed)
 void timeline_record(App& a);             // a drag frame: a key at the current time, then 1/fps on
 void timeline_edited(App& a);             // the contour changed: the fold is shown again
@@ -251,6 +256,8 @@ void panel(App& a);
 // screenshot.cpp
 std::string save_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba);
 std::string screenshot(App& a, const std::string& path, int target, int scale);
+// The next paperfold-NNN.png in `dir` that does not exist yet (F12 never overwrites a file).
+std::string next_shot_path(const std::string& dir, int& counter);
 void take_screenshot(App& a);
 
 // window.cpp: the window's lifetime and one frame of the loop.

@@ -25,35 +25,6 @@ std::vector<Vec2>& key_pattern_of(App& a) {
 double span_start(const App& a) { return a.scene.keyframes.empty() ? 0 : a.scene.keyframes.front().time; }
 double span_end(const App& a) { return a.scene.keyframes.empty() ? 1 : a.scene.keyframes.back().time; }
 
-// Sets (or replaces, within half a frame) the key at the timeline's time from the edited contour.
-void set_key(App& a) {
-  conform_keyframes(a, key_pattern_of(a));
-  const double half = 0.5 / a.timeline.fps;
-  auto& keys = a.scene.keyframes;
-  auto it = std::find_if(keys.begin(), keys.end(), [&](const Keyframe& k) { return std::abs(k.time - a.timeline.time) <= half; });
-  if (it != keys.end()) {
-    it->contour = a.scene.contour;
-  } else {
-    Keyframe k{a.timeline.time, a.scene.contour};
-    keys.insert(std::upper_bound(keys.begin(), keys.end(), k.time, [](double t, const Keyframe& x) { return t < x.time; }), k);
-  }
-  key_pattern_of(a) = a.scene.pattern;
-  a.timeline.animation.reset();
-  a.unsaved = true;
-}
-
-void delete_key(App& a) {
-  auto& keys = a.scene.keyframes;
-  if (keys.empty()) return;
-  auto it = std::min_element(keys.begin(), keys.end(), [&](const Keyframe& x, const Keyframe& y) {
-    return std::abs(x.time - a.timeline.time) < std::abs(y.time - a.timeline.time);
-  });
-  keys.erase(it);
-  a.timeline.animation.reset();
-  a.unsaved = true;
-  if (keys.size() < 2) a.timeline.showing = false;
-}
-
 // Folds the keyframes when they changed; false (with the reason in timeline.error) when they cannot.
 bool ensure_animation(App& a) {
   Timeline& T = a.timeline;
@@ -68,6 +39,40 @@ bool ensure_animation(App& a) {
 }
 
 }  // namespace
+
+// Sets (or replaces, within half a frame) the key at the timeline's time from the contour on screen:
+// the frame shown at that time, which becomes the edited pose too (else the edited contour). One
+// undo step, or with `commit` false part of the drag that records it (its release is the step).
+void set_key(App& a, bool commit) {
+  const Scene before = a.scene;
+  if (a.timeline.showing) a.scene.contour = shown_contour(a);
+  conform_keyframes(a, key_pattern_of(a));
+  const double half = 0.5 / a.timeline.fps;
+  auto& keys = a.scene.keyframes;
+  auto it = std::find_if(keys.begin(), keys.end(), [&](const Keyframe& k) { return std::abs(k.time - a.timeline.time) <= half; });
+  if (it != keys.end()) {
+    it->contour = a.scene.contour;
+  } else {
+    Keyframe k{a.timeline.time, a.scene.contour};
+    keys.insert(std::upper_bound(keys.begin(), keys.end(), k.time, [](double t, const Keyframe& x) { return t < x.time; }), k);
+  }
+  key_pattern_of(a) = a.scene.pattern;
+  a.timeline.animation.reset();
+  if (commit) commit_edit(a, before, "set key");
+}
+
+void delete_key(App& a) {
+  auto& keys = a.scene.keyframes;
+  if (keys.empty()) return;
+  const Scene before = a.scene;
+  auto it = std::min_element(keys.begin(), keys.end(), [&](const Keyframe& x, const Keyframe& y) {
+    return std::abs(x.time - a.timeline.time) < std::abs(y.time - a.timeline.time);
+  });
+  keys.erase(it);
+  a.timeline.animation.reset();
+  commit_edit(a, before, "delete key");
+  if (keys.size() < 2) a.timeline.showing = false;
+}
 
 const SubdivisionTree& shown_tree(const App& a) {
   return a.timeline.showing && a.timeline.animation && a.timeline.animation->ok ? a.timeline.animation->base.tree : a.result.tree;
@@ -122,7 +127,7 @@ void timeline_edited(App& a) {
 
 void timeline_record(App& a) {
   timeline_edited(a);
-  set_key(a);
+  set_key(a, false);
   a.timeline.time += 1.0 / a.timeline.fps;
 }
 

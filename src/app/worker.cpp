@@ -67,16 +67,11 @@ void FoldWorker::loop() {
     }
     FoldOutput out;
     out.id = job.id;
-    const bool same = last && last->scene.pattern == job.scene.pattern && last->scene.contour == job.scene.contour &&
-                      last->options == job.options;
-    // A crease pattern refolds from the last state of the same pattern (the fold-amount slider).
+    // The same scene and options: the last result (stepping through levels). A crease pattern refolds
+    // from the last state of the same pattern (the fold-amount slider).
+    const bool same = last && same_geometry(last->scene, job.scene) && last->options == job.options;
     const bool same_pattern = last && last_result.crease_pattern.solved && last->scene.pattern == job.scene.pattern &&
-                              last->scene.creases.size() == job.scene.creases.size() &&
-                              std::equal(last->scene.creases.begin(), last->scene.creases.end(), job.scene.creases.begin(),
-                                         [](const Crease& x, const Crease& y) {
-                                           return x.pattern == y.pattern && x.assignment == y.assignment &&
-                                                  (x.angle == y.angle || (std::isnan(x.angle) && std::isnan(y.angle)));
-                                         });
+                              same_creases(last->scene.creases, job.scene.creases);
     out.result = same ? last_result
                       : fold(job.scene, job.options, same_pattern ? &last_result.crease_pattern.state : nullptr);
     if (out.result.ok && job.level >= 0 && job.level < out.result.depth) {

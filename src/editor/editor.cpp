@@ -105,13 +105,17 @@ const char* to_string(DragMode m) {
 EditCommand diff_command(const std::string& label, const Scene& before, const Scene& after) {
   EditCommand c;
   c.label = label;
-  auto same = [](const std::vector<Anchor>& x, const std::vector<Anchor>& y) {
-    if (x.size() != y.size()) return false;
-    for (size_t k = 0; k < x.size(); ++k)
-      if (x[k].pattern != y[k].pattern || x[k].position != y[k].position) return false;
-    return true;
-  };
-  if (!same(before.anchors, after.anchors)) {
+  if (!same_creases(before.creases, after.creases)) {
+    c.creases = true;
+    c.creases_before = before.creases;
+    c.creases_after = after.creases;
+  }
+  if (!same_keyframes(before.keyframes, after.keyframes)) {
+    c.keyframes = true;
+    c.keyframes_before = before.keyframes;
+    c.keyframes_after = after.keyframes;
+  }
+  if (!same_anchors(before.anchors, after.anchors)) {
     c.anchors = true;
     c.anchors_before = before.anchors;
     c.anchors_after = after.anchors;
@@ -148,6 +152,8 @@ bool History::undo(Scene& s) {
   if (!can_undo()) return false;
   const EditCommand& c = commands_[--cursor_];
   if (c.anchors) s.anchors = c.anchors_before;
+  if (c.creases) s.creases = c.creases_before;
+  if (c.keyframes) s.keyframes = c.keyframes_before;
   if (c.whole) {
     s.pattern = c.pattern_before;
     s.contour = c.contour_before;
@@ -164,6 +170,8 @@ bool History::redo(Scene& s) {
   if (!can_redo()) return false;
   const EditCommand& c = commands_[cursor_++];
   if (c.anchors) s.anchors = c.anchors_after;
+  if (c.creases) s.creases = c.creases_after;
+  if (c.keyframes) s.keyframes = c.keyframes_after;
   if (c.whole) {
     s.pattern = c.pattern_after;
     s.contour = c.contour_after;

@@ -136,3 +136,92 @@ TEST(Session, AFoldFilesWarningsAreSaidAndStayAfterTheFoldAndItsCreasesAreKept) 
 }
 
 }  // namespace
+
+namespace session_switch {
+
+// Everything a user sees of a scene, to compare one opened after another with one opened fresh.
+void expect_same_studio(const App& a, const App& b) {
+  EXPECT_TRUE(same_geometry(a.scene, b.scene));
+  EXPECT_EQ(a.scene.name, b.scene.name);
+  EXPECT_TRUE(same_keyframes(a.scene.keyframes, b.scene.keyframes));
+  EXPECT_TRUE(a.options == b.options);
+  ASSERT_EQ(a.have_result, b.have_result);
+  EXPECT_EQ(a.result.mesh.position.size(), b.result.mesh.position.size());
+  EXPECT_EQ(a.result.mesh.triangles.size(), b.result.mesh.triangles.size());
+  EXPECT_EQ(a.result.prescribed_creases, b.result.prescribed_creases);
+  EXPECT_EQ(a.result.straight_folds, b.result.straight_folds);
+  EXPECT_EQ(a.messages.size(), b.messages.size());
+  EXPECT_EQ(a.selection.points, b.selection.points);
+  EXPECT_EQ(a.pinned, b.pinned);
+  EXPECT_EQ(a.history.size(), b.history.size());
+  EXPECT_EQ(a.unsaved, b.unsaved);
+  EXPECT_EQ(a.image_path, b.image_path);
+  EXPECT_EQ(a.timeline.showing, b.timeline.showing);
+}
+
+TEST(Session, SwitchingScenesReplacesEverythingTheOldOneHad) {
+  // A scene with creases, pins, a selection, an edit, an image and a shown animation frame, then
+  // another example: the studio is as if that example had been opened first.
+  for (const char* second : {"accordion.json", "rolling-cylinder.json", "miura-ori.json"}) {
+    App a;
+    open_example(a, "creased-accordion.json");
+    settle(a);
+    ASSERT_TRUE(a.have_result);
+    a.pinned = {1, 2};
+    a.selection.click(3, false);
+    a.image_path = "paper.png";
+    const Scene before = a.scene;
+    a.scene.contour[0] += Vec3(0, 0, 0.05);
+    commit_edit(a, before, "drag");
+    request_fold(a);  // in flight when the next scene opens
+    open_example(a, second);
+    settle(a);
+    App b;
+    open_example(b, second);
+    settle(b);
+    SCOPED_TRACE(second);
+    expect_same_studio(a, b);
+  }
+}
+
+TEST(Session, SetKeyStoresTheFrameOnScreenAsOneUndoStep) {
+  App a;
+  open_example(a, "rolling-cylinder.json");
+  settle(a);
+  ASSERT_GE(a.scene.keyframes.size(), 2u);
+  const std::vector<Keyframe> keys = a.scene.keyframes;
+  const double t = 0.574 * (keys.back().time - keys.front().time) + keys.front().time;
+  timeline_show(a, t);
+  ASSERT_TRUE(a.timeline.showing);
+  const std::vector<Vec3> shown = shown_contour(a);
+  EXPECT_NE(shown, a.scene.contour) << "the frame at t is not the edited pose";
+  set_key(a);
+  auto at = std::find_if(a.scene.keyframes.begin(), a.scene.keyframes.end(), [&](const Keyframe& k) { return std::abs(k.time - t) < 1e-9; });
+  ASSERT_NE(at, a.scene.keyframes.end());
+  EXPECT_EQ(at->contour, shown) << "the key is the contour the user saw";
+  EXPECT_EQ(a.scene.contour, shown) << "and the contour points stay on the sheet";
+  EXPECT_TRUE(a.unsaved);
+  EXPECT_EQ(a.history.size(), 1u);
+  step_history(a, false);
+  EXPECT_TRUE(same_keyframes(a.scene.keyframes, keys)) << "undo takes the key back";
+  EXPECT_FALSE(a.unsaved);
+  step_history(a, true);
+  EXPECT_EQ(a.scene.keyframes.size(), keys.size() + 1);
+  delete_key(a);
+  EXPECT_EQ(a.scene.keyframes.size(), keys.size());
+  EXPECT_EQ(a.history.size(), 2u);
+  settle(a);
+}
+
+TEST(Session, AScreenshotNeverOverwritesAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pf_shots_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "paperfold-001.png") << "an earlier run's";
+  std::ofstream(dir / "paperfold-002.png") << "another";
+  int counter = 0;
+  const std::string next = next_shot_path(dir.string(), counter);
+  EXPECT_EQ(std::filesystem::path(next).filename(), "paperfold-003.png");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace session_switch

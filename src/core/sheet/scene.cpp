@@ -39,6 +39,28 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 
 }  // namespace
 
+bool same_creases(const std::vector<Crease>& a, const std::vector<Crease>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Crease& x, const Crease& y) {
+    return x.pattern == y.pattern && x.assignment == y.assignment &&
+           (x.angle == y.angle || (std::isnan(x.angle) && std::isnan(y.angle)));
+  });
+}
+
+bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const Anchor& x, const Anchor& y) { return x.pattern == y.pattern && x.position == y.position; });
+}
+
+bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const Keyframe& x, const Keyframe& y) { return x.time == y.time && x.contour == y.contour; });
+}
+
+bool same_geometry(const Scene& a, const Scene& b) {
+  return a.pattern == b.pattern && a.contour == b.contour && same_creases(a.creases, b.creases) &&
+         same_anchors(a.anchors, b.anchors);
+}
+
 double signed_area(const std::vector<Vec2>& p) {
   double a = 0;
   for (size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);

@@ -55,6 +55,13 @@ struct Validation {
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
 
+// Equality of a scene's parts (a crease's missing angle, NaN, equals another missing one).
+bool same_creases(const std::vector<Crease>& a, const std::vector<Crease>& b);
+bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b);
+bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>& b);
+// What a fold reads of a scene besides its settings: pattern, contour, creases and anchors.
+bool same_geometry(const Scene& a, const Scene& b);
+
 // Signed area of the pattern polygon (positive when counter-clockwise).
 double signed_area(const std::vector<Vec2>& polygon);
 

@@ -22,9 +22,10 @@ vec3 colormap(float t) {  // blue -> cyan -> yellow -> red
 }
 
 vec3 level_color(int level) {
-  // Green, olive, brown, orange, violet: none of them is a crease colour (red, blue), the stretched
-  // edges' magenta, the new folds' yellow, the hover's cyan or the grey of splits that are no crease.
-  static const vec3 palette[5] = {{0.1f, 0.6f, 0.2f}, {0.5f, 0.5f, 0.0f}, {0.55f, 0.3f, 0.1f}, {0.95f, 0.55f, 0.1f},
+  // Green, lime, teal, orange, violet: none of them is a crease colour (red, blue), the stretched
+  // edges' magenta, the new folds' yellow, the hover's cyan, the crossings' brown or the grey of
+  // splits that are no crease.
+  static const vec3 palette[5] = {{0.1f, 0.6f, 0.2f}, {0.45f, 0.6f, 0.0f}, {0.0f, 0.45f, 0.45f}, {0.95f, 0.55f, 0.1f},
                                   {0.5f, 0.35f, 0.75f}};
   return palette[((level % 5) + 5) % 5];
 }

@@ -32,7 +32,14 @@ std::string report_json(const FoldResult& R, const FoldMesh& mesh, int level) {
   j["curved_creases"] = R.curved_creases;
   j["polished"] = full && R.polished;
   j["preferred_intersection_free"] = full && R.preferred_intersection_free;
-  j["self_intersections"] = full ? R.self_intersections : find_self_intersections(mesh, &R.tree).pairs;
+  if (full) {
+    j["self_intersections"] = R.self_intersections;
+    j["stacked_layer_pairs"] = R.stacked_layer_pairs;
+  } else {
+    const SelfIntersections si = find_self_intersections(mesh, &R.tree);
+    j["self_intersections"] = si.pairs;
+    j["stacked_layer_pairs"] = si.stacked_layer_pairs;
+  }
   // A crease pattern folded by the crease solver (null otherwise): the fold amount, how far the
   // driven creases are from fold_amount × their angles (degrees, rms), the largest bend of a facet
   // (degrees; 0 for a rigid state) and whether the hard constraints were met.

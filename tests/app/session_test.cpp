@@ -107,7 +107,7 @@ TEST(Session, SavedAndMadeValidSayWhereAndWhat) {
 TEST(Colours, LevelColoursAvoidTheColoursThatMeanSomethingElse) {
   for (int level = 0; level < 10; ++level) {
     const glm::vec3 c = level_color(level);
-    for (const glm::vec3& other : {kMountain, kValley, kStretched, kNewFold, kHovered, glm::vec3(0.55f)})
+    for (const glm::vec3& other : {kMountain, kValley, kStretched, kNewFold, kHovered, kCrossing, glm::vec3(0.55f)})
       EXPECT_GT(glm::length(c - other), 0.25f) << "level " << level;
   }
   EXPECT_GT(glm::length(kHovered - kNewFold), 0.5f) << "a hovered point is not a new fold";

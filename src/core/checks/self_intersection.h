@@ -9,8 +9,12 @@
 namespace paperfold {
 
 struct SelfIntersections {
-  int pairs = 0;              // intersecting pairs of triangles with no vertex in common: the sheet
-                              // passes through (or lies on) itself
+  int pairs = 0;              // intersecting pairs of triangles with no vertex in common that are not
+                              // stacked layers: the sheet passes through itself
+  int stacked_layer_pairs = 0;  // overlapping pairs in one plane (a flat fold's layers): touching,
+                                // not crossing
+  int touching_pairs = 0;     // pairs that meet from one side (an edge or a corner on the other's
+                              // face, as where folded layers rest on each other): not crossing
   int neighbour_pairs = 0;    // pairs around a shared vertex whose boxes overlap (not tested)
   std::vector<int> triangles; // every triangle of `pairs`, ascending
 };

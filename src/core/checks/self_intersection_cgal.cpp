@@ -179,6 +179,34 @@ SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTr
       if (apart(na.cross(ea[k])) || apart(nb.cross(eb[k]))) return true;
     return false;
   };
+  // Layers: two triangles in one plane (parallel within 1e-7 rad, every vertex within 1e-7 of the
+  // sheet's size of the other's plane) overlap without crossing: a flat fold's stacked layers.
+  auto stacked = [&](const Tri& A, const Tri& B) {
+    const Vec3 a0 = M.position[A[0]], b0 = M.position[B[0]];
+    const Vec3 na = (M.position[A[1]] - a0).cross(M.position[A[2]] - a0), nb = (M.position[B[1]] - b0).cross(M.position[B[2]] - b0);
+    const double la = na.norm(), lb = nb.norm();
+    if (!(la > 0 && lb > 0) || na.cross(nb).norm() > 1e-7 * la * lb) return false;
+    const double tol = 1e-7 * size;
+    for (int v : B)
+      if (std::abs(na.dot(M.position[v] - a0)) > tol * la) return false;
+    for (int v : A)
+      if (std::abs(nb.dot(M.position[v] - b0)) > tol * lb) return false;
+    return true;
+  };
+  // True when `A` has vertices clearly on both sides of `B`'s plane. Two triangles cross (the sheet
+  // passes through itself) only when each straddles the other's plane; otherwise they touch, along
+  // a fold line or at a point, from one side.
+  auto straddles = [&](const Tri& A, const Tri& B) {
+    const Vec3 b0 = M.position[B[0]];
+    const Vec3 nb = (M.position[B[1]] - b0).cross(M.position[B[2]] - b0);
+    const double tol = 1e-9 * size * nb.norm();
+    bool above = false, below = false;
+    for (int v : A) {
+      const double h = nb.dot(M.position[v] - b0);
+      above |= h > tol, below |= h < -tol;
+    }
+    return above && below;
+  };
   std::vector<char> hit(nt, 0);
   auto report = [&](const Box& x, const Box& y) {
     const int ia = x.info(), ib = y.info();
@@ -192,6 +220,14 @@ SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTr
     if (separated(A, B)) return;
     const K::Triangle_3 ta(point(A[0]), point(A[1]), point(A[2])), tb(point(B[0]), point(B[1]), point(B[2]));
     if (ta.is_degenerate() || tb.is_degenerate() || !CGAL::do_intersect(ta, tb)) return;
+    if (stacked(A, B)) {
+      ++out.stacked_layer_pairs;
+      return;
+    }
+    if (!straddles(A, B) || !straddles(B, A)) {
+      ++out.touching_pairs;
+      return;
+    }
     ++out.pairs;
     hit[ia] = hit[ib] = 1;
   };

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <array>
 
 #include "core/examples/examples.h"
 #include "core/fold.h"
@@ -85,4 +86,33 @@ TEST(SelfIntersection, GroupedSearchFindsWhatThePlainSearchFinds) {
     EXPECT_EQ(fast.triangles, plain.triangles) << c.scene.name;
     EXPECT_GE(fast.pairs, c.expected_min) << c.scene.name;
   }
+}
+
+// Two triangles with no vertex in common, placed by hand: stacked in one plane (a flat fold's layers),
+// one resting edge-on on the other (a 90° fold's panel on the sheet), and one through the other.
+TEST(SelfIntersection, LayersAndContactsAreToldApartFromCrossings) {
+  auto pair = [](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
+    FoldMesh M;
+    for (const Vec3& x : a) M.position.push_back(x);
+    for (const Vec3& x : b) M.position.push_back(x);
+    for (const Vec3& x : M.position) M.pattern.emplace_back(x.x(), x.y());
+    M.triangles = {{0, 1, 2}, {3, 4, 5}};
+    return find_self_intersections(M);
+  };
+  const std::array<Vec3, 3> base{Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0)};
+  const SelfIntersections layers = pair(base, {Vec3(0.2, 0.2, 1e-12), Vec3(1.2, 0.2, 0), Vec3(0.2, 1.2, -1e-12)});
+  EXPECT_EQ(layers.pairs, 0);
+  EXPECT_EQ(layers.stacked_layer_pairs, 1);
+  const SelfIntersections resting = pair(base, {Vec3(0.2, 0.2, 0), Vec3(1.2, 0.2, 0), Vec3(0.7, 0.2, 1)});
+  EXPECT_EQ(resting.pairs, 0);
+  EXPECT_EQ(resting.touching_pairs, 1);
+  const SelfIntersections corner = pair(base, {Vec3(0.5, 0.5, 0), Vec3(1.5, 3, 1), Vec3(-1, 3, 1)});
+  EXPECT_EQ(corner.pairs, 0) << "a corner on the face, the rest above it";
+  const SelfIntersections through = pair(base, {Vec3(0.2, 0.2, -0.5), Vec3(1.2, 0.2, -0.5), Vec3(0.7, 0.2, 1)});
+  EXPECT_EQ(through.pairs, 1);
+  EXPECT_EQ(through.triangles, (std::vector<int>{0, 1}));
+  // A flat sheet folded by 180° twice: three layers in one plane, none crossing.
+  const FoldResult R = fold(zigzag(180), {});
+  ASSERT_TRUE(R.ok);
+  EXPECT_EQ(R.self_intersections, 0);
 }

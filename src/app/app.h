@@ -11,7 +11,7 @@ struct ViewArgs {
   std::string screenshot;  // PNG path
   int level = -1;
   std::string size = "1400x900";  // the whole panel fits (the studio opens at 1400x820)
-  std::string camera = "iso";
+  std::string camera = "sheet";  // the studio's: above the sheet's mean plane, tilted 30 degrees
   int scale = 1;
   int bench_drag = 0;       // > 0: time this many simulated drag frames (fold + upload + draw) and print the median
   bool full_folds = false;  // --bench-drag with every fold option (not the studio's drag drafts)

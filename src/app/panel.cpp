@@ -1,6 +1,8 @@
 // The studio's panel (Dear ImGui): scene, edit, levels, display, fold options, statistics, messages,
 // screenshots; and the unsaved-changes prompt.
 #include "app/studio.h"
+
+#include <filesystem>
 #include "core/creases/crease_pattern.h"
 
 
@@ -155,6 +157,43 @@ void unsaved_prompt(App& a) {
   }
 }
 
+// A file's message starts with the file's path: the panel names the file alone (the Scene section
+// shows the path).
+std::string panel_text(const std::string& text) {
+  const size_t colon = text.find(": ");
+  if (colon == std::string::npos || text.find('/') >= colon) return text;
+  return std::filesystem::path(text.substr(0, colon)).filename().string() + text.substr(colon);
+}
+
+// Warnings and errors of the sheet on screen (each with "show" when it names a point or an edge), then
+// the last action's result: in a bounded area that scrolls, so the panel keeps its size whatever a
+// file says.
+void message_area(App& a) {
+  if (a.messages.empty() && a.status.empty()) return;
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  ImGui::BeginChild("##messages", ImVec2(0, 4.4f * line), false);
+  for (size_t k = 0; k < a.messages.size(); ++k) {
+    const Message& m = a.messages[k];
+    if (m.index >= 0 && m.index < int(a.scene.contour.size())) {
+      ImGui::PushID(int(k));
+      if (ImGui::SmallButton("show")) show_message(a, m);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame contour point %d and turn the error colours on", m.index);
+      ImGui::PopID();
+      ImGui::SameLine();
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1)
+                                                                                : ImVec4(0.7f, 0.45f, 0, 1));
+    ImGui::TextWrapped("%s", panel_text(m.text).c_str());
+    ImGui::PopStyleColor();
+  }
+  if (!a.status.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, a.status_error ? ImVec4(0.85f, 0.1f, 0.1f, 1) : ImGui::GetStyle().Colors[ImGuiCol_Text]);
+    ImGui::TextWrapped("%s", a.status.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::EndChild();
+}
+
 void panel(App& a) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(a.height)));
@@ -254,21 +293,11 @@ void panel(App& a) {
     ImGui::Checkbox("draft while dragging", &a.draft_while_dragging);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Fold with straight folds only during a drag (fast), with every option on release.");
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("%zu selected, %zu pinned. Drag points; hold X, Y or Z to move along that axis.",
-                       a.selection.points.size(), a.pinned.size());
-    ImGui::PopStyleColor();
-    if (a.hovered_anchor >= 0 && a.hovered_anchor < int(a.scene.anchors.size())) {
-      const Anchor& k = a.scene.anchors[a.hovered_anchor];
-      ImGui::TextWrapped("anchor %d: pattern (%.4g, %.4g), 3D (%.4g, %.4g, %.4g)", a.hovered_anchor, k.pattern.x(), k.pattern.y(),
-                         k.position.x(), k.position.y(), k.position.z());
-    } else if (a.hovered >= 0 && a.hovered < int(a.scene.contour.size())) {
-      const Vec2& p = a.scene.pattern[a.hovered];
-      const Vec3& q = a.scene.contour[a.hovered];
-      ImGui::TextWrapped("point %d: pattern (%.4g, %.4g), 3D (%.4g, %.4g, %.4g)", a.hovered, p.x(), p.y(), q.x(), q.y(), q.z());
-    } else {
-      ImGui::TextDisabled("hover a point for its index and position");
-    }
+    // The point under the cursor has its own tooltip (index and position), so one line says the rest.
+    ImGui::TextDisabled("%zu selected, %zu pinned; X, Y or Z keeps to an axis", a.selection.points.size(), a.pinned.size());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Drag points in either view. Hold X, Y or Z while dragging in the sheet view to move along that axis.\n"
+                        "Shift-click adds to the selection; drag on empty space to select with a box.");
   }
   {
     const std::string title = a.scene.keyframes.empty() ? std::string("Animation")
@@ -276,7 +305,8 @@ void panel(App& a) {
     if (ImGui::CollapsingHeader((title + "###animation").c_str(), a.scene.keyframes.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
       timeline_panel(a);
   }
-  if (ImGui::CollapsingHeader("Levels", ImGuiTreeNodeFlags_DefaultOpen)) {
+  // The recursion's levels, when it has any (a crease pattern's solved sheet is one piece).
+  if (a.stepper.depth > 0 && ImGui::CollapsingHeader("Levels", ImGuiTreeNodeFlags_DefaultOpen)) {
     int level = a.stepper.level;
     if (ImGui::SliderInt("level", &level, 0, std::max(0, a.stepper.depth))) a.stepper.level = level;
     if (ImGui::Button("< prev")) a.stepper.previous();
@@ -320,23 +350,25 @@ void panel(App& a) {
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(kValley.r, kValley.g, kValley.b, 1), "valley");
       ImGui::SameLine();
-      ImGui::TextDisabled("creases");
-      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-      ImGui::TextWrapped("pattern view: the scene's creases in mountain and valley colours; the method's fold lines take a colour per level; thin grey ones are no crease; a light core marks a curved fold");
-      if (!a.scene.anchors.empty()) ImGui::TextWrapped("white points: the scene's %zu anchors", a.scene.anchors.size());
-      ImGui::PopStyleColor();
+      ImGui::TextDisabled("creases%s (?)", a.scene.anchors.empty() ? "" : ", white points: anchors");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Pattern view: the scene's creases in mountain and valley colours; the method's fold lines\n"
+                          "take a colour per level; thin grey ones are no crease; a light core marks a curved fold.\n"
+                          "White points are the scene's anchors: inside points held in 3D.");
     }
     if (a.have_result && a.result.self_intersections > 0)
       ImGui::TextColored(ImVec4(kCrossing.r, kCrossing.g, kCrossing.b, 1), "passes through itself: %d triangle pairs",
                          a.result.self_intersections);
-    ImGui::TextColored(ImVec4(kStretched.r, kStretched.g, kStretched.b, 1), "stretched contour edge:");
     float flag_pct = 100 * a.flag_tolerance;
-    if (ImGui::SliderFloat("off by more than", &flag_pct, 0.1f, 20.0f, "%.1f %%", ImGuiSliderFlags_Logarithmic))
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(kStretched.r, kStretched.g, kStretched.b, 1));
+    if (ImGui::SliderFloat("edges flagged", &flag_pct, 0.1f, 20.0f, "off by %.1f %%", ImGuiSliderFlags_Logarithmic))
       a.flag_tolerance = flag_pct / 100;
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("contour edges whose 3D length is off their pattern length by more than this turn magenta");
     ImGui::Checkbox("##grid", &a.show_grid);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("grid lines on the sheet");
     ImGui::SameLine();
-    ImGui::SliderFloat("grid", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("grid spacing", &a.grid_spacing, 0.01f, 1.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
     const float load = ImGui::CalcTextSize("Load image").x + 2 * ImGui::GetStyle().FramePadding.x;
     const float none = a.image.get() ? ImGui::CalcTextSize("No image").x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x : 0;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - load - none - ImGui::GetStyle().ItemSpacing.x);
@@ -391,32 +423,19 @@ void panel(App& a) {
       ImGui::TextWrapped("area ratio %.4f, fold %.2f ms", s.area_ratio, a.result.time_ms);
   }
   if (a.worker.busy()) ImGui::TextColored(ImVec4(0.2f, 0.5f, 0.9f, 1), "folding... %c", "|/-\\"[int(ImGui::GetTime() * 8) % 4]);
-  // Warnings and errors of the sheet on screen, each with "show" when it names a point or an edge.
-  for (size_t k = 0; k < a.messages.size(); ++k) {
-    const Message& m = a.messages[k];
-    if (m.index >= 0 && m.index < int(a.scene.contour.size())) {
-      ImGui::PushID(int(k));
-      if (ImGui::SmallButton("show")) show_message(a, m);
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame contour point %d and turn the error colours on", m.index);
-      ImGui::PopID();
-      ImGui::SameLine();
-    }
-    ImGui::PushStyleColor(ImGuiCol_Text, m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1)
-                                                                                : ImVec4(0.7f, 0.45f, 0, 1));
-    ImGui::TextWrapped("%s", m.text.c_str());
-    ImGui::PopStyleColor();
-  }
-  if (!a.status.empty()) {
-    if (a.status_error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.85f, 0.1f, 0.1f, 1));
-    ImGui::TextWrapped("%s", a.status.c_str());
-    if (a.status_error) ImGui::PopStyleColor();
-  }
+  message_area(a);
   if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::Combo("of", &a.shot_target, "window\0pattern view\0sheet view\0");
-    ImGui::Combo("scale", &a.shot_scale, "1x\0" "1x\0" "2x\0" "2x\0" "4x\0");
-    if (a.shot_scale == 0) a.shot_scale = 1;
     if (ImGui::Button("Save PNG (F12)")) take_screenshot(a);
-    if (!a.last_shot.empty()) ImGui::TextWrapped("%s", a.last_shot.c_str());
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.5f);
+    ImGui::Combo("##shot_of", &a.shot_target, "whole window\0pattern view\0sheet view\0");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::Combo("##shot_scale", &a.shot_scale, "at 1x\0at 1x\0at 2x\0at 2x\0at 4x\0");
+    if (a.shot_scale == 0) a.shot_scale = 1;
+    ImGui::TextDisabled("into %s", shown_path(a.shot_dir).c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(PAPERFOLD_SHOT_DIR sets the folder; files are never overwritten)",
+                                                  a.last_shot.empty() ? "no screenshot yet" : a.last_shot.c_str());
   }
   ImGui::PopItemWidth();
   a.panel_content_height = ImGui::GetCursorPosY() + ImGui::GetScrollY();

@@ -139,7 +139,7 @@ int run_view(const ViewArgs& args) {
     request_fold(a);
   }
   if (!set_camera(a, args.camera)) {
-    std::cerr << "paperfold: unknown --camera '" << args.camera << "' (front, back, left, right, top, iso, or yaw,pitch in degrees)\n";
+    std::cerr << "paperfold: unknown --camera '" << args.camera << "' (sheet, front, back, left, right, top, iso, or yaw,pitch in degrees)\n";
     return 2;
   }
   const Camera3D chosen = a.cam3;
@@ -184,9 +184,10 @@ int run_view(const ViewArgs& args) {
       return 2;
     }
   }
-  frame_all(a);
   a.cam3.yaw = chosen.yaw;
   a.cam3.pitch = chosen.pitch;
+  layout_views(a);  // the views' sizes, which framing needs
+  frame_all(a);
   for (int i = 0; i < 3; ++i) {
     frame(a);
     if (i < 2) glfwSwapBuffers(a.window);

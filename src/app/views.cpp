@@ -13,11 +13,19 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 
+// What the sheet view shows: the mesh on screen and the contour where it is drawn.
+std::vector<Vec3> shown_points(const App& a) {
+  std::vector<Vec3> x = shown_contour(a);
+  if (a.have_result) {
+    const FoldMesh& m = shown_mesh(a);
+    x.insert(x.end(), m.position.begin(), m.position.end());
+  }
+  return x;
+}
+
 Eigen::AlignedBox3d bounds3(const App& a) {
   Eigen::AlignedBox3d b;
-  for (const auto& p : a.scene.contour) b.extend(p);
-  if (a.have_result)
-    for (const auto& p : a.result.mesh.position) b.extend(p);
+  for (const auto& p : shown_points(a)) b.extend(p);
   return b;
 }
 
@@ -41,14 +49,35 @@ mat4 view_proj2(const App& a, float aspect) {
   return glm::ortho(a.cam2.center.x - w, a.cam2.center.x + w, a.cam2.center.y - h, a.cam2.center.y + h, -10.0f, 10.0f);
 }
 
+// The sheet view keeps its direction and fills with the sheet: the target at the middle of the
+// sheet's extent across the view, the distance the least at which every shown point is inside the
+// view with a small margin. The pattern view fits the pattern's box.
 void frame_all(App& a) {
-  auto b = bounds3(a);
-  if (!b.isEmpty()) {
-    a.cam3.target = to_glm(b.center());
-    // The bounding sphere fits the narrower of the view's two fields of view (40 degrees vertical).
-    const float aspect = a.rect3.w / std::max(1.0f, a.rect3.h);
-    const float half = std::min(glm::radians(20.0f), std::atan(aspect * std::tan(glm::radians(20.0f))));
-    a.cam3.distance = std::max(0.1f, 1.1f * 0.5f * float(b.diagonal().norm()) / std::sin(half));
+  const std::vector<Vec3> pts = shown_points(a);
+  if (!pts.empty()) {
+    const vec3 dir(std::cos(a.cam3.pitch) * std::cos(a.cam3.yaw), std::cos(a.cam3.pitch) * std::sin(a.cam3.yaw),
+                   std::sin(a.cam3.pitch));
+    vec3 side = glm::cross(-dir, vec3(0, 0, 1));
+    side = glm::length(side) > 1e-6f ? glm::normalize(side) : vec3(1, 0, 0);
+    const vec3 up = glm::cross(side, -dir);
+    const float margin = 0.92f;
+    const float tan_v = std::tan(glm::radians(20.0f)) * margin;
+    const float tan_h = tan_v * a.rect3.w / std::max(1.0f, a.rect3.h);
+    float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f, lo_z = 1e30f, hi_z = -1e30f;
+    for (const Vec3& p : pts) {
+      const vec3 q = to_glm(p);
+      lo_x = std::min(lo_x, glm::dot(q, side)), hi_x = std::max(hi_x, glm::dot(q, side));
+      lo_y = std::min(lo_y, glm::dot(q, up)), hi_y = std::max(hi_y, glm::dot(q, up));
+      lo_z = std::min(lo_z, glm::dot(q, dir)), hi_z = std::max(hi_z, glm::dot(q, dir));
+    }
+    a.cam3.target = side * (0.5f * (lo_x + hi_x)) + up * (0.5f * (lo_y + hi_y)) + dir * (0.5f * (lo_z + hi_z));
+    float distance = 0;
+    for (const Vec3& p : pts) {
+      const vec3 q = to_glm(p) - a.cam3.target;
+      const float z = glm::dot(q, dir);
+      distance = std::max({distance, z + std::abs(glm::dot(q, side)) / tan_h, z + std::abs(glm::dot(q, up)) / tan_v});
+    }
+    a.cam3.distance = std::max(1e-3f, distance);
   }
   Eigen::AlignedBox2d p;
   for (const auto& q : a.scene.pattern) p.extend(q);

@@ -55,6 +55,9 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsLight();
+  // Slider grabs see-through, so the value under them stays readable.
+  ImGui::GetStyle().Colors[ImGuiCol_SliderGrab].w = 0.35f;
+  ImGui::GetStyle().Colors[ImGuiCol_SliderGrabActive].w = 0.5f;
   ImGui_ImplGlfw_InitForOpenGL(a.window, true);
   glfwSetScrollCallback(a.window, on_scroll);
   glfwSetKeyCallback(a.window, on_key);
@@ -166,6 +169,7 @@ int run_studio(const std::string& scene_path) {
   if (const char* d = std::getenv("PAPERFOLD_SHOT_DIR")) a.shot_dir = d;
   a.worker.wait_idle();
   collect(a);
+  layout_views(a);  // the views' sizes, which framing needs
   view_from_sheet(a);
   // For scripted end-to-end tests (tests/app/drag_e2e.sh): once the first frames are up, the window
   // pixel of each contour point in the 3D view, one "x y" line per point.

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   view->add_option("--screenshot", view_args.screenshot, "PNG to write")->required();
   view->add_option("--level", view_args.level, "subdivision level to show");
   view->add_option("--size", view_args.size, "window size WxH, e.g. 1280x720");
-  view->add_option("--camera", view_args.camera, "3D view direction: front, back, left, right, top, iso or yaw,pitch");
+  view->add_option("--camera", view_args.camera, "3D view direction: sheet (the studio's, default), front, back, left, right, top, iso or yaw,pitch");
   view->add_option("--scale", view_args.scale, "screenshot resolution factor (1, 2 or 4)");
   view->add_option("--bench-drag", view_args.bench_drag, "time N drag frames (fold + upload + draw), print the median");
   view->add_flag("--full-folds", view_args.full_folds, "with --bench-drag: fold with every option, not the drag draft");

@@ -1,5 +1,7 @@
 // Runs `paperfold view` in a real window under Xvfb and asserts on the pixels of the screenshot.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <stb_image.h>
 #include <stb_image_write.h>
 #include <sys/wait.h>
@@ -330,4 +332,71 @@ TEST(View, FoldOptionFlagsApplyAndBadOnesAreRefused) {
   EXPECT_NE(r.err.find("[bad_option]"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--polish-splits"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp("never3.png")));
+}
+
+// The panel fits at 1400x900 for the scenes with the most to say: an animation, a crease pattern, a
+// FOLD crease pattern with warnings, and crease-pattern SVGs in Origami Simulator's style (border
+// gaps closed by the vertex tolerance, undriven and facet strokes, angles by opacity, a dangling
+// crease): messages scroll in their own area instead of lengthening the panel.
+TEST(View, ThePanelFitsForScenesWithTheMostToSay) {
+  auto line = [](double x1, double y1, double x2, double y2, const char* colour, double opacity = 1) {
+    char s[200];
+    std::snprintf(s, sizeof s, "<line x1='%g' y1='%g' x2='%g' y2='%g' stroke='%s' stroke-opacity='%g'/>", x1, y1, x2, y2,
+                  colour, opacity);
+    return std::string(s);
+  };
+  auto border = [&](double gap) {
+    return line(0, 0, 100, 0, "#000") + line(100, gap, 100, 100, "#000") + line(100, 100, 0, 100, "#000") +
+           line(0, 100, 0, gap, "#000");
+  };
+  std::vector<std::string> svgs;
+  {  // a waterbomb base: eight creases at the centre
+    std::string s = border(0);
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * 3.14159265358979 / 4, r = k % 2 ? 50 * std::sqrt(2.0) : 50;
+      s += line(50, 50, 50 + r * std::cos(a), 50 + r * std::sin(a), k % 2 ? "#ff0000" : "#0000ff", 0.8);
+    }
+    svgs.push_back(s);
+  }
+  {  // a grid of pleats with a border drawn with 0.1-unit gaps
+    std::string s = border(0.1);
+    for (int k = 1; k < 5; ++k) s += line(20 * k, 0.05, 20 * k, 99.95, k % 2 ? "#f00" : "#00f", 0.5);
+    for (int k = 1; k < 5; ++k) s += line(0.05, 20 * k, 99.95, 20 * k, k % 2 ? "#00f" : "#f00", 0.5);
+    svgs.push_back(s);
+  }
+  {  // undriven and facet strokes
+    std::string s = border(0);
+    s += line(0, 0, 100, 100, "#ff00ff") + line(100, 0, 0, 100, "#ff0000", 0.4) + line(50, 0, 50, 100, "#ffff00");
+    svgs.push_back(s);
+  }
+  {  // a crease that ends inside a facet, and one that crosses the others
+    std::string s = border(0);
+    s += line(0, 30, 60, 30, "#0000ff", 0.6) + line(30, 0, 30, 100, "#ff0000", 0.6) + line(0, 70, 100, 70, "#0000ff", 0.3);
+    svgs.push_back(s);
+  }
+  {  // a square twist, with no rigid state at half way
+    std::string s = border(0);
+    s += line(35, 35, 65, 35, "#f00", 0.5) + line(65, 35, 65, 65, "#f00", 0.5) + line(65, 65, 35, 65, "#f00", 0.5) +
+         line(35, 65, 35, 35, "#f00", 0.5);
+    s += line(35, 35, 35, 0, "#00f", 0.5) + line(65, 35, 100, 35, "#00f", 0.5) + line(65, 65, 65, 100, "#00f", 0.5) +
+         line(35, 65, 0, 65, "#00f", 0.5);
+    svgs.push_back(s);
+  }
+  std::vector<std::string> scenes{std::string(PAPERFOLD_ASSETS) + "/rolling-cylinder.json",
+                                  std::string(PAPERFOLD_ASSETS) + "/miura-ori.json"};
+  for (size_t k = 0; k < svgs.size(); ++k) {
+    const std::string path = tmp("os_style_" + std::to_string(k) + ".svg");
+    std::ofstream(path) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='-1 -1 102 102'>" << svgs[k] << "</svg>";
+    scenes.push_back(path);
+  }
+  for (const std::string& scene : scenes) {
+    const std::string out = tmp("fits.png");
+    const std::string cmd = std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1400x900x24' " + PAPERFOLD_BIN + " view " + scene +
+                            " --screenshot " + out + " > " + out + ".log 2>&1";
+    ASSERT_EQ(shell(cmd), 0) << cmd;
+    std::ifstream in(out + ".log");
+    std::stringstream log;
+    log << in.rdbuf();
+    EXPECT_NE(log.str().find("(fits)"), std::string::npos) << scene << "\n" << log.str();
+  }
 }

@@ -233,6 +233,28 @@ TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
   stbi_image_free(p1);
   stbi_image_free(p2);
   EXPECT_GT(diff, 2000) << "the sheet was refolded on screen";
+  // One camera: `view` at the studio's size shows the sheet view as the studio's first frame did
+  // (F12 before the drag), within 2 % of its pixels (the hovered point and text aside).
+  const std::string shot = tmp("same_camera.png");
+  ASSERT_EQ(shell(std::string("timeout 90 ") + XVFB_RUN + " -a -s '-screen 0 1400x900x24' " + PAPERFOLD_BIN + " view " +
+                  scene + " --screenshot " + shot + " > " + shot + ".log 2>&1"),
+            0);
+  Image v;
+  p1 = stbi_load((work + "/paperfold-001.png").c_str(), &a.w, &a.h, &n, 3);
+  p2 = stbi_load(shot.c_str(), &v.w, &v.h, &n, 3);
+  ASSERT_TRUE(p1 && p2);
+  ASSERT_EQ(a.w, v.w);
+  ASSERT_EQ(a.h, v.h);
+  const int x0 = 410 + (a.w - 410) / 2 + 2;  // the sheet view: right of the panel and the pattern view
+  long differ = 0, pixels = 0;
+  for (int y = 0; y < a.h; ++y)
+    for (int x = x0; x < a.w; ++x, ++pixels) {
+      const unsigned char *q1 = p1 + (size_t(y) * a.w + x) * 3, *q2 = p2 + (size_t(y) * a.w + x) * 3;
+      differ += std::abs(q1[0] - q2[0]) + std::abs(q1[1] - q2[1]) + std::abs(q1[2] - q2[2]) > 40;
+    }
+  stbi_image_free(p1);
+  stbi_image_free(p2);
+  EXPECT_LT(double(differ) / double(pixels), 0.02) << differ << " of " << pixels << " pixels differ";
 }
 
 // The default size of `view` shows the whole panel (the studio's own size: nothing to scroll).

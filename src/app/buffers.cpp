@@ -47,11 +47,25 @@ void upload_mesh(App& a) {
   std::vector<float> l2, flat2, curved2;
   // A split is a crease when the sheet bends somewhere along it; the others (chords of flat pieces)
   // are drawn thin and grey in the pattern view, so they do not read as folds.
+  // A fold that turns by less than the display's bend angle everywhere along it is drawn as a bend
+  // (smooth shading, no crease line) in both views; the scene's own creases always show. A level
+  // above the full depth shows its splits only: its pieces' triangulations are not yet its folds.
+  const double bend = a.bend_degrees * 3.14159265358979 / 180;
+  const bool cut = level < a.stepper.depth;
   std::vector<char> crease(splits.size(), 0);
   for (size_t e = 0; e < M.edges.size(); ++e)
     if (M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size()) &&
-        (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley))
+        (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley) &&
+        (splits[M.edge_split[e]].kind == SplitKind::Prescribed || std::abs(M.edge_dihedral[e]) >= bend))
       crease[M.edge_split[e]] = 1;
+  auto drawn_as_crease = [&](size_t e) {
+    const EdgeClass c = M.edge_class[e];
+    if (c != EdgeClass::Mountain && c != EdgeClass::Valley) return false;
+    const int s = M.edge_split[e];
+    if (M.edge_assignment[e] || (s >= 0 && s < int(splits.size()) && splits[s].kind == SplitKind::Prescribed)) return true;
+    if (s >= 0 && s < int(splits.size())) return bool(crease[s]);
+    return !cut && std::abs(M.edge_dihedral[e]) >= bend;
+  };
   for (size_t e = 0; e < M.edges.size(); ++e) {
     const auto [u, v] = M.edges[e];
     vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
@@ -59,7 +73,7 @@ void upload_mesh(App& a) {
     const EdgeClass c = M.edge_class[e];
     const bool new_fold = s >= 0 && s < int(splits.size()) && splits[s].level == level && level < a.stepper.depth;
     vec4& col = edge_color[e];
-    const bool is_crease = c == EdgeClass::Mountain || c == EdgeClass::Valley;
+    const bool is_crease = drawn_as_crease(e);
     const bool bent = s >= 0 && s < int(splits.size()) && (splits[s].kind == SplitKind::Curved || splits[s].kind == SplitKind::Kinked ||
                                                            splits[s].kind == SplitKind::CurvedCrease);
     if (new_fold) {
@@ -71,7 +85,7 @@ void upload_mesh(App& a) {
     if (a.show_error) {
       // The triangles carry the error colours; creases stay visible as dark lines, and the outline.
       if (is_crease && a.show_creases) {
-        col = vec4(0.12f, 0.12f, 0.12f, 1);
+        col = vec4(0.3f, 0.3f, 0.3f, 1);  // a thin grey line: the colours are the error's
         push_line(flat2, pu, pv, col);  // thin in the pattern view
       } else if (c == EdgeClass::Boundary) {
         col = vec4(0.25f, 0.22f, 0.2f, 1);
@@ -112,6 +126,17 @@ void upload_mesh(App& a) {
   for (const Vec2& p : M.pattern) box.extend(p);
   a.uv_offset = vec2(float(box.min().x()), float(box.min().y()));
   a.uv_scale = float(std::max(box.sizes().maxCoeff(), 1e-12));
+  std::vector<Vec3> face_normal(M.triangles.size(), Vec3::Zero());
+  std::vector<double> face_area(M.triangles.size(), 0);
+  std::vector<std::vector<int>> around(M.position.size());
+  for (size_t t = 0; t < M.triangles.size(); ++t) {
+    const Tri& T = M.triangles[t];
+    const Vec3 n3 = (M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]);
+    face_area[t] = n3.norm();
+    if (face_area[t] > 0) face_normal[t] = n3 / face_area[t];
+    for (int k : T) around[k].push_back(int(t));
+  }
+  const double cos_bend = std::cos(bend) - 1e-12;
   std::vector<float> s3, s2;
   s3.reserve(M.triangles.size() * 3 * 23);
   for (const Tri& t : M.triangles) {
@@ -123,9 +148,14 @@ void upload_mesh(App& a) {
       if (te[k] >= 0) err = std::max(err, M.edge_rel_error[te[k]]);
     }
     vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
-    const Vec3 n3 = (M.position[t[1]] - M.position[t[0]]).cross(M.position[t[2]] - M.position[t[0]]);
-    const vec3 n = n3.norm() > 0 ? to_glm(n3.normalized()) : vec3(0.0f);
+    const int ti = int(&t - M.triangles.data());
     for (int k : t) {
+      // Shaded smooth across bends: the normals of the triangles around the corner that turn from
+      // this one by less than the bend angle (and a crease stays sharp).
+      Vec3 sum = Vec3::Zero();
+      for (int o : around[k])
+        if (face_normal[o].dot(face_normal[ti]) >= cos_bend) sum += face_area[o] * face_normal[o];
+      const vec3 n = sum.norm() > 0 ? to_glm(sum.normalized()) : to_glm(face_normal[ti]);
       vec3 p = to_glm(M.position[k]);
       vec2 u(float(M.pattern[k].x()), float(M.pattern[k].y()));
       s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b, n.x, n.y, n.z});

@@ -327,6 +327,12 @@ void panel(App& a) {
     ImGui::SameLine();
     ch |= ImGui::Checkbox("folds 2D", &a.show_folds2d);
     ch |= ImGui::Checkbox("edge length error", &a.show_error);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ch |= ImGui::SliderFloat("##bend", &a.bend_degrees, 0.0f, 30.0f, "bends under %.0f deg");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Folds that turn by less than this are drawn as smooth bends, not crease lines\n"
+                        "(they still count in the levels and statistics; the scene's own creases always show).");
     float error_pct = 100 * a.error_max;
     if (ImGui::SliderFloat("error range", &error_pct, 0.1f, 20.0f, "%.1f %%", ImGuiSliderFlags_Logarithmic)) {
       a.error_max = error_pct / 100;

@@ -159,6 +159,7 @@ struct App {
 
   bool wireframe = false, show_creases = true, show_error = false, show_folds2d = true;
   float error_max = 0.02f;
+  float bend_degrees = 8;  // folds turning by less are drawn as bends: smooth shading, no crease line
   float flag_tolerance = 0.01f;  // contour edges whose 3D length is off their pattern length by more are flagged
   float grid_spacing = 0.1f;
   int shot_scale = 1, shot_target = 0;  // 0 window, 1 pattern view, 2 sheet view

@@ -275,13 +275,15 @@ TEST(View, TheDefaultSizeShowsTheWholePanel) {
   EXPECT_EQ(h, 900);
 }
 
-// With the error colours on, creases stay as dark lines in the pattern view (a flat sheet has none).
+// With the error colours on, creases stay as thin grey lines in the pattern view (a flat sheet has
+// none), apart from the outline's darker brown.
 TEST(View, CreasesStayVisibleInTheErrorView) {
-  auto dark = [](const unsigned char* p) { return p[0] < 45 && p[1] < 45 && p[2] < 45; };
+  auto grey = [](const unsigned char* p) {
+    return std::abs(p[0] - 77) < 12 && std::abs(p[1] - 77) < 12 && std::abs(p[2] - 77) < 12;
+  };
   Image folded = view("accordion.json", "--error", "accordion_error_creases.png");
   Image flat = view("flat-rigid.json", "--error", "flat_error_creases.png");
-  // Both have a dark outline and dark rims on the points; the accordion also has its creases.
-  EXPECT_GT(count_in_pattern_view(folded, dark), count_in_pattern_view(flat, dark) + 400) << "the accordion's creases";
+  EXPECT_GT(count_in_pattern_view(folded, grey), count_in_pattern_view(flat, grey) + 400) << "the accordion's creases";
 }
 
 // The point under the cursor is cyan, not the yellow of a level's new folds.

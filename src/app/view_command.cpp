@@ -159,7 +159,10 @@ int run_view(const ViewArgs& args) {
   a.worker.wait_idle();
   collect(a);
   if (!a.have_result) {
-    for (const auto& m : a.messages) std::cerr << "paperfold: error: " << m.text << "\n";
+    // Each message as what it is (a file's warnings come before the fold's error), with its code.
+    for (const auto& m : a.messages)
+      std::cerr << "paperfold: " << (m.severity == Message::Severity::Error ? "error" : "warning") << " [" << m.code
+                << "]: " << m.text << "\n";
     close_window(a);
     return 2;
   }

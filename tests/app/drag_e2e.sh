@@ -3,11 +3,14 @@
 # point 0 in the 3D view and drag it up, F12, Ctrl+Q (unsaved changes: the studio asks and stays),
 # S (save, then quit). Run inside xvfb-run.
 # Usage: drag_e2e.sh PAPERFOLD_BIN SCENE WORKDIR
-# Leaves WORKDIR/scene.json (saved from the prompt), WORKDIR/paperfold-001.png, -002.png (before, after),
+# Leaves WORKDIR/scene.json (saved from the prompt), WORKDIR/paperfold-001.png, -002.png (before, after;
+# a second run adds -003 and -004),
 # WORKDIR/asked (the studio was still running after Ctrl+Q) and WORKDIR/exit_code.
 set -euo pipefail
 bin=$1; scene=$2; work=$3
 mkdir -p "$work"
+shots() { ls "$work"/paperfold-*.png 2>/dev/null | wc -l; }
+before=$(shots)  # a second run in the same folder numbers past the first one's screenshots
 cp "$scene" "$work/scene.json"
 . "$(dirname "$0")/studio_e2e_lib.sh"
 start_studio "$bin" "$work" "$work/scene.json"
@@ -21,7 +24,7 @@ for k in 1 2 3 4 5 6 7 8 9 10; do step mousemove "$x" $((y - 8 * k)); done
 step mouseup 1
 sleep 1
 step key F12
-for _ in $(seq 50); do [ -f "$work/paperfold-002.png" ] && break; sleep 0.1; done
+for _ in $(seq 50); do [ "$(shots)" -ge $((before + 2)) ] && break; sleep 0.1; done
 step key ctrl+q
 sleep 1
 kill -0 "$pid" 2>/dev/null && touch "$work/asked"

@@ -255,6 +255,12 @@ TEST(Studio, DraggingAContourPointWithTheMouseRefoldsAndSaves) {
   stbi_image_free(p1);
   stbi_image_free(p2);
   EXPECT_LT(double(differ) / double(pixels), 0.02) << differ << " of " << pixels << " pixels differ";
+  // A second run in the same folder numbers its screenshots past the first run's, which stay.
+  const auto first_size = std::filesystem::file_size(work + "/paperfold-001.png");
+  ASSERT_EQ(shell(cmd), 0) << cmd;
+  EXPECT_TRUE(std::filesystem::exists(work + "/paperfold-003.png"));
+  EXPECT_TRUE(std::filesystem::exists(work + "/paperfold-004.png"));
+  EXPECT_EQ(std::filesystem::file_size(work + "/paperfold-001.png"), first_size);
 }
 
 // The default size of `view` shows the whole panel (the studio's own size: nothing to scroll).

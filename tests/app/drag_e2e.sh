@@ -9,7 +9,7 @@
 set -euo pipefail
 bin=$1; scene=$2; work=$3
 mkdir -p "$work"
-shots() { ls "$work"/paperfold-*.png 2>/dev/null | wc -l; }
+shots() { find "$work" -maxdepth 1 -name 'paperfold-*.png' | wc -l; }
 before=$(shots)  # a second run in the same folder numbers past the first one's screenshots
 cp "$scene" "$work/scene.json"
 . "$(dirname "$0")/studio_e2e_lib.sh"

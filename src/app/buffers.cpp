@@ -137,6 +137,8 @@ void upload_mesh(App& a) {
     for (int k : T) around[k].push_back(int(t));
   }
   const double cos_bend = std::cos(bend) - 1e-12;
+  const std::vector<int>* layers = &M == &a.result.mesh && !a.result.triangle_layer.empty() ? &a.result.triangle_layer : nullptr;
+  const float lift = 2e-4f * float(box.diagonal().norm());
   std::vector<float> s3, s2;
   s3.reserve(M.triangles.size() * 3 * 23);
   for (const Tri& t : M.triangles) {
@@ -157,6 +159,9 @@ void upload_mesh(App& a) {
         if (face_normal[o].dot(face_normal[ti]) >= cos_bend) sum += face_area[o] * face_normal[o];
       const vec3 n = sum.norm() > 0 ? to_glm(sum.normalized()) : to_glm(face_normal[ti]);
       vec3 p = to_glm(M.position[k]);
+      // Stacked layers (a flat fold's): each lifted off the one below by a hair along its normal,
+      // so they keep a stable order instead of fighting over depth.
+      if (layers && ti < int(layers->size()) && (*layers)[ti] > 0) p += to_glm(face_normal[ti]) * (lift * float((*layers)[ti]));
       vec2 u(float(M.pattern[k].x()), float(M.pattern[k].y()));
       s3.insert(s3.end(), {p.x, p.y, p.z, u.x, u.y, c.r, c.g, c.b, n.x, n.y, n.z});
       for (int j = 0; j < 3; ++j) {

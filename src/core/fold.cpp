@@ -418,6 +418,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
                                                   : find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree);
     R.self_intersections = si.pairs;
     R.stacked_layer_pairs = si.stacked_layer_pairs;
+    R.triangle_layer = std::move(si.layer);
     R.self_intersecting_triangles = std::move(si.triangles);
     if (si.pairs > 0)
       R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",

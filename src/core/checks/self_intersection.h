@@ -17,6 +17,10 @@ struct SelfIntersections {
                               // face, as where folded layers rest on each other): not crossing
   int neighbour_pairs = 0;    // pairs around a shared vertex whose boxes overlap (not tested)
   std::vector<int> triangles; // every triangle of `pairs`, ascending
+  // Per triangle: its layer among the stacked triangles it overlaps (0 for most; a stable order, by
+  // a greedy colouring of the stacked pairs, so a renderer can lift each layer a little off the
+  // others instead of letting them fight over depth). Empty when there are no stacked pairs.
+  std::vector<int> layer;
 };
 
 // With `tree` (the mesh's subdivision), pairs inside one rigid region (stopped as planar or a

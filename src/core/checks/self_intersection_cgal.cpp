@@ -208,6 +208,7 @@ SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTr
     return above && below;
   };
   std::vector<char> hit(nt, 0);
+  std::vector<std::pair<int, int>> stacked_pairs;
   auto report = [&](const Box& x, const Box& y) {
     const int ia = x.info(), ib = y.info();
     const Tri& A = M.triangles[ia];
@@ -222,6 +223,7 @@ SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTr
     if (ta.is_degenerate() || tb.is_degenerate() || !CGAL::do_intersect(ta, tb)) return;
     if (stacked(A, B)) {
       ++out.stacked_layer_pairs;
+      stacked_pairs.emplace_back(ia, ib);
       return;
     }
     if (!straddles(A, B) || !straddles(B, A)) {
@@ -280,6 +282,21 @@ SelfIntersections find_self_intersections(const FoldMesh& M, const SubdivisionTr
   CGAL::box_self_intersection_d(container_boxes.begin(), container_boxes.end(), across);
   for (int t = 0; t < nt; ++t)
     if (hit[t]) out.triangles.push_back(t);
+  if (!stacked_pairs.empty()) {
+    // Greedy colouring in triangle order: each stacked triangle takes the least layer none of the
+    // earlier triangles it overlaps has.
+    std::vector<std::vector<int>> over(nt);
+    for (const auto& [i, j] : stacked_pairs) over[i].push_back(j), over[j].push_back(i);
+    out.layer.assign(nt, -1);
+    for (int t = 0; t < nt; ++t) {
+      std::vector<char> used(over[t].size() + 1, 0);
+      for (int o : over[t])
+        if (out.layer[o] >= 0 && out.layer[o] < int(used.size())) used[out.layer[o]] = 1;
+      int k = 0;
+      while (used[k]) ++k;
+      out.layer[t] = k;
+    }
+  }
   return out;
 }
 

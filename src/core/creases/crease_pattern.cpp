@@ -96,6 +96,12 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
                           "the crease solver stopped before the edge lengths and flat facets were met (largest edge "
                           "error " + std::to_string(F.report.max_edge_error * 100) + " %)",
                           -1});
+  if (options.fold_amount > 0 && C.driven > 0 && F.report.converged && F.report.crease_turn_max < 0.25)
+    F.warnings.push_back({Message::Severity::Warning, "creases_held_flat",
+                          "no crease turned by a quarter of its goal: the exact folded state found near the targets is "
+                          "nearly flat (curved creases and other patterns whose facets must bend far may fold only "
+                          "with stretched edges)",
+                          -1});
   if (!F.report.rigid)
     F.warnings.push_back({Message::Severity::Warning, "facets_bend",
                           "the crease pattern has no rigid state at this fold amount: facets bend by up to " +

@@ -11,6 +11,10 @@ namespace paperfold {
 namespace {
 
 
+// Paper stretches far less than it bends: where facets must bend, a relative edge stretch costs this
+// many times a facet bend of the same size in radians.
+constexpr double kLengthStiffness = 30;
+
 // The residual weights of one phase. Lengths are relative (dimensionless), angles in radians.
 struct SolveWeights {
   double length = 1, facet = 1, crease = 0.1;
@@ -123,9 +127,13 @@ class CreaseSolver {
       const CreaseSolveReport rigid_report = R;
       st_ = soft;
       CreaseSolveReport B = S;
+      // Facets must bend: first let them, with the edges stiff (paper stretches far less than it
+      // bends), from the soft solve's folded state; then the lengths alone, exactly.
+      SolveWeights bend{kLengthStiffness, 1, 0.1};
+      B.iterations += minimise(final_target, bend, std::max(1, std::min(o_.max_iterations - B.iterations, 200)), 1e-28, 1e-3);
       project(false, B);
       measure(final_target, B);
-      if (B.max_edge_error <= rigid_report.max_edge_error || !near) {
+      if (B.max_edge_error <= rigid_report.max_edge_error || (!near && B.converged)) {
         R = B;
       } else {
         st_ = rigid;

@@ -201,3 +201,34 @@ TEST(CreaseSheetBuild, CrossingCreasesSplitAndEndsNearTheBorderLieOnIt) {
   EXPECT_EQ(C.dangling, 1);    // the short crease stays flat
   for (const Vec2& p : C.pattern) EXPECT_GE(p.x(), 0.0);
 }
+
+// A curved crease (an arc of short straight pieces, as Origami Simulator's curved patterns draw it)
+// has no rigid folded state: its facets must bend. Whatever the solver finds is exact paper (every
+// edge at its length), and a state that stays nearly flat says so.
+TEST(CreaseSolver, ACurvedCreaseIsFoldedAsExactPaperOrSaysItStayedFlat) {
+  for (double bulge : {0.3, 0.6}) {
+    Scene s;
+    s.pattern = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+    Crease arc;
+    for (int k = 0; k <= 24; ++k) {
+      const double y = -1 + 2.0 * k / 24;
+      arc.pattern.emplace_back(bulge * (1 - y * y), y);
+    }
+    arc.assignment = 'V';
+    arc.angle = 90;
+    s.creases.push_back(arc);
+    FoldOptions o;
+    o.fold_amount = 0.5;
+    const CreasePatternFold F = fold_crease_pattern(s, o);
+    ASSERT_TRUE(F.errors.empty());
+    EXPECT_LT(F.report.max_edge_error, 1e-6) << bulge << ": exact paper";
+    bool flat_said = false, bend_said = false;
+    for (const Message& m : F.warnings) flat_said |= m.code == "creases_held_flat", bend_said |= m.code == "facets_bend";
+    if (F.report.crease_turn_max < 0.25) {
+      EXPECT_TRUE(flat_said) << bulge;
+    } else {
+      EXPECT_TRUE(bend_said || F.report.rigid) << bulge;
+    }
+  }
+}

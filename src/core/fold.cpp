@@ -239,12 +239,12 @@ namespace {
 // edge `reported` (already named by a stretched_edge warning, -1 if none) are left out: one problem,
 // one message. Returns a message with an empty code when nothing is left to say.
 Message distortion_message(const FoldMesh& M, int contour_points, double threshold, int reported) {
+  // The stretched contour edges have their own warning (stretched_edge): the outline's stretched
+  // edges are left to it (a compressed one is still this warning's).
   auto on_reported = [&](size_t e) {
     if (reported < 0 || M.edge_class[e] != EdgeClass::Boundary) return false;
-    const int a = reported, b = (reported + 1) % contour_points;
     const auto [u, v] = M.edges[e];
-    return (u == a || u == b || u >= contour_points) && (v == a || v == b || v >= contour_points) &&
-           (u == a || u == b || v == a || v == b);
+    return (M.position[u] - M.position[v]).norm() > (M.pattern[u] - M.pattern[v]).norm();
   };
   size_t worst = M.edges.size();
   int over = 0;

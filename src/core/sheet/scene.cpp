@@ -267,25 +267,27 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
         }
     }
   }
-  // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge.
-  int worst = -1;
-  double worst_ratio = 0;
+  // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge. One
+  // message for all of them, the worst first (its index is the one the studio shows).
+  std::vector<std::pair<double, int>> stretched;
   for (int i = 0; i < n; ++i) {
     int j = (i + 1) % n;
     double l2 = (P[i] - P[j]).norm();
     double l3 = (C[i] - C[j]).norm();
     double r = (l3 - l2) / l2;
-    if (r > options.stretch_tolerance && r > worst_ratio) {
-      worst_ratio = r;
-      worst = i;
-    }
+    if (r > options.stretch_tolerance) stretched.emplace_back(r, i);
   }
-  if (worst >= 0) {
+  if (!stretched.empty()) {
+    std::sort(stretched.begin(), stretched.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     std::ostringstream s;
     s.precision(3);
-    s << "contour edge " << worst << "-" << (worst + 1) % n << " is " << 100 * worst_ratio
-      << "% longer than its pattern edge; no isometric sheet has it";
-    v.warnings.push_back({Message::Severity::Warning, "stretched_edge", s.str(), worst});
+    auto edge = [&](int i) { return std::to_string(i) + "-" + std::to_string((i + 1) % n); };
+    s << "contour edge " << edge(stretched[0].second) << " is " << 100 * stretched[0].first << "% longer than its pattern edge";
+    const size_t shown = std::min<size_t>(stretched.size(), 4);
+    for (size_t k = 1; k < shown; ++k) s << (k == 1 ? ", " : ", ") << edge(stretched[k].second) << " " << 100 * stretched[k].first << "%";
+    if (stretched.size() > shown) s << " and " << stretched.size() - shown << " more";
+    s << (stretched.size() == 1 ? "; no isometric sheet has it" : "; no isometric sheet has them");
+    v.warnings.push_back({Message::Severity::Warning, "stretched_edge", s.str(), stretched[0].second});
   }
   return v;
 }

@@ -208,7 +208,7 @@ void panel(App& a) {
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SetNextItemWidth(-1);
     ImGui::InputText("##path", a.path_buffer, sizeof a.path_buffer);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("scene file: .json, .fold or .svg (Open), .json (Save)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nscene file: .json, .fold or .svg (Open), .json (Save)", a.path_buffer);
     if (ImGui::Button("Open")) ask_or_do(a, App::Pending::OpenFile, a.path_buffer);
     ImGui::SameLine();
     if (ImGui::Button("Save")) save_scene(a);

@@ -115,3 +115,19 @@ TEST(FoldCreases, VerticesARoundingErrorApartMergeAndTheBorderCloses) {
   // A larger tolerance, as --crease-vertex-tolerance gives it, merges them too.
   EXPECT_TRUE(io::parse_fold(file(0.01), "far", nullptr, 0.02).ok());
 }
+
+// Flat-folded files stack their layers in one plane: those are stacked layer pairs, not a sheet
+// passing through itself.
+TEST(FoldCreases, FlatFoldedLayersAreStackedNotCrossing) {
+  const std::filesystem::path dir = std::filesystem::path(PAPERFOLD_SOURCE_DIR) / ".." / "shared" / "fold-examples";
+  if (!std::filesystem::exists(dir / "maze-u.fold")) GTEST_SKIP() << "no shared FOLD examples";
+  for (const char* name : {"maze-u.fold", "panels-6x2-90deg.fold"}) {
+    const io::SceneLoad L = io::parse_fold(read(dir / name), name);
+    ASSERT_TRUE(L.ok()) << name;
+    const FoldResult R = fold(*L.scene, L.scene->settings);
+    ASSERT_TRUE(R.ok) << name;
+    EXPECT_EQ(R.self_intersections, 0) << name;
+    EXPECT_GT(R.stacked_layer_pairs, 0) << name;
+    EXPECT_EQ(R.triangle_layer.size(), R.mesh.triangles.size()) << name << ": every triangle has a layer";
+  }
+}

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include "core/checks/self_intersection.h"
 #include "editor/editor.h"
+#include "editor/gesture.h"
 
 using namespace paperfold;
 
@@ -153,6 +154,27 @@ static void BM_CreaseSliderStep(benchmark::State& st) {
   st.counters["iterations"] = R.crease_pattern.report.iterations;
 }
 BENCHMARK(BM_CreaseSliderStep)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+
+// One frame of a crease drag (editor/crease_drag): a Miura-ori's corner pulled a little further each
+// frame, from the pattern folded to 0.5, as the studio's paper drag does it.
+static void BM_CreaseDragFrame(benchmark::State& st) {
+  const paperfold::testing::CreaseTruth T = paperfold::testing::miura_truth(int(st.range(0)), int(st.range(0)), 1, 1, 20, 50);
+  paperfold::FoldOptions o;
+  o.fold_amount = 0.5;
+  o.check_self_intersections = false;
+  paperfold::Scene scene = T.scene;
+  scene.settings = o;
+  const paperfold::FoldResult start = paperfold::fold(scene, o);
+  editor::DragGesture g = editor::DragGesture::press_sheet(scene, nullptr, {0}, 0, {}, editor::DragMode::Paper, {},
+                                                           Vec3::UnitZ(), &start.crease_pattern.state);
+  int frame = 0;
+  for (auto _ : st) {
+    ++frame;
+    benchmark::DoNotOptimize(g.move_by(Vec3(0.01, 0.01, 0.02) * double(frame % 50)));
+  }
+  st.counters["creases"] = start.prescribed_creases;
+}
+BENCHMARK(BM_CreaseDragFrame)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
 

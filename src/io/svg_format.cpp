@@ -253,6 +253,7 @@ std::string at(const Vec2& p) {
 struct Border {
   std::vector<std::vector<Vec2>> loops;
   std::string code, error;
+  int spurs = 0;  // black chains left out: loose at one end, they bound no paper
 };
 Border chain_border(const std::vector<Shape>& shapes, double tolerance) {
   Border B;
@@ -320,6 +321,27 @@ Border chain_border(const std::vector<Shape>& shapes, double tolerance) {
   }
   std::vector<std::vector<int>> nb(node.size());
   for (const auto& [u, v] : edges) nb[u].push_back(v), nb[v].push_back(u);
+  // A black spur (a chain of strokes from a loose end to a point where the border goes on both
+  // ways) bounds no paper: it is left out, and said. A chain loose at both ends is an open border.
+  for (int v = 0; v < int(node.size()); ++v) {
+    if (nb[v].size() != 1) continue;
+    std::vector<int> chain{v};
+    int prev = v, cur = nb[v][0];
+    while (nb[cur].size() == 2) {
+      chain.push_back(cur);
+      const int next = nb[cur][0] == prev ? nb[cur][1] : nb[cur][0];
+      prev = cur;
+      cur = next;
+    }
+    if (nb[cur].size() < 3) continue;  // loose at both ends
+    ++B.spurs;
+    chain.push_back(cur);
+    for (size_t k = 0; k + 1 < chain.size(); ++k) {
+      const int a = chain[k], b = chain[k + 1];
+      nb[a].erase(std::find(nb[a].begin(), nb[a].end(), b));
+      nb[b].erase(std::find(nb[b].begin(), nb[b].end(), a));
+    }
+  }
   for (int v = 0; v < int(node.size()); ++v) {
     if (nb[v].empty() || nb[v].size() == 2) continue;
     auto stroke = [&](int w) { return shapes[edge_shape[std::minmax(v, w)]].where; };
@@ -399,6 +421,12 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
   }
   L.scene = std::move(s);
   L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG crease pattern has no 3D positions; it is folded by its crease angles", -1});
+  if (border.spurs > 0)
+    L.warnings.push_back({Message::Severity::Warning, "border_spur",
+                          source + ": " + std::to_string(border.spurs) +
+                              (border.spurs == 1 ? " black stroke leads" : " black strokes lead") +
+                              " from the border to a loose end; left out (they bound no paper)",
+                          -1});
   int cuts = 0;
   for (const Shape& sh : R.shapes_) {
     char a = 0;

@@ -34,7 +34,8 @@ inline constexpr double kSvgVertexTolerance = 2e-3;
 // <use> copies, with their `transform`s and their groups',
 // stroke colours from attributes, `style` or CSS classes of <style> blocks. The black strokes,
 // whatever pieces they come in, must chain into one closed loop: an open or branching border is
-// refused, naming the stroke and the point. A file with no black stroke falls back to its first
+// refused, naming the stroke and the point. A spur (black strokes from the loop to a loose end) is
+// left out, with a `border_spur` warning. A file with no black stroke falls back to its first
 // closed shape (polygon, rect or closed path) as the outline.
 // `vertex_tolerance` (a share of the diagonal; <= 0: kSvgVertexTolerance) closes the border's gaps and
 // puts crease ends near the border on it; the scene keeps it as its crease_vertex_tolerance, with

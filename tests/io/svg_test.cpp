@@ -167,10 +167,19 @@ TEST(SvgCreasePattern, OpenBranchingAndHoledBordersAreRefusedByName) {
   EXPECT_EQ(code(P), "open_border");
   EXPECT_NE(text(P).find("<line id=\"top\">"), std::string::npos) << text(P);
   EXPECT_NE(text(P).find("(0, 0)"), std::string::npos) << text(P);
+  // A black chord across the sheet, border to border: the border branches at both its ends.
   P = parse(R"(<rect stroke="#000" x="0" y="0" width="4" height="3"/>
-               <line id="spur" stroke="#000" x1="4" y1="0" x2="6" y2="-1"/>)");
+               <line id="chord" stroke="#000" x1="4" y1="0" x2="0" y2="3"/>)");
   EXPECT_EQ(code(P), "branching_border");
   EXPECT_NE(text(P).find("(4, 0)"), std::string::npos) << text(P);
+  // A spur (black strokes from the border to a loose end) bounds no paper: left out, and said.
+  P = parse(R"(<rect stroke="#000" x="0" y="0" width="4" height="3"/>
+               <line id="spur" stroke="#000" x1="4" y1="0" x2="6" y2="-1"/><line stroke="#000" x1="6" y1="-1" x2="7" y2="-1"/>)");
+  ASSERT_TRUE(P.load.ok()) << text(P);
+  EXPECT_EQ(P.load.scene->pattern.size(), 4u);
+  bool spur_said = false;
+  for (const Message& m : P.load.warnings) spur_said |= m.code == "border_spur";
+  EXPECT_TRUE(spur_said);
   P = parse(R"(<rect stroke="#000" x="0" y="0" width="4" height="4"/><rect stroke="#000" x="1" y="1" width="1" height="1"/>)");
   EXPECT_EQ(code(P), "holes");
   P = parse(R"(<rect stroke="#000" x="0" y="0" width="1" height="1"/><rect stroke="#000" x="3" y="0" width="1" height="1"/>)");

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <map>
+#include <numbers>
 
 #include "core/creases/crease_pattern.h"
 #include "core/creases/crease_sheet.h"
@@ -83,6 +85,34 @@ FrameCheck check(const Scene& frame) {
   return f;
 }
 
+// The largest difference (radians) between a fold edge's recorded dihedral and the one its two
+// triangles make.
+double largest_angle_mismatch(const FoldMesh& M) {
+  std::map<std::pair<int, int>, std::vector<int>> around;
+  for (size_t t = 0; t < M.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = M.triangles[t][k], b = M.triangles[t][(k + 1) % 3];
+      around[std::minmax(a, b)].push_back(int(t));
+    }
+  double worst = 0;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    if (M.edge_class[e] != EdgeClass::Mountain && M.edge_class[e] != EdgeClass::Valley) continue;
+    const auto& tri = around[std::minmax(M.edges[e][0], M.edges[e][1])];
+    if (tri.size() != 2) continue;
+    auto far = [&](int t) {
+      for (int v : M.triangles[t])
+        if (v != M.edges[e][0] && v != M.edges[e][1]) return v;
+      return -1;
+    };
+    const Vec3 a = M.position[M.edges[e][0]], b = M.position[M.edges[e][1]];
+    const Vec3 n1 = (b - a).cross(M.position[far(tri[0])] - a), n2 = (b - a).cross(M.position[far(tri[1])] - a);
+    const double open = std::atan2(n1.cross(n2).norm(), n1.dot(n2));  // 0 flat .. pi folded shut
+    const double turn = std::numbers::pi - open;
+    worst = std::max(worst, std::abs(turn - std::abs(M.edge_dihedral[e])));
+  }
+  return worst;
+}
+
 struct MiuraCase {
   int nx, ny;
   double a, b, delta, psi_from, psi_to;
@@ -129,10 +159,12 @@ TEST_P(MiuraCornerDrag, FoldsTheWholeSheetIntoTheClosedFormStateAtTheCornersTarg
   EXPECT_LT(g.reach_error(), 1e-6 * diag);
   EXPECT_LT(distance_to(g.scene(), to), 1e-5) << "the whole sheet is the other fold";
   EXPECT_GT(distance_to(start, to), 0.02) << "the two states differ";
-  // The dragged scene folds back exactly.
+  // The dragged scene folds back exactly, and its creases carry the angles they have in it (what a
+  // FOLD export writes as edges_foldAngle, from which other tools refold it).
   const FoldResult F = fold(g.scene(), g.scene().settings);
   ASSERT_TRUE(F.ok);
   EXPECT_LT(F.stats.max_rel_edge_error, 1e-8);
+  EXPECT_LT(largest_angle_mismatch(F.mesh), 1e-6);
 }
 
 // Tuned on the first; the others are held out (other sizes, shapes and directions).

@@ -40,12 +40,18 @@ Scene folded_frame(const Scene& scene, const CreaseSheet& C, const CreaseState& 
   }
   for (size_t v = 0; v < C.pattern.size(); ++v)
     if (!C.on_border[v]) S.anchors.push_back({C.pattern[v], state.position[v]});
-  for (const Hinge& H : C.hinges) {
+  // Each crease with the angle it has in this state, as a two-frame FOLD file's edges_foldAngle are
+  // its folded form's (the fold of the frame, and its exports, carry the state's own angles).
+  for (size_t h = 0; h < C.hinges.size(); ++h) {
+    const Hinge& H = C.hinges[h];
     if (H.assignment == 0) continue;  // a diagonal of a facet
     Crease K;
     K.pattern = {C.pattern[H.a], C.pattern[H.b]};
     K.assignment = H.assignment;
-    if (H.kind == Hinge::Kind::Driven) K.angle = std::abs(H.target) * 180 / std::numbers::pi;
+    if (H.kind == Hinge::Kind::Driven) {
+      const double a = h < state.angle.size() ? state.angle[h] : hinge_angle(H, state.position);
+      K.angle = std::abs(a) * 180 / std::numbers::pi;
+    }
     S.creases.push_back(std::move(K));
   }
   return S;

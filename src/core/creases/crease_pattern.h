@@ -37,7 +37,8 @@ struct CreasePatternFold {
 // The border loop of `sheet` in the folded frame's order: the scene's orientation, its point 0 first.
 std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& sheet);
 // The folded frame of `scene`'s crease sheet in `state`: contour = the solved border in frame_loop's
-// order, anchors = the solved points inside, creases = the sheet's crease edges with their angles.
+// order, anchors = the solved points inside, creases = the sheet's crease edges with the angles they
+// have in `state`.
 Scene folded_frame(const Scene& scene, const CreaseSheet& sheet, const CreaseState& state);
 // The state a folded frame (or any scene whose contour and anchors place every point of its crease
 // sheet) gives `sheet`, built from that scene: each vertex at its contour point or at the anchor on

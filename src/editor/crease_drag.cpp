@@ -88,20 +88,7 @@ std::shared_ptr<CreaseDrag> CreaseDrag::make(const Scene& scene, const CreaseSta
       d->pins_.push_back({d->vertex_of_point_[p], d->start_positions_[p], 30.0});
   // Nothing pinned: the facet nearest the centre that holds no grabbed point stays, so that a pull
   // folds or unfolds the sheet instead of carrying it away.
-  if (d->pins_.empty()) {
-    Vec2 centre = Vec2::Zero();
-    for (const Vec2& p : C.pattern) centre += p;
-    centre /= double(C.pattern.size());
-    double best = 1e300;
-    for (int t = 0; t < int(C.triangles.size()); ++t) {
-      const Tri& T = C.triangles[t];
-      if (grabbed_vertex[T[0]] || grabbed_vertex[T[1]] || grabbed_vertex[T[2]]) continue;
-      const double dd = ((C.pattern[T[0]] + C.pattern[T[1]] + C.pattern[T[2]]) / 3.0 - centre).squaredNorm();
-      if (dd < best) best = dd, options.hold_triangle = t;
-    }
-  } else {
-    options.hold_triangle = -1;
-  }
+  options.hold_triangle = d->pins_.empty() ? centre_triangle(C, grabbed_vertex) : -1;
   d->options_ = options;
   d->diagonal_ = pattern_diagonal(scene);
   return d;

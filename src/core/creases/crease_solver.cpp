@@ -59,21 +59,6 @@ double wrap_near(double raw, double reference) {
   return reference + std::remainder(raw - reference, 2 * std::numbers::pi);
 }
 
-// The triangle nearest the pattern's centre: the one a fold holds still.
-int centre_triangle(const CreaseSheet& S) {
-  Vec2 centre = Vec2::Zero();
-  for (const Vec2& p : S.pattern) centre += p;
-  centre /= std::max<size_t>(1, S.pattern.size());
-  int pin = 0;
-  double best = 1e300;
-  for (int t = 0; t < int(S.triangles.size()); ++t) {
-    const Tri& T = S.triangles[t];
-    const double d = ((S.pattern[T[0]] + S.pattern[T[1]] + S.pattern[T[2]]) / 3.0 - centre).squaredNorm();
-    if (d < best) best = d, pin = t;
-  }
-  return pin;
-}
-
 class CreaseSolver {
  public:
   // `pin`: the triangle that stays where the start has it (fixing the rigid motion); -1 holds none
@@ -363,6 +348,21 @@ class CreaseSolver {
 
 }  // namespace
 
+int centre_triangle(const CreaseSheet& S, const std::vector<char>& avoid) {
+  Vec2 centre = Vec2::Zero();
+  for (const Vec2& p : S.pattern) centre += p;
+  centre /= std::max<size_t>(1, S.pattern.size());
+  int pin = -1;
+  double best = 1e300;
+  for (int t = 0; t < int(S.triangles.size()); ++t) {
+    const Tri& T = S.triangles[t];
+    if (!avoid.empty() && (avoid[T[0]] || avoid[T[1]] || avoid[T[2]])) continue;
+    const double d = ((S.pattern[T[0]] + S.pattern[T[1]] + S.pattern[T[2]]) / 3.0 - centre).squaredNorm();
+    if (d < best) best = d, pin = t;
+  }
+  return pin;
+}
+
 double hinge_angle(const Hinge& h, const std::vector<Vec3>& position) { return hinge_geometry(h, position).angle; }
 
 CreaseState flat_state(const CreaseSheet& sheet) {
@@ -374,7 +374,7 @@ CreaseState flat_state(const CreaseSheet& sheet) {
 
 CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options) {
   if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
-  return CreaseSolver(sheet, state, options, centre_triangle(sheet)).run();
+  return CreaseSolver(sheet, state, options, std::max(0, centre_triangle(sheet))).run();
 }
 
 CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,

@@ -71,6 +71,10 @@ struct CreaseDragOptions {
 CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,
                                     const CreaseDragOptions& options = {});
 
+// The triangle nearest the pattern's centre (the one a fold holds still), among those with no vertex
+// marked in `avoid` (per vertex; empty: any); -1 when there is none.
+int centre_triangle(const CreaseSheet& sheet, const std::vector<char>& avoid = {});
+
 // The signed fold angle of a hinge at `position` (radians, valley positive, in (-π, π]).
 double hinge_angle(const Hinge& h, const std::vector<Vec3>& position);
 

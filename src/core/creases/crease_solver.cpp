@@ -1,19 +1,18 @@
+// The drag of a folded crease sheet over its vertex positions (drag_crease_sheet), and what every
+// crease solve reports (measure_crease_state). A fold is solved over fold angles instead:
+// core/creases/fold_angle_solver.cpp.
 #include "core/creases/crease_solver.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
+#include "core/creases/levenberg_marquardt.h"
+
 namespace paperfold {
 namespace {
-
-
-// Paper stretches far less than it bends: where facets must bend, a relative edge stretch costs this
-// many times a facet bend of the same size in radians.
-constexpr double kLengthStiffness = 30;
 
 // The residual weights of one phase. Lengths are relative (dimensionless), angles in radians.
 struct SolveWeights {
@@ -89,46 +88,6 @@ class CreaseSolver {
     }
   }
 
-  CreaseSolveReport run() {
-    const auto t0 = std::chrono::steady_clock::now();
-    CreaseSolveReport R;
-    std::vector<double> final_target(S_.hinges.size(), 0.0);
-    for (size_t h = 0; h < S_.hinges.size(); ++h)
-      if (S_.hinges[h].kind == Hinge::Kind::Driven) final_target[h] = o_.fold_amount * S_.hinges[h].target;
-    // The soft solve: stiff facets, creases pulled toward their targets (facets bend a little where
-    // the targets disagree with every rigid state).
-    solve_toward(final_target, SolveWeights{1, 1, 0.1}, R);
-    const CreaseState soft = st_;
-    CreaseSolveReport S = R;
-    measure(final_target, S);
-    // Rigid: the hard constraints alone (lengths, flat facets) from there. Kept when a rigid state
-    // lies near (the creases stay about where the soft solve had them); otherwise the pattern has no
-    // rigid state near the targets, and the facets keep their bends with only the lengths made exact.
-    project(true, R);
-    measure(final_target, R);
-    const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
-    if (!(R.max_edge_error <= 1e-5 && R.facet_bending_max <= 0.01 && near)) {
-      const CreaseState rigid = st_;
-      const CreaseSolveReport rigid_report = R;
-      st_ = soft;
-      CreaseSolveReport B = S;
-      // Facets must bend: first let them, with the edges stiff (paper stretches far less than it
-      // bends), from the soft solve's folded state; then the lengths alone, exactly.
-      SolveWeights bend{kLengthStiffness, 1, 0.1};
-      B.iterations += minimise(final_target, bend, std::max(1, std::min(o_.max_iterations - B.iterations, 200)), 1e-28, 1e-3);
-      project(false, B);
-      measure(final_target, B);
-      if (B.max_edge_error <= rigid_report.max_edge_error || (!near && B.converged)) {
-        R = B;
-      } else {
-        st_ = rigid;
-        R = rigid_report;
-      }
-    }
-    R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return R;
-  }
-
   // A drag's soft solve: no crease targets (creases turn freely from their current angles).
   CreaseSolveReport drag(const CreaseDragOptions& o) {
     CreaseSolveReport R;
@@ -158,8 +117,7 @@ class CreaseSolver {
   const DragTerms* drag_ = nullptr;
   double inv_scale_ = 1;          // goals and moves are measured in units of the sheet's size
   int rows_goal_ = 0, rows_stay_ = 0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  Eigen::Index analysed_nonzeros_ = -1;  // the pattern the factor was analysed for
+  LmWorkspace factor_;  // analysed once: the Jacobian's pattern is the same in every phase
 
   // Residuals r and Jacobian J (m × unknowns) at positions x with hinge angles near `ref`; `target`
   // per hinge. Returns the angles found.
@@ -228,85 +186,33 @@ class CreaseSolver {
     return y;
   }
 
+  // The drag as a least-squares problem over the free vertices' positions (levenberg_marquardt.h),
+  // at fixed targets and weights.
+  struct PositionProblem {
+    const CreaseSolver& s;
+    CreaseState& st;
+    const std::vector<double>& target;
+    SolveWeights w;
+    int unknowns() const { return s.unknowns_; }
+    void evaluate(Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* J) {
+      std::vector<double> angles;
+      s.evaluate(st.position, st.angle, target, w, r, J, &angles);
+      st.angle = angles;
+    }
+    double trial_cost(const Eigen::VectorXd& dx) const {
+      Eigen::VectorXd r;
+      s.evaluate(s.step(st.position, dx), st.angle, target, w, r, nullptr, nullptr);
+      return r.squaredNorm();
+    }
+    void take(const Eigen::VectorXd& dx) { st.position = s.step(st.position, dx); }
+  };
+
   // Levenberg–Marquardt at fixed targets, until the cost is below `tolerance`, a step gains less than
-  // `rest` of the cost (at rest: a stationary point of a goal that cannot be met), or the budget ends.
-  // Returns the iterations taken.
+  // `rest` of the cost, or the budget ends. Returns the iterations taken.
   int minimise(const std::vector<double>& target, const SolveWeights& w, int max_iterations, double tolerance,
                double rest) {
-    Eigen::VectorXd r;
-    std::vector<Eigen::Triplet<double>> trip;
-    std::vector<double> angles;
-    evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
-    st_.angle = angles;
-    double cost = r.squaredNorm();
-    double lambda = 1e-6;
-    int it = 0;
-    Eigen::SparseMatrix<double> J(m_, unknowns_), A;
-    // Moves to `y` when it lowers the cost; returns the gain (0: refused).
-    auto try_step = [&](const Eigen::VectorXd& dx) {
-      const std::vector<Vec3> y = step(st_.position, dx);
-      Eigen::VectorXd r2;
-      evaluate(y, st_.angle, target, w, r2, nullptr, nullptr);
-      const double c2 = r2.squaredNorm();
-      if (!(std::isfinite(c2) && c2 < cost)) return 0.0;
-      st_.position = y;
-      evaluate(st_.position, st_.angle, target, w, r, &trip, &angles);
-      st_.angle = angles;
-      const double gain = cost - c2;
-      cost = r.squaredNorm();
-      return gain;
-    };
-    for (; it < max_iterations && cost > tolerance; ++it) {
-      J.setFromTriplets(trip.begin(), trip.end());
-      const Eigen::VectorXd g = J.transpose() * r;
-      if (g.lpNorm<Eigen::Infinity>() < 1e-15) break;
-      A = J.transpose() * J;
-      Eigen::VectorXd diag = A.diagonal();
-      bool accepted = false;
-      for (int tries = 0; tries < 12 && !accepted; ++tries) {
-        Eigen::SparseMatrix<double> M = A;
-        for (int i = 0; i < unknowns_; ++i) M.coeffRef(i, i) += lambda * (diag[i] + 1e-9);
-        if (analysed_nonzeros_ != M.nonZeros()) ldlt_.analyzePattern(M), analysed_nonzeros_ = M.nonZeros();
-        ldlt_.factorize(M);
-        if (ldlt_.info() != Eigen::Success) {
-          lambda *= 10;
-          continue;
-        }
-        const double before = cost;
-        const double gain = try_step(ldlt_.solve(-g));
-        if (gain > 0) {
-          lambda = std::max(lambda / 3, 1e-12);
-          accepted = true;
-          if (gain <= rest * before) return it + 1;
-        } else {
-          lambda *= 4;
-        }
-      }
-      if (!accepted) break;
-    }
-    return it;
-  }
-
-
-  // Continuation: the targets move from the current angles to `target` by at most max_step_degrees
-  // per stage, each stage solved (loosely, but for the last).
-  void solve_toward(const std::vector<double>& target, const SolveWeights& w, CreaseSolveReport& R) {
-    const std::vector<double> from = st_.angle;
-    double span = 0;
-    for (size_t h = 0; h < target.size(); ++h)
-      if (S_.hinges[h].kind == Hinge::Kind::Driven) span = std::max(span, std::abs(target[h] - from[h]));
-    const int stages = std::max(1, int(std::ceil(span * 180 / std::numbers::pi / std::max(1.0, o_.max_step_degrees))));
-    std::vector<double> t(target.size());
-    for (int k = 1; k <= stages; ++k) {
-      const double s = double(k) / stages;
-      for (size_t h = 0; h < target.size(); ++h)
-        t[h] = S_.hinges[h].kind == Hinge::Kind::Driven ? from[h] + s * (target[h] - from[h]) : 0.0;
-      // The stages on the way only need to stay on the branch; the last one is solved to rest (the
-      // projection afterwards meets the hard constraints exactly).
-      const int budget = std::max(1, o_.max_iterations - R.iterations);
-      R.iterations += k == stages ? minimise(t, w, std::min(budget, 200), 1e-28, 1e-3)
-                                  : minimise(t, w, std::min(budget, 5), 1e-16, 1e-2);
-    }
+    PositionProblem p{*this, st_, target, w};
+    return levenberg_marquardt(p, LmStop{max_iterations, tolerance, rest}, factor_);
   }
 
   // The hard constraints alone, from where the soft solve ended: lengths, and with `facets` the flat
@@ -318,35 +224,40 @@ class CreaseSolver {
   }
 
   void measure(const std::vector<double>& target, CreaseSolveReport& R) const {
-    double s = 0;
-    int k = 0;
-    R.crease_turn_min = 1e300, R.crease_turn_max = -1e300;
-    R.facet_bending_max = 0;
-    for (size_t h = 0; h < S_.hinges.size(); ++h) {
-      const Hinge& H = S_.hinges[h];
-      if (H.kind == Hinge::Kind::Facet) R.facet_bending_max = std::max(R.facet_bending_max, std::abs(st_.angle[h]));
-      if (H.kind != Hinge::Kind::Driven) continue;
-      s += (st_.angle[h] - target[h]) * (st_.angle[h] - target[h]), ++k;
-      if (H.target != 0) {
-        const double turn = st_.angle[h] / (o_.fold_amount > 0 ? target[h] : H.target);
-        R.crease_turn_min = std::min(R.crease_turn_min, turn);
-        R.crease_turn_max = std::max(R.crease_turn_max, turn);
-      }
-    }
-    if (R.crease_turn_min > R.crease_turn_max) R.crease_turn_min = R.crease_turn_max = 1;
-    R.crease_angle_rms_error = k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
-    R.facet_bending_max *= 180 / std::numbers::pi;
-    R.rigid = R.facet_bending_max < 1e-4;
-    R.max_edge_error = 0;
-    for (size_t e = 0; e < S_.edges.size(); ++e)
-      R.max_edge_error = std::max(R.max_edge_error, std::abs((st_.position[S_.edges[e][0]] - st_.position[S_.edges[e][1]]).norm() -
-                                                             S_.rest_length[e]) / S_.rest_length[e]);
-    // Met: every edge keeps its length, and facets are flat or plainly bent (not caught between).
-    R.converged = R.max_edge_error <= 1e-6 && (R.rigid || R.facet_bending_max > 0.01);
+    measure_crease_state(S_, st_, target, o_.fold_amount, R);
   }
 };
 
 }  // namespace
+
+void measure_crease_state(const CreaseSheet& sheet, const CreaseState& state, const std::vector<double>& target,
+                        double fold_amount, CreaseSolveReport& R) {
+  double s = 0;
+  int k = 0;
+  R.crease_turn_min = 1e300, R.crease_turn_max = -1e300;
+  R.facet_bending_max = 0;
+  for (size_t h = 0; h < sheet.hinges.size(); ++h) {
+    const Hinge& H = sheet.hinges[h];
+    if (H.kind == Hinge::Kind::Facet) R.facet_bending_max = std::max(R.facet_bending_max, std::abs(state.angle[h]));
+    if (H.kind != Hinge::Kind::Driven) continue;
+    s += (state.angle[h] - target[h]) * (state.angle[h] - target[h]), ++k;
+    if (H.target != 0) {
+      const double turn = state.angle[h] / (fold_amount > 0 ? target[h] : H.target);
+      R.crease_turn_min = std::min(R.crease_turn_min, turn);
+      R.crease_turn_max = std::max(R.crease_turn_max, turn);
+    }
+  }
+  if (R.crease_turn_min > R.crease_turn_max) R.crease_turn_min = R.crease_turn_max = 1;
+  R.crease_angle_rms_error = k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
+  R.facet_bending_max *= 180 / std::numbers::pi;
+  R.rigid = R.facet_bending_max < 1e-4;
+  R.max_edge_error = 0;
+  for (size_t e = 0; e < sheet.edges.size(); ++e)
+    R.max_edge_error = std::max(R.max_edge_error, std::abs((state.position[sheet.edges[e][0]] - state.position[sheet.edges[e][1]]).norm() -
+                                                           sheet.rest_length[e]) / sheet.rest_length[e]);
+  // Met: every edge keeps its length, and facets are flat or plainly bent (not caught between).
+  R.converged = R.max_edge_error <= 1e-6 && (R.rigid || R.facet_bending_max > 0.01);
+}
 
 int centre_triangle(const CreaseSheet& S, const std::vector<char>& avoid) {
   Vec2 centre = Vec2::Zero();
@@ -370,11 +281,6 @@ CreaseState flat_state(const CreaseSheet& sheet) {
   for (const Vec2& p : sheet.pattern) s.position.emplace_back(p.x(), p.y(), 0.0);
   s.angle.assign(sheet.hinges.size(), 0.0);
   return s;
-}
-
-CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options) {
-  if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
-  return CreaseSolver(sheet, state, options, std::max(0, centre_triangle(sheet))).run();
 }
 
 CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,

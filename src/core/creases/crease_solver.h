@@ -1,13 +1,14 @@
 // Folding a crease sheet (core/creases/crease_sheet) toward fold_amount × its crease angles, as
-// rigid origami: the unknowns are the vertex positions; every edge keeps its pattern length and every
-// facet edge stays flat (hard: met to the solver's tolerance wherever the pattern has a rigid state
-// near the targets), while each driven crease turns toward its share of its angle (soft) and free
-// creases turn as they like. Levenberg–Marquardt over Eigen's sparse Cholesky (LDLT), with
+// rigid origami: every edge keeps its pattern length and every facet edge stays flat (hard: met to
+// the solver's tolerance wherever the pattern has a rigid state near the targets), while each driven
+// crease turns toward its share of its angle (soft) and free creases turn as they like.
+// Levenberg–Marquardt over Eigen's sparse Cholesky (core/creases/levenberg_marquardt.h), with
 // continuation from the current state: from the flat sheet the mountain and valley signs pick the
 // branch. A soft solve (stiff facets, creases pulled toward their targets) is followed by the hard
-// constraints alone: with flat facets when a rigid state lies near, otherwise with the lengths alone,
-// so that where no rigid state exists near the targets (a square twist) facets bend as little as
-// the soft solve let them, and the result says how much.
+// constraints alone: with flat facets when a rigid state lies near, otherwise without them, so that
+// where no rigid state exists near the targets (a square twist) facets bend as little as the soft
+// solve let them, and the result says how much. A fold is solved over the hinges' angles; a drag,
+// whose goals are points, over the vertex positions.
 #pragma once
 #include <vector>
 
@@ -45,7 +46,9 @@ struct CreaseSolveReport {
 CreaseState flat_state(const CreaseSheet& sheet);
 
 // Solves from `state` (the flat state, or a warm start: the last solve's state) and leaves the
-// result in it. The triangle nearest the pattern's centre stays where the start has it.
+// result in it. The triangle nearest the pattern's centre stays where the start has it. Solved over
+// the fold angles, with the sheet closing up around every interior vertex
+// (core/creases/fold_angle_solver.cpp).
 CreaseSolveReport solve_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const CreaseSolveOptions& options);
 
 // A drag of a folded crease sheet, as the studio's paper drag does it: grabbed vertices pulled toward
@@ -74,6 +77,12 @@ CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state
 // The triangle nearest the pattern's centre (the one a fold holds still), among those with no vertex
 // marked in `avoid` (per vertex; empty: any); -1 when there is none.
 int centre_triangle(const CreaseSheet& sheet, const std::vector<char>& avoid = {});
+
+// The report's figures for `state`: crease angle errors against `target` (per hinge; its turn is
+// measured against fold_amount × the crease's angle), facet bending, edge errors, and whether the
+// hard constraints are met.
+void measure_crease_state(const CreaseSheet& sheet, const CreaseState& state, const std::vector<double>& target,
+                          double fold_amount, CreaseSolveReport& report);
 
 // The signed fold angle of a hinge at `position` (radians, valley positive, in (-π, π]).
 double hinge_angle(const Hinge& h, const std::vector<Vec3>& position);

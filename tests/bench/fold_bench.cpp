@@ -139,7 +139,7 @@ static void BM_CreasePatternMiura(benchmark::State& st) {
   st.counters["solve_ms"] = R.crease_pattern.report.time_ms;
   st.counters["iterations"] = R.crease_pattern.report.iterations;
 }
-BENCHMARK(BM_CreasePatternMiura)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CreasePatternMiura)->Arg(10)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 
 static void BM_CreaseSliderStep(benchmark::State& st) {
   const paperfold::testing::CreaseTruth T = paperfold::testing::miura_truth(int(st.range(0)), int(st.range(0)), 1, 1, 20, 50);

@@ -245,7 +245,7 @@ class FoldAngleSolver {
     project(true, R);
     measure(final_target, R);
     const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
-    if (!(R.max_edge_error <= 1e-5 && R.facet_bending_max <= 0.01 && near)) {
+    if (!(R.max_edge_error <= 1e-6 && R.facet_bending_max <= 0.01 && near)) {
       const std::vector<double> rigid = st_.angle;
       const CreaseSolveReport rigid_report = R;
       st_.angle = soft;
@@ -256,6 +256,7 @@ class FoldAngleSolver {
       B.iterations += levenberg_marquardt(problem_, LmStop{std::max(1, std::min(o_.max_iterations - B.iterations, 200)), 1e-28, 1e-3}, factor_);
       project(false, B);
       measure(final_target, B);
+      B.converged = B.max_edge_error <= 1e-6;  // the closure met; the facets bend as they must
       if (B.max_edge_error <= rigid_report.max_edge_error || (!near && B.converged)) {
         R = B;
       } else {

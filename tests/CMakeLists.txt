@@ -36,6 +36,8 @@ if(PAPERFOLD_BUILD_BENCH)
   target_link_libraries(fold_bench PRIVATE paperfold_testing paperfold_editor benchmark::benchmark)
   add_executable(drag_battery bench/drag_battery.cpp)
   target_link_libraries(drag_battery PRIVATE paperfold_editor)
+  add_executable(crease_slider bench/crease_slider.cpp)
+  target_link_libraries(crease_slider PRIVATE paperfold_io)
   add_executable(fold_files bench/fold_files.cpp)
   target_link_libraries(fold_files PRIVATE paperfold_io paperfold_testing)
   # The published comparison (tests/bench/comparison/benchmarks.md): paperfold, CGAL hole filling

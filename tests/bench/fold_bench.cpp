@@ -153,7 +153,7 @@ static void BM_CreaseSliderStep(benchmark::State& st) {
   st.counters["creases"] = R.prescribed_creases;
   st.counters["iterations"] = R.crease_pattern.report.iterations;
 }
-BENCHMARK(BM_CreaseSliderStep)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CreaseSliderStep)->Arg(10)->Arg(20)->Arg(23)->Unit(benchmark::kMillisecond);
 
 // One frame of a crease drag (editor/crease_drag): a Miura-ori's corner pulled a little further each
 // frame, from the pattern folded to 0.5, as the studio's paper drag does it.

@@ -31,6 +31,13 @@ using Mat3 = Eigen::Matrix3d;
 // vertex (radians) costs this many times a facet bend of the same size.
 constexpr double kClosureStiffness = 30;
 
+// A facet bending by more than this (degrees) is bent: a rigid projection that leaves more has not
+// found a rigid state.
+constexpr double kFlatDegrees = 0.01;
+
+// A rigid state near a slightly bent one is met in a few Gauss–Newton steps; past this many there is none.
+constexpr int kNearRigidIterations = 20;
+
 // Crossing a hinge from its left triangle (a, b, left) to its right one, the right one turns about
 // the edge a→b by kRightTurn × the hinge's angle (valley positive: the wings rise toward +z).
 constexpr double kRightTurn = -1;
@@ -234,8 +241,35 @@ class FoldAngleSolver {
     std::vector<double> final_target(S_.hinges.size(), 0.0);
     for (size_t h = 0; h < S_.hinges.size(); ++h)
       if (S_.hinges[h].kind == Hinge::Kind::Driven) final_target[h] = o_.fold_amount * S_.hinges[h].target;
+    const auto done = [&](CreaseSolveReport& report) {
+      lay_out();
+      report.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      return report;
+    };
+    // A warm start whose facets bend already (a pattern with no rigid state near, a slider step on):
+    // fold on with them bending, and try for a rigid state only where they end up bending little.
+    if (facets_bend()) {
+      const std::vector<double> start = st_.angle;
+      CreaseSolveReport B;
+      solve_toward(final_target, AngleWeights{kClosureStiffness, 1, 0.1}, B);
+      project(false, B);
+      measure(final_target, B);
+      B.converged = B.max_edge_error <= 1e-6;
+      if (B.converged) {
+        if (B.facet_bending_max <= 10 * kFlatDegrees) {
+          const std::vector<double> bent = st_.angle;
+          CreaseSolveReport F = B;
+          project(true, F, kNearRigidIterations);
+          measure(final_target, F);
+          if (F.converged && F.rigid && F.crease_angle_rms_error <= B.crease_angle_rms_error + 2.0) return done(F);
+          st_.angle = bent;
+        }
+        return done(B);
+      }
+      st_.angle = start;
+    }
     // The soft solve: stiff facets and closure, creases pulled toward their targets.
-    solve_toward(final_target, R);
+    solve_toward(final_target, AngleWeights{}, R);
     const std::vector<double> soft = st_.angle;
     CreaseSolveReport S = R;
     measure(final_target, S);
@@ -245,7 +279,7 @@ class FoldAngleSolver {
     project(true, R);
     measure(final_target, R);
     const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
-    if (!(R.max_edge_error <= 1e-6 && R.facet_bending_max <= 0.01 && near)) {
+    if (!(R.max_edge_error <= 1e-6 && R.facet_bending_max <= kFlatDegrees && near)) {
       const std::vector<double> rigid = st_.angle;
       const CreaseSolveReport rigid_report = R;
       st_.angle = soft;
@@ -264,9 +298,7 @@ class FoldAngleSolver {
         R = rigid_report;
       }
     }
-    lay_out();
-    R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return R;
+    return done(R);
   }
 
  private:
@@ -283,7 +315,7 @@ class FoldAngleSolver {
 
   // Continuation: the targets move from the current angles to `target` by at most max_step_degrees
   // per stage, each stage solved loosely but the last.
-  void solve_toward(const std::vector<double>& target, CreaseSolveReport& R) {
+  void solve_toward(const std::vector<double>& target, const AngleWeights& w, CreaseSolveReport& R) {
     const std::vector<double> from = st_.angle;
     double span = 0;
     for (size_t h = 0; h < target.size(); ++h)
@@ -294,7 +326,7 @@ class FoldAngleSolver {
       const double s = double(k) / stages;
       for (size_t h = 0; h < target.size(); ++h)
         t[h] = S_.hinges[h].kind == Hinge::Kind::Driven ? from[h] + s * (target[h] - from[h]) : 0.0;
-      problem_.set(t, AngleWeights{});
+      problem_.set(t, w);
       const int budget = std::max(1, o_.max_iterations - R.iterations);
       R.iterations += k == stages ? levenberg_marquardt(problem_, LmStop{std::min(budget, 200), 1e-28, 1e-3}, factor_)
                                   : levenberg_marquardt(problem_, LmStop{std::min(budget, 5), 1e-16, 1e-2}, factor_);
@@ -302,10 +334,17 @@ class FoldAngleSolver {
   }
 
   // The hard constraints alone: closure, and with `facets` the flat facet hinges.
-  void project(bool facets, CreaseSolveReport& R) {
+  void project(bool facets, CreaseSolveReport& R, int max_iterations = 200) {
     problem_.set(zero_, AngleWeights{1, facets ? 1.0 : 0.0, 0});
     const int budget = std::max(10, o_.max_iterations - R.iterations);
-    R.iterations += levenberg_marquardt(problem_, LmStop{std::min(budget, 200), o_.tolerance, 1e-12}, factor_);
+    R.iterations += levenberg_marquardt(problem_, LmStop{std::min(budget, max_iterations), o_.tolerance, 1e-12}, factor_);
+  }
+
+  // Whether the state's facets bend by more than a flat facet may.
+  bool facets_bend() const {
+    for (size_t h = 0; h < S_.hinges.size(); ++h)
+      if (S_.hinges[h].kind == Hinge::Kind::Facet && std::abs(st_.angle[h]) * 180 / std::numbers::pi > kFlatDegrees) return true;
+    return false;
   }
 
   // Positions from the angles: each triangle laid out from its parent in the spanning tree.

@@ -22,6 +22,7 @@ namespace paperfold {
 struct CreaseState {
   std::vector<Vec3> position;
   std::vector<double> angle;
+  bool compliant = false;  // its facets bend as freely as its creases (no stiffer state folds)
 };
 
 struct CreaseSolveOptions {

@@ -35,6 +35,15 @@ constexpr double kClosureStiffness = 30;
 // found a rigid state.
 constexpr double kFlatDegrees = 0.01;
 
+// A rigid state whose creases are still this share of their goals away (rms) holds them flat.
+constexpr double kHeldFlatShare = 0.75;
+
+// Where facets must bend, a facet's bend costs this against a crease's miss of its goal (0.1):
+// first stiff, so that they bend as little as they must; where that still holds the creases flat,
+// as Origami Simulator weighs them (its panels and creases are equally stiff, 0.7 each).
+constexpr double kStiffFacetWeight = 1;
+constexpr double kCompliantFacetWeight = 0.1;
+
 // A rigid state near a slightly bent one is met in a few Gauss–Newton steps; past this many there is none.
 constexpr int kNearRigidIterations = 20;
 
@@ -250,18 +259,25 @@ class FoldAngleSolver {
     // fold on with them bending, and try for a rigid state only where they end up bending little.
     if (facets_bend()) {
       const std::vector<double> start = st_.angle;
-      CreaseSolveReport B;
-      solve_toward(final_target, AngleWeights{kClosureStiffness, 1, 0.1}, B);
-      project(false, B);
-      measure(final_target, B);
-      B.converged = B.max_edge_error <= 1e-6;
+      const bool compliant = st_.compliant;
+      CreaseSolveReport B = bend_from(start, final_target, compliant ? kCompliantFacetWeight : kStiffFacetWeight, R);
+      st_.compliant = compliant;
+      if (!compliant && B.converged && held_flat(B, final_target)) {
+        const std::vector<double> stiff = st_.angle;
+        CreaseSolveReport C = bend_from(start, final_target, kCompliantFacetWeight, R);
+        if (C.converged && C.facet_bending_max < 180 && C.crease_angle_rms_error < B.crease_angle_rms_error - 2.0) B = C, st_.compliant = true;
+        else st_.angle = stiff;
+      }
       if (B.converged) {
         if (B.facet_bending_max <= 10 * kFlatDegrees) {
           const std::vector<double> bent = st_.angle;
           CreaseSolveReport F = B;
           project(true, F, kNearRigidIterations);
           measure(final_target, F);
-          if (F.converged && F.rigid && F.crease_angle_rms_error <= B.crease_angle_rms_error + 2.0) return done(F);
+          if (F.converged && F.rigid && F.crease_angle_rms_error <= B.crease_angle_rms_error + 2.0) {
+            st_.compliant = false;
+            return done(F);
+          }
           st_.angle = bent;
         }
         return done(B);
@@ -269,34 +285,32 @@ class FoldAngleSolver {
       st_.angle = start;
     }
     // The soft solve: stiff facets and closure, creases pulled toward their targets.
+    st_.compliant = false;
     solve_toward(final_target, AngleWeights{}, R);
     const std::vector<double> soft = st_.angle;
     CreaseSolveReport S = R;
     measure(final_target, S);
     // Rigid: the hard constraints alone (closure, flat facets) from there. Kept when a rigid state
-    // lies near (the creases stay about where the soft solve had them); otherwise the pattern has no
-    // rigid state near the targets, and the facets keep their bends with only the closure made exact.
+    // lies near (the creases stay about where the soft solve had them) and it folds; otherwise the
+    // pattern has no rigid state near the targets but ones that hold the creases flat, and the
+    // facets bend: as little as they must (stiff facets) while that folds, or else as Origami
+    // Simulator lets them (facets as stiff as creases), when that folds further without a facet
+    // turning through itself (past 180°).
     project(true, R);
     measure(final_target, R);
     const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
-    if (!(R.max_edge_error <= 1e-6 && R.facet_bending_max <= kFlatDegrees && near)) {
-      const std::vector<double> rigid = st_.angle;
-      const CreaseSolveReport rigid_report = R;
-      st_.angle = soft;
-      CreaseSolveReport B = S;
-      // Facets must bend: first let them, with the closure stiff (paper stretches far less than
-      // it bends), from the soft solve's folded state; then the closure alone, exactly.
-      problem_.set(final_target, AngleWeights{kClosureStiffness, 1, 0.1});
-      B.iterations += levenberg_marquardt(problem_, LmStop{std::max(1, std::min(o_.max_iterations - B.iterations, 200)), 1e-28, 1e-3}, factor_);
-      project(false, B);
-      measure(final_target, B);
-      B.converged = B.max_edge_error <= 1e-6;  // the closure met; the facets bend as they must
-      if (B.max_edge_error <= rigid_report.max_edge_error || (!near && B.converged)) {
-        R = B;
-      } else {
-        st_.angle = rigid;
-        R = rigid_report;
-      }
+    if (R.max_edge_error <= 1e-6 && R.facet_bending_max <= kFlatDegrees && near && !held_flat(R, final_target))
+      return done(R);
+    const std::vector<double> rigid = st_.angle;
+    bool have = R.max_edge_error <= 1e-6;  // R: the best exact state so far
+    CreaseSolveReport B = bend_from(soft, final_target, kStiffFacetWeight, S);
+    if (B.converged && (!have || !near || B.crease_angle_rms_error < R.crease_angle_rms_error - 2.0)) R = B, have = true;
+    else st_.angle = rigid;
+    if (held_flat(R, final_target)) {
+      const std::vector<double> best = st_.angle;
+      CreaseSolveReport C = bend_from(soft, final_target, kCompliantFacetWeight, S);
+      if (C.converged && C.facet_bending_max < 180 && (!have || C.crease_angle_rms_error < R.crease_angle_rms_error - 2.0)) R = C, st_.compliant = true;
+      else st_.angle = best;
     }
     return done(R);
   }
@@ -338,6 +352,34 @@ class FoldAngleSolver {
     problem_.set(zero_, AngleWeights{1, facets ? 1.0 : 0.0, 0});
     const int budget = std::max(10, o_.max_iterations - R.iterations);
     R.iterations += levenberg_marquardt(problem_, LmStop{std::min(budget, max_iterations), o_.tolerance, 1e-12}, factor_);
+  }
+
+  // Facets that bend, from `start`: with the closure stiff (paper stretches far less than it
+  // bends) and facets of weight `facet` against the creases (0.1), on toward the targets; then the
+  // closure alone, exactly. `before` carries the iterations so far.
+  CreaseSolveReport bend_from(const std::vector<double>& start, const std::vector<double>& target, double facet,
+                              const CreaseSolveReport& before) {
+    st_.angle = start;
+    CreaseSolveReport B = before;
+    solve_toward(target, AngleWeights{kClosureStiffness, facet, 0.1}, B);
+    project(false, B);
+    measure(target, B);
+    B.converged = B.max_edge_error <= 1e-6;  // the closure met; the facets bend as they must
+    return B;
+  }
+
+  // Whether a state's creases are still most of the way from their goals (rms): held flat.
+  bool held_flat(const CreaseSolveReport& R, const std::vector<double>& target) const {
+    return R.crease_angle_rms_error > kHeldFlatShare * target_rms(target);
+  }
+
+  // The rms of the driven creases' targets (degrees): the crease error of the flat sheet.
+  double target_rms(const std::vector<double>& target) const {
+    double s = 0;
+    int k = 0;
+    for (size_t h = 0; h < target.size(); ++h)
+      if (S_.hinges[h].kind == Hinge::Kind::Driven) s += target[h] * target[h], ++k;
+    return k ? std::sqrt(s / k) * 180 / std::numbers::pi : 0.0;
   }
 
   // Whether the state's facets bend by more than a flat facet may.

@@ -232,3 +232,45 @@ TEST(CreaseSolver, ACurvedCreaseIsFoldedAsExactPaperOrSaysItStayedFlat) {
     }
   }
 }
+
+// The fold is solved over the hinges' angles and the positions laid out from them: the positions
+// must turn every hinge by its angle (mod 360°), on rigid truths and on a pattern whose facets bend.
+TEST(CreaseSolver, TheLaidOutSheetTurnsEveryHingeByItsSolvedAngle) {
+  std::vector<CreaseTruth> truths = rigid_truths();
+  truths.push_back(paperfold::testing::miura_truth(20, 20, 1.0, 1.0, 20, 50));  // 760 creases
+  for (const CreaseTruth& T : truths)
+    for (double amount : {0.5, 1.0}) {
+      const Solved s = solve(T, amount);
+      ASSERT_TRUE(s.F.errors.empty()) << T.scene.name;
+      EXPECT_TRUE(s.F.report.converged) << T.scene.name << " at " << amount;
+      if (amount == 1.0) EXPECT_LT(s.truth_distance, 1e-6) << T.scene.name;
+      for (size_t h = 0; h < s.F.sheet.hinges.size(); ++h) {
+        const double d = std::remainder(hinge_angle(s.F.sheet.hinges[h], s.F.state.position) - s.F.state.angle[h], 2 * std::numbers::pi);
+        ASSERT_LT(std::abs(d), 1e-6) << T.scene.name << " hinge " << h;
+      }
+    }
+}
+
+// A slider step on a pattern with no rigid state folds on from the bent state: the edges stay
+// exact, the facets still bend, and it lands where a fold from flat does, in fewer iterations.
+TEST(CreaseSolver, ASliderStepOnABentPatternFoldsOnFromItsBends) {
+  Scene s;
+  s.pattern = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  s.creases.push_back({{{0, 0}, {1, 0}}, 'V', 90});
+  s.creases.push_back({{{0, 0}, {-1, 1}}, 'V', 90});
+  s.creases.push_back({{{0, 0}, {-1, -1}}, 'V', 90});
+  FoldOptions o;
+  o.fold_amount = 0.5;
+  const CreasePatternFold a = fold_crease_pattern(s, o);
+  ASSERT_FALSE(a.report.rigid);
+  o.fold_amount = 0.52;
+  const CreasePatternFold warm = fold_crease_pattern(s, o, &a.state);
+  const CreasePatternFold cold = fold_crease_pattern(s, o);
+  EXPECT_TRUE(warm.report.converged);
+  EXPECT_LT(warm.report.max_edge_error, 1e-6);
+  EXPECT_FALSE(warm.report.rigid);
+  EXPECT_LT(warm.report.iterations, cold.report.iterations);
+  EXPECT_NEAR(warm.report.crease_angle_rms_error, cold.report.crease_angle_rms_error, 0.5);
+  EXPECT_NEAR(warm.report.facet_bending_max, cold.report.facet_bending_max, 0.5);
+}

@@ -19,10 +19,14 @@ namespace paperfold {
 
 // A folded state of a crease sheet: per vertex positions, and per hinge its signed angle (radians,
 // valley positive), tracked continuously through ±180°.
+// How a state's facets were held: flat (a rigid state), bending as little as they must, or bending
+// as freely as the creases turn (where stiffer facets hold the creases nearly flat).
+enum class FacetMode { Flat, Stiff, Compliant };
+
 struct CreaseState {
   std::vector<Vec3> position;
   std::vector<double> angle;
-  bool compliant = false;  // its facets bend as freely as its creases (no stiffer state folds)
+  FacetMode facets = FacetMode::Flat;  // a slider step folds on the same way
 };
 
 struct CreaseSolveOptions {

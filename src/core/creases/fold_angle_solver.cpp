@@ -35,14 +35,16 @@ constexpr double kClosureStiffness = 30;
 // found a rigid state.
 constexpr double kFlatDegrees = 0.01;
 
-// A rigid state whose creases are still this share of their goals away (rms) holds them flat.
+// A state whose creases are still this share of their goals away (rms) holds them flat.
 constexpr double kHeldFlatShare = 0.75;
 
 // Where facets must bend, a facet's bend costs this against a crease's miss of its goal (0.1):
-// first stiff, so that they bend as little as they must; where that still holds the creases flat,
-// as Origami Simulator weighs them (its panels and creases are equally stiff, 0.7 each).
+// stiff, so that they bend as little as they must, or compliant, as Origami Simulator weighs them
+// (its panels and creases are equally stiff, 0.7 each).
 constexpr double kStiffFacetWeight = 1;
 constexpr double kCompliantFacetWeight = 0.1;
+// The compliant sheet is taken where its creases come this share of their goals (rms) closer.
+constexpr double kCompliantGain = 0.1;
 
 // A rigid state near a slightly bent one is met in a few Gauss–Newton steps; past this many there is none.
 constexpr int kNearRigidIterations = 20;
@@ -255,63 +257,39 @@ class FoldAngleSolver {
       report.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       return report;
     };
-    // A warm start whose facets bend already (a pattern with no rigid state near, a slider step on):
-    // fold on with them bending, and try for a rigid state only where they end up bending little.
-    if (facets_bend()) {
-      const std::vector<double> start = st_.angle;
-      const bool compliant = st_.compliant;
-      CreaseSolveReport B = bend_from(start, final_target, compliant ? kCompliantFacetWeight : kStiffFacetWeight, R);
-      st_.compliant = compliant;
-      if (!compliant && B.converged && held_flat(B, final_target)) {
-        const std::vector<double> stiff = st_.angle;
-        CreaseSolveReport C = bend_from(start, final_target, kCompliantFacetWeight, R);
-        if (C.converged && C.facet_bending_max < 180 && C.crease_angle_rms_error < B.crease_angle_rms_error - 2.0) B = C, st_.compliant = true;
-        else st_.angle = stiff;
-      }
-      if (B.converged) {
-        if (B.facet_bending_max <= 10 * kFlatDegrees) {
-          const std::vector<double> bent = st_.angle;
-          CreaseSolveReport F = B;
-          project(true, F, kNearRigidIterations);
-          measure(final_target, F);
-          if (F.converged && F.rigid && F.crease_angle_rms_error <= B.crease_angle_rms_error + 2.0) {
-            st_.compliant = false;
-            return done(F);
-          }
-          st_.angle = bent;
-        }
-        return done(B);
-      }
-      st_.angle = start;
-    }
+    // A warm start whose facets bend already (a pattern with no rigid state near, a slider step on)
+    // folds on the same way.
+    if (facets_bend() && fold_on(final_target, R)) return done(R);
     // The soft solve: stiff facets and closure, creases pulled toward their targets.
-    st_.compliant = false;
     solve_toward(final_target, AngleWeights{}, R);
     const std::vector<double> soft = st_.angle;
     CreaseSolveReport S = R;
     measure(final_target, S);
     // Rigid: the hard constraints alone (closure, flat facets) from there. Kept when a rigid state
-    // lies near (the creases stay about where the soft solve had them) and it folds; otherwise the
-    // pattern has no rigid state near the targets but ones that hold the creases flat, and the
-    // facets bend: as little as they must (stiff facets) while that folds, or else as Origami
-    // Simulator lets them (facets as stiff as creases), when that folds further without a facet
-    // turning through itself (past 180°).
+    // lies near (the creases stay about where the soft solve had them) and it folds (it does not
+    // hold the creases flat).
     project(true, R);
     measure(final_target, R);
+    st_.facets = FacetMode::Flat;
     const bool near = R.crease_angle_rms_error <= S.crease_angle_rms_error + std::max(2.0, 0.25 * S.crease_angle_rms_error);
     if (R.max_edge_error <= 1e-6 && R.facet_bending_max <= kFlatDegrees && near && !held_flat(R, final_target))
       return done(R);
-    const std::vector<double> rigid = st_.angle;
-    bool have = R.max_edge_error <= 1e-6;  // R: the best exact state so far
-    CreaseSolveReport B = bend_from(soft, final_target, kStiffFacetWeight, S);
-    if (B.converged && (!have || !near || B.crease_angle_rms_error < R.crease_angle_rms_error - 2.0)) R = B, have = true;
-    else st_.angle = rigid;
-    if (held_flat(R, final_target)) {
-      const std::vector<double> best = st_.angle;
-      CreaseSolveReport C = bend_from(soft, final_target, kCompliantFacetWeight, S);
-      if (C.converged && C.facet_bending_max < 180 && (!have || C.crease_angle_rms_error < R.crease_angle_rms_error - 2.0)) R = C, st_.compliant = true;
-      else st_.angle = best;
-    }
+    // Otherwise the facets bend, from the soft solve's state on: as little as they must (stiff), or
+    // as Origami Simulator lets them (as stiff as the creases). The stiff sheet is taken over the
+    // rigid one where that is not near or holds the creases flat; the compliant one where it folds
+    // further by a tenth of the goals (rms), with no facet turned through itself (past 180°).
+    std::vector<double> best = st_.angle;
+    FacetMode mode = FacetMode::Flat;
+    bool have = R.max_edge_error <= 1e-6;
+    const CreaseSolveReport B = bend_from(soft, final_target, FacetMode::Stiff, S);
+    if (B.converged && (!have || !near || held_flat(R, final_target) || B.crease_angle_rms_error < R.crease_angle_rms_error - 2.0))
+      R = B, best = st_.angle, mode = FacetMode::Stiff, have = true;
+    const CreaseSolveReport C = bend_from(soft, final_target, FacetMode::Compliant, S);
+    if (C.converged && C.facet_bending_max < 180 &&
+        (!have || C.crease_angle_rms_error < R.crease_angle_rms_error - kCompliantGain * target_rms(final_target)))
+      R = C, best = st_.angle, mode = FacetMode::Compliant;
+    st_.angle = best;
+    st_.facets = mode;
     return done(R);
   }
 
@@ -355,17 +333,43 @@ class FoldAngleSolver {
   }
 
   // Facets that bend, from `start`: with the closure stiff (paper stretches far less than it
-  // bends) and facets of weight `facet` against the creases (0.1), on toward the targets; then the
-  // closure alone, exactly. `before` carries the iterations so far.
-  CreaseSolveReport bend_from(const std::vector<double>& start, const std::vector<double>& target, double facet,
+  // bends) and the facets weighted against the creases as `mode` says, on toward the targets; then
+  // the closure alone, exactly. `before` carries the iterations so far.
+  CreaseSolveReport bend_from(const std::vector<double>& start, const std::vector<double>& target, FacetMode mode,
                               const CreaseSolveReport& before) {
     st_.angle = start;
     CreaseSolveReport B = before;
+    const double facet = mode == FacetMode::Compliant ? kCompliantFacetWeight : kStiffFacetWeight;
     solve_toward(target, AngleWeights{kClosureStiffness, facet, 0.1}, B);
     project(false, B);
     measure(target, B);
     B.converged = B.max_edge_error <= 1e-6;  // the closure met; the facets bend as they must
     return B;
+  }
+
+  // A warm start whose facets bend, folded on in its own mode; where it ends bending little, a
+  // rigid state is tried for (a few steps). False (and the start kept) when it does not converge.
+  bool fold_on(const std::vector<double>& target, CreaseSolveReport& R) {
+    const std::vector<double> start = st_.angle;
+    const FacetMode mode = st_.facets == FacetMode::Compliant ? FacetMode::Compliant : FacetMode::Stiff;
+    CreaseSolveReport B = bend_from(start, target, mode, R);
+    if (!B.converged) {
+      st_.angle = start;
+      return false;
+    }
+    st_.facets = mode;
+    R = B;
+    if (B.facet_bending_max > 10 * kFlatDegrees) return true;
+    const std::vector<double> bent = st_.angle;
+    project(true, B, kNearRigidIterations);
+    measure(target, B);
+    if (B.converged && B.rigid && B.crease_angle_rms_error <= R.crease_angle_rms_error + 2.0) {
+      R = B;
+      st_.facets = FacetMode::Flat;
+    } else {
+      st_.angle = bent;
+    }
+    return true;
   }
 
   // Whether a state's creases are still most of the way from their goals (rms): held flat.

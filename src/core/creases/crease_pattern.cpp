@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <numbers>
 
@@ -84,7 +85,10 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
   CreasePatternFold F;
   Eigen::AlignedBox2d box;
   for (const Vec2& p : scene.pattern) box.extend(p);
-  F.sheet = build_crease_sheet(scene, options.crease_vertex_tolerance * box.diagonal().norm());
+  const double snap = options.crease_vertex_tolerance * box.diagonal().norm();
+  // A warm start from a fold of the same crease pattern brings its sheet along.
+  const bool same_sheet = warm && warm->sheet && warm->sheet->source == crease_sheet_source(scene, snap);
+  F.sheet = same_sheet ? *warm->sheet : build_crease_sheet(scene, snap);
   for (const Message& m : F.sheet.messages) (m.severity == Message::Severity::Error ? F.errors : F.warnings).push_back(m);
   if (!F.sheet.ok()) {
     if (F.errors.empty())
@@ -94,8 +98,10 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
   const CreaseSheet& C = F.sheet;
   CreaseSolveOptions so;
   so.fold_amount = options.fold_amount;
-  if (warm && warm->position.size() == C.pattern.size() && warm->angle.size() == C.hinges.size()) F.state = *warm;
+  const bool fits = warm && warm->position.size() == C.pattern.size() && warm->angle.size() == C.hinges.size();
+  if (fits && (same_sheet || !warm->sheet)) F.state = *warm;
   else F.state = flat_state(C);
+  F.state.sheet = same_sheet ? warm->sheet : std::make_shared<const CreaseSheet>(C);
   F.report = solve_crease_sheet(C, F.state, so);
   if (!F.report.converged)
     F.warnings.push_back({Message::Severity::Warning, "crease_solve_not_converged",

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <unordered_map>
@@ -332,6 +333,33 @@ class SheetBuilder {
 
 }  // namespace
 
-CreaseSheet build_crease_sheet(const Scene& scene, double snap) { return SheetBuilder(scene, snap).run(); }
+CreaseSheet build_crease_sheet(const Scene& scene, double snap) {
+  CreaseSheet C = SheetBuilder(scene, snap).run();
+  C.source = crease_sheet_source(scene, snap);
+  return C;
+}
+
+std::uint64_t crease_sheet_source(const Scene& scene, double snap) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the values' bits
+  auto mix = [&](std::uint64_t v) {
+    for (int k = 0; k < 8; ++k) h = (h ^ ((v >> (8 * k)) & 0xff)) * 1099511628211ull;
+  };
+  auto mix_double = [&](double d) {
+    std::uint64_t v = 0;
+    std::memcpy(&v, &d, sizeof v);
+    mix(v);
+  };
+  mix_double(snap);
+  mix(scene.pattern.size());
+  for (const Vec2& p : scene.pattern) mix_double(p.x()), mix_double(p.y());
+  mix(scene.creases.size());
+  for (const Crease& c : scene.creases) {
+    mix(std::uint64_t(c.assignment));
+    mix_double(c.angle);
+    mix(c.pattern.size());
+    for (const Vec2& p : c.pattern) mix_double(p.x()), mix_double(p.y());
+  }
+  return h;
+}
 
 }  // namespace paperfold

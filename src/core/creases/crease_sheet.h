@@ -5,6 +5,7 @@
 // crease (M or V, toward its angle), a free crease (U), or a facet edge that stays flat (F creases
 // and the triangulation's diagonals). This is the sheet the crease-pattern solver folds.
 #pragma once
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -36,6 +37,7 @@ struct CreaseSheet {
   int interior_vertices = 0;     // crease points inside the sheet where creases meet
   int dangling = 0;              // crease pieces ending inside a facet (kept flat)
   std::vector<Message> messages;  // warnings (creases left flat), or the error that stopped it
+  std::uint64_t source = 0;      // crease_sheet_source of the scene and snap it was built from
   bool ok() const {
     for (const Message& m : messages)
       if (m.severity == Message::Severity::Error) return false;
@@ -47,5 +49,9 @@ struct CreaseSheet {
 // merge, a crease end this close to a segment lies on it); <= 0 uses 1e-6 of the pattern's diagonal.
 // A mountain or valley crease without an angle is driven toward 180°.
 CreaseSheet build_crease_sheet(const Scene& scene, double snap = 0);
+
+// A hash of what a crease sheet is built from (the pattern, the creases with their assignments and
+// angles, and the snap): two scenes with the same one build the same sheet.
+std::uint64_t crease_sheet_source(const Scene& scene, double snap);
 
 }  // namespace paperfold

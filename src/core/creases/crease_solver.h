@@ -10,6 +10,7 @@
 // solve let them, and the result says how much. A fold is solved over the hinges' angles; a drag,
 // whose goals are points, over the vertex positions.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "core/creases/crease_sheet.h"
@@ -27,6 +28,9 @@ struct CreaseState {
   std::vector<Vec3> position;
   std::vector<double> angle;
   FacetMode facets = FacetMode::Flat;  // a slider step folds on the same way
+  // The sheet it was solved on, which the next fold of the same crease pattern reuses (and which
+  // says whether a warm start belongs to it); null for a state made elsewhere.
+  std::shared_ptr<const CreaseSheet> sheet;
 };
 
 struct CreaseSolveOptions {

@@ -179,20 +179,26 @@ class AngleProblem {
   std::vector<int> rows_hinge_;
   const std::vector<double>* target_ = nullptr;
   AngleWeights w_;
+  mutable std::vector<Mat3> rotation_, turn_, prefix_;  // scratch of residuals()
 
   // Nine rows per loop (the composed rotation minus the identity), then one per non-free hinge. A
   // zero weight keeps its entries, so the sparsity pattern stays the same through every phase.
   void residuals(const std::vector<double>& rho, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* J) const {
     r.setZero(9 * int(L_.loops.size()) + int(rows_hinge_.size()));
     if (J) J->clear();
-    std::vector<Mat3> turn, prefix;
+    // Each hinge's turn, once (a loop crossing it the other way takes the transpose).
+    rotation_.resize(rho.size());
+    for (size_t h = 0; h < rho.size(); ++h) rotation_[h] = Eigen::AngleAxisd(rho[h], L_.hinge_axis[h]).toRotationMatrix();
+    std::vector<Mat3>& turn = turn_;
+    std::vector<Mat3>& prefix = prefix_;
     for (size_t l = 0; l < L_.loops.size(); ++l) {
       const VertexLoop& V = L_.loops[l];
       const int k = int(V.hinge.size());
       turn.resize(k), prefix.resize(k + 1);
       prefix[0].setIdentity();
       for (int i = 0; i < k; ++i) {
-        turn[i] = Eigen::AngleAxisd(V.sign[i] * rho[V.hinge[i]], V.axis[i]).toRotationMatrix();
+        const Mat3& R = rotation_[V.hinge[i]];
+        turn[i] = V.sign[i] > 0 ? R : Mat3(R.transpose());
         prefix[i + 1] = prefix[i] * turn[i];
       }
       const Mat3 F = prefix[k] - Mat3::Identity();

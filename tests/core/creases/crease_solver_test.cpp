@@ -274,3 +274,25 @@ TEST(CreaseSolver, ASliderStepOnABentPatternFoldsOnFromItsBends) {
   EXPECT_NEAR(warm.report.crease_angle_rms_error, cold.report.crease_angle_rms_error, 0.5);
   EXPECT_NEAR(warm.report.facet_bending_max, cold.report.facet_bending_max, 0.5);
 }
+
+// A state carries the sheet it was solved on: the next fold of the same pattern reuses it, and a
+// state from another pattern with as many points and hinges is not taken as a warm start.
+TEST(CreaseSolver, AWarmStartBelongsToItsOwnPattern) {
+  const CreaseTruth A = paperfold::testing::miura_truth(4, 4, 1.0, 1.0, 15, 40);
+  const CreaseTruth B = paperfold::testing::miura_truth(4, 4, 1.0, 1.2, 25, 60);  // same counts, other shape
+  FoldOptions o;
+  o.fold_amount = 0.5;
+  const CreasePatternFold a = fold_crease_pattern(A.scene, o);
+  ASSERT_TRUE(a.state.sheet);
+  o.fold_amount = 0.52;
+  const CreasePatternFold a2 = fold_crease_pattern(A.scene, o, &a.state);
+  EXPECT_EQ(a2.state.sheet, a.state.sheet) << "the sheet is reused";
+  EXPECT_LT(a2.report.iterations, fold_crease_pattern(A.scene, o).report.iterations);
+  ASSERT_EQ(a.state.position.size(), fold_crease_pattern(B.scene, o).state.position.size());
+  const CreasePatternFold b_warm = fold_crease_pattern(B.scene, o, &a.state);
+  const CreasePatternFold b_cold = fold_crease_pattern(B.scene, o);
+  EXPECT_NE(b_warm.state.sheet, a.state.sheet);
+  EXPECT_EQ(b_warm.report.iterations, b_cold.report.iterations) << "folded from flat, not from A's state";
+  for (size_t v = 0; v < b_cold.state.position.size(); ++v)
+    EXPECT_LT((b_warm.state.position[v] - b_cold.state.position[v]).norm(), 1e-12);
+}

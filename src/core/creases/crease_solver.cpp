@@ -63,8 +63,8 @@ class CreaseSolver {
   // `pin`: the triangle that stays where the start has it (fixing the rigid motion); -1 holds none
   // (a drag's stay term fixes it).
   CreaseSolver(const CreaseSheet& S, CreaseState& state, const CreaseSolveOptions& o, int pin,
-               const DragTerms* drag = nullptr)
-      : S_(S), st_(state), o_(o), drag_(drag) {
+               const DragTerms* drag = nullptr, LmWorkspace* workspace = nullptr)
+      : S_(S), st_(state), o_(o), drag_(drag), factor_(workspace ? *workspace : own_factor_) {
     const int n = int(S.pattern.size());
     col_.assign(n, -1);
     std::vector<char> pinned(n, 0);
@@ -117,7 +117,8 @@ class CreaseSolver {
   const DragTerms* drag_ = nullptr;
   double inv_scale_ = 1;          // goals and moves are measured in units of the sheet's size
   int rows_goal_ = 0, rows_stay_ = 0;
-  LmWorkspace factor_;  // analysed once: the Jacobian's pattern is the same in every phase
+  LmWorkspace own_factor_;
+  LmWorkspace& factor_;  // analysed once: the Jacobian's pattern is the same in every phase (and frame)
 
   // Residuals r and Jacobian J (m × unknowns) at positions x with hinge angles near `ref`; `target`
   // per hinge. Returns the angles found.
@@ -284,7 +285,7 @@ CreaseState flat_state(const CreaseSheet& sheet) {
 }
 
 CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,
-                                    const CreaseDragOptions& options) {
+                                    const CreaseDragOptions& options, CreaseDragWorkspace* workspace) {
   const auto t0 = std::chrono::steady_clock::now();
   if (state.position.size() != sheet.pattern.size()) state = flat_state(sheet);
   DragTerms terms{goals, state.position};
@@ -292,14 +293,16 @@ CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state
   CreaseSolveOptions so;
   so.max_iterations = options.max_iterations;
   // The soft solve: lengths and flat facets stiff, the goals pulling, every vertex held back a little.
-  CreaseSolver soft(sheet, state, so, options.hold_triangle, &terms);
+  CreaseDragWorkspace local;
+  CreaseDragWorkspace& w = workspace ? *workspace : local;
+  CreaseSolver soft(sheet, state, so, options.hold_triangle, &terms, &w.soft);
   CreaseSolveReport R = soft.drag(options);
   // The hard constraints from there, holding the triangle the soft solve held. (Any other would keep
   // the soft solve's small length errors in its own edges; without one, the damping fixes the rigid
   // motion.)
   const int hold = options.hold_triangle;
   const CreaseState after_soft = state;
-  CreaseSolver hard(sheet, state, so, hold);
+  CreaseSolver hard(sheet, state, so, hold, nullptr, &w.hard);
   R = hard.project_drag(true, start_angles, R.iterations);
   double diag = 0, moved = 0;
   for (const Vec2& p : sheet.pattern) diag = std::max(diag, (p - sheet.pattern[0]).norm());
@@ -308,7 +311,7 @@ CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state
     // No rigid state near (the sheet bent already, or the rigid state lies far from where the drag
     // led): the facets keep the soft solve's bends, and only the lengths are met.
     state = after_soft;
-    CreaseSolver bend(sheet, state, so, hold);
+    CreaseSolver bend(sheet, state, so, hold, nullptr, &w.bend);
     R = bend.project_drag(false, start_angles, R.iterations);
   }
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

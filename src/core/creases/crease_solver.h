@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/creases/crease_sheet.h"
+#include "core/creases/levenberg_marquardt.h"
 #include "core/sheet/types.h"
 
 namespace paperfold {
@@ -78,10 +79,16 @@ struct CreaseDragOptions {
   double rigid_reach = 0.02;  // a rigid state this far (share of the sheet's size) from the soft one is not near
 };
 
+// What a drag keeps from frame to frame: its solves' least-squares workspaces, whose sparsity
+// patterns (and so their factors' orderings) are the same every frame.
+struct CreaseDragWorkspace {
+  LmWorkspace soft, hard, bend;
+};
+
 // Moves `state` (a solved state of `sheet`) toward `goals`; the report as for a fold (its crease
-// angle error is against the start's angles).
+// angle error is against the start's angles). `workspace`, when given, is reused across frames.
 CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state, const std::vector<CreaseGoal>& goals,
-                                    const CreaseDragOptions& options = {});
+                                    const CreaseDragOptions& options = {}, CreaseDragWorkspace* workspace = nullptr);
 
 // The triangle nearest the pattern's centre (the one a fold holds still), among those with no vertex
 // marked in `avoid` (per vertex; empty: any); -1 when there is none.

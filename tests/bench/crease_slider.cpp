@@ -27,12 +27,12 @@ int main(int argc, char** argv) {
     else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
     else files.push_back(a);
   }
-  std::printf("| file | crease edges | median step ms | of it solving | worst step ms | converged steps |\n|---|---|---|---|---|---|\n");
+  std::printf("| file | crease edges | median step ms | of it solving | iterations | worst step ms | converged steps |\n|---|---|---|---|---|---|---|\n");
   for (const std::string& f : files) {
     const io::SceneLoad L = io::load_any_scene(f);
     const std::string name = f.substr(f.find_last_of('/') + 1);
     if (!L.ok()) {
-      std::printf("| %s | refused: %s | | | | |\n", name.c_str(), L.errors.empty() ? "?" : L.errors[0].code.c_str());
+      std::printf("| %s | refused: %s | | | | | |\n", name.c_str(), L.errors.empty() ? "?" : L.errors[0].code.c_str());
       continue;
     }
     FoldOptions o = L.scene->settings;
@@ -40,10 +40,10 @@ int main(int argc, char** argv) {
     o.check_self_intersections = false;  // the studio checks after release, not per slider frame
     FoldResult R = fold(*L.scene, o);
     if (!R.ok || !R.crease_pattern.solved) {
-      std::printf("| %s | not solved | | | | |\n", name.c_str());
+      std::printf("| %s | not solved | | | | | |\n", name.c_str());
       continue;
     }
-    std::vector<double> ms, solve_ms;
+    std::vector<double> ms, solve_ms, iterations;
     int converged = 0;
     for (int k = 1; k <= steps; ++k) {
       o.fold_amount = std::min(1.0, from + 0.02 * k);
@@ -53,11 +53,14 @@ int main(int argc, char** argv) {
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       converged += R.crease_pattern.report.converged;
       solve_ms.push_back(R.crease_pattern.report.time_ms);
+      iterations.push_back(R.crease_pattern.report.iterations);
     }
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     std::sort(solve_ms.begin(), solve_ms.end());
-    std::printf("| %s | %d | %.1f | %.1f | %.1f | %d of %d |\n", name.c_str(), R.prescribed_creases, sorted[sorted.size() / 2],
-                solve_ms[solve_ms.size() / 2], sorted.back(), converged, steps);
+    std::sort(iterations.begin(), iterations.end());
+    std::printf("| %s | %d | %.1f | %.1f | %.0f | %.1f | %d of %d |\n", name.c_str(), R.prescribed_creases,
+                sorted[sorted.size() / 2], solve_ms[solve_ms.size() / 2], iterations[iterations.size() / 2], sorted.back(),
+                converged, steps);
   }
 }

@@ -106,7 +106,7 @@ PaperFrame CreaseDrag::solve_targets(const std::vector<Vec3>& targets) {
     goals.push_back({grabbed_vertex_[k], targets[k], 1.0});
   goals.insert(goals.end(), pins_.begin(), pins_.end());
   CreaseState next = state_;
-  const CreaseSolveReport R = drag_crease_sheet(sheet_, next, goals, options_, &workspace_);
+  const CreaseSolveReport R = drag_crease_sheet(sheet_, next, goals, options_, workspace_.get());
   // A frame whose solve failed keeps the last good state.
   const bool finite = std::all_of(next.position.begin(), next.position.end(), [](const Vec3& x) { return x.allFinite(); });
   if (finite && R.max_edge_error <= 1e-6) state_ = std::move(next), report_ = R;

@@ -42,7 +42,7 @@ class CreaseDrag {
   CreaseSheet sheet_;
   CreaseState state_;
   CreaseDragOptions options_;
-  CreaseDragWorkspace workspace_;  // the solves' analysis, kept from frame to frame
+  std::shared_ptr<CreaseDragWorkspace> workspace_ = make_crease_drag_workspace();  // kept from frame to frame
   std::vector<int> grabbed_;            // scene contour points
   std::vector<int> grabbed_vertex_;     // their sheet vertices
   std::vector<CreaseGoal> pins_;

@@ -2,14 +2,17 @@
 // shape, colour syntax and transform; creases kept with their opacity; refusals that name the stroke.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "core/examples/examples.h"
 #include "core/fold.h"
 #include "core/sheet/scene.h"
+#include "io/mesh_formats.h"
 #include "io/svg_format.h"
 #include "io/svg_paths.h"
 
@@ -231,5 +234,36 @@ TEST(SvgCreasePattern, PaperfoldsOwnExportRoundTrips) {
       EXPECT_NEAR(c.angle_degrees, std::abs(R.mesh.edge_dihedral[e]) * 180 / std::numbers::pi, 0.02);
     }
     EXPECT_TRUE(found) << c.stroke;
+  }
+}
+
+// Crease patterns with no rigid state half way (Origami Simulator's single square twist and
+// flapping bird, the FOLD crane) open visibly folded, with exact edges, rather than held flat: the
+// sheet's thickness (its spread off its best plane) is a good share of its diagonal.
+TEST(SvgCreasePattern, PatternsWithNoRigidStateOpenVisiblyFolded) {
+  const std::filesystem::path shared = std::filesystem::path(PAPERFOLD_SOURCE_DIR) / ".." / "shared";
+  const std::vector<std::filesystem::path> files = {shared / "svg-examples" / "Origami__singlesquaretwist.svg",
+                                                    shared / "svg-examples" / "Origami__flappingBird.svg",
+                                                    shared / "fold-examples" / "crane-cp.fold"};
+  for (const std::filesystem::path& f : files) {
+    if (!std::filesystem::exists(f)) GTEST_SKIP() << "no shared examples";
+    const io::SceneLoad L = io::load_any_scene(f.string());
+    ASSERT_TRUE(L.ok()) << f;
+    FoldOptions o = L.scene->settings;
+    o.fold_amount = 0.5;
+    const FoldResult R = fold(*L.scene, o);
+    ASSERT_TRUE(R.ok && R.crease_pattern.solved) << f;
+    const CreaseSolveReport& S = R.crease_pattern.report;
+    EXPECT_TRUE(S.converged) << f;
+    EXPECT_LT(S.max_edge_error, 1e-6) << f;
+    EXPECT_FALSE(S.rigid) << f << ": no rigid state folds it half way";
+    EXPECT_LT(S.facet_bending_max, 180.0) << f;
+    Eigen::Matrix3Xd X(3, R.mesh.position.size());
+    for (size_t v = 0; v < R.mesh.position.size(); ++v) X.col(v) = R.mesh.position[v];
+    const Eigen::Matrix3Xd centred = X.colwise() - X.rowwise().mean();
+    const double thickness = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(centred * centred.transpose() / double(X.cols())).eigenvalues()[0]);
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : L.scene->pattern) box.extend(p);
+    EXPECT_GT(thickness / box.diagonal().norm(), 0.03) << f;
   }
 }

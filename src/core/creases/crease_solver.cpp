@@ -231,6 +231,12 @@ class CreaseSolver {
 
 }  // namespace
 
+struct CreaseDragWorkspace {
+  LmWorkspace soft, hard, bend;
+};
+
+std::shared_ptr<CreaseDragWorkspace> make_crease_drag_workspace() { return std::make_shared<CreaseDragWorkspace>(); }
+
 void measure_crease_state(const CreaseSheet& sheet, const CreaseState& state, const std::vector<double>& target,
                         double fold_amount, CreaseSolveReport& R) {
   double s = 0;

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "core/creases/crease_sheet.h"
-#include "core/creases/levenberg_marquardt.h"
 #include "core/sheet/types.h"
 
 namespace paperfold {
@@ -80,10 +79,10 @@ struct CreaseDragOptions {
 };
 
 // What a drag keeps from frame to frame: its solves' least-squares workspaces, whose sparsity
-// patterns (and so their factors' orderings) are the same every frame.
-struct CreaseDragWorkspace {
-  LmWorkspace soft, hard, bend;
-};
+// patterns (and so their factors' orderings) are the same every frame. Opaque here, so that the
+// sparse solver's headers stay inside crease_solver.cpp.
+struct CreaseDragWorkspace;
+std::shared_ptr<CreaseDragWorkspace> make_crease_drag_workspace();
 
 // Moves `state` (a solved state of `sheet`) toward `goals`; the report as for a fold (its crease
 // angle error is against the start's angles). `workspace`, when given, is reused across frames.

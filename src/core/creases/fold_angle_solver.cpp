@@ -4,9 +4,11 @@
 // interior vertex: the rotations about its hinges, taken in turn around it, compose to the identity.
 // (Around a vertex every hinge passes through it, so the rotations alone close the loop; on a sheet
 // without holes the loops around the interior vertices are all the loops there are.) Facet hinges
-// stay flat (hard where a rigid state lies near; otherwise they bend as little as they must), driven
-// creases turn toward their share of their angles (soft), free creases as they like. The positions
-// follow from the angles by laying the triangles out from the held one across a spanning tree.
+// stay flat where a rigid state lies near that does not hold the creases flat; otherwise they bend,
+// as little as they must or, where that still holds the creases flat, as freely as Origami
+// Simulator lets them (FacetMode). Driven creases turn toward their share of their angles (soft),
+// free creases as they like. The positions follow from the angles by laying the triangles out from
+// the held one across a spanning tree.
 //
 // Against the same model over vertex positions (lengths and flat facets as residuals), this has
 // fewer unknowns and a much sparser normal matrix: one hinge meets the hinges around its two ends,

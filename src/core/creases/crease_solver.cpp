@@ -298,6 +298,7 @@ CreaseSolveReport drag_crease_sheet(const CreaseSheet& sheet, CreaseState& state
   const std::vector<double> start_angles = state.angle;
   CreaseSolveOptions so;
   so.max_iterations = options.max_iterations;
+  so.tolerance = 1e-20;  // lengths to ~1e-10: a drag's frames build on one another
   // The soft solve: lengths and flat facets stiff, the goals pulling, every vertex held back a little.
   CreaseDragWorkspace local;
   CreaseDragWorkspace& w = workspace ? *workspace : local;

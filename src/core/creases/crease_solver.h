@@ -36,7 +36,10 @@ struct CreaseState {
 struct CreaseSolveOptions {
   double fold_amount = 0.5;   // driven creases turn toward fold_amount × their angle
   int max_iterations = 1000;  // Levenberg–Marquardt steps over the whole solve
-  double tolerance = 1e-20;   // on the squared residual of the hard constraints (lengths, flat facets)
+  // On the squared residual of the hard constraints (closure, flat facets): closure to ~1e-8, edges
+  // to ~1e-8 of their length. Tighter costs iterations where vertices stay flat, as the closure
+  // converges only linearly there.
+  double tolerance = 1e-16;
   double max_step_degrees = 30;  // continuation: the targets move by at most this much per stage
 };
 

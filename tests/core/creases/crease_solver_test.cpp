@@ -77,6 +77,17 @@ std::vector<CreaseTruth> rigid_truths() {
           paperfold::testing::vertex_truth({0, 0}, {10, 70, 145, 200, 255, 310}, {0.5, 0.4}, {0.3, -0.3, 0.3, -0.3})};
 }
 
+// Three valleys at one vertex of a square: no rigid folded state, the facets must bend.
+Scene locked_vertex() {
+  Scene s;
+  s.pattern = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  s.creases.push_back({{{0, 0}, {1, 0}}, 'V', 90});
+  s.creases.push_back({{{0, 0}, {-1, 1}}, 'V', 90});
+  s.creases.push_back({{{0, 0}, {-1, -1}}, 'V', 90});
+  return s;
+}
+
 }  // namespace
 
 TEST(CreaseSolver, HingeAngleGradientMatchesFiniteDifferences) {
@@ -168,12 +179,7 @@ TEST(CreaseSolver, AWarmStartFoldsOnFromTheLastState) {
 
 TEST(CreaseSolver, ALockedVertexBendsItsFacetsAndSaysSo) {
   // Three valleys at one vertex have no rigid folded state: the facets must bend.
-  Scene s;
-  s.pattern = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
-  s.creases.push_back({{{0, 0}, {1, 0}}, 'V', 90});
-  s.creases.push_back({{{0, 0}, {-1, 1}}, 'V', 90});
-  s.creases.push_back({{{0, 0}, {-1, -1}}, 'V', 90});
+  const Scene s = locked_vertex();
   FoldOptions o;
   o.fold_amount = 0.5;
   const CreasePatternFold F = fold_crease_pattern(s, o);
@@ -254,12 +260,7 @@ TEST(CreaseSolver, TheLaidOutSheetTurnsEveryHingeByItsSolvedAngle) {
 // A slider step on a pattern with no rigid state folds on from the bent state: the edges stay
 // exact, the facets still bend, and it lands where a fold from flat does, in fewer iterations.
 TEST(CreaseSolver, ASliderStepOnABentPatternFoldsOnFromItsBends) {
-  Scene s;
-  s.pattern = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
-  s.creases.push_back({{{0, 0}, {1, 0}}, 'V', 90});
-  s.creases.push_back({{{0, 0}, {-1, 1}}, 'V', 90});
-  s.creases.push_back({{{0, 0}, {-1, -1}}, 'V', 90});
+  const Scene s = locked_vertex();
   FoldOptions o;
   o.fold_amount = 0.5;
   const CreasePatternFold a = fold_crease_pattern(s, o);

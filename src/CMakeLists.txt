@@ -2,7 +2,7 @@
 #
 # The core in rooms, each its own target, each linking only the rooms below it:
 #   core/sheet    the sheet's data and plane geometry (types, options, polygon, scene, CGAL triangulation)
-#   core/mesh     the fold mesh, its edges and statistics                                  <- sheet
+#   core/mesh     the fold mesh, its edges, statistics and ambient occlusion (CGAL)        <- sheet
 #   core/tree     the subdivision tree: regions and splits                                 <- sheet
 #   core/creases  crease patterns: prescribed creases, the crease arrangement and its solver    <- tree, mesh, sheet
 #   core/method   the paper's §3: the recursion and the fold kinds it splits with          <- creases, tree, sheet
@@ -22,7 +22,8 @@ function(pf_core_room name)
 endfunction()
 pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/scene.cpp
   core/sheet/triangulation_cgal.cpp PRIVATE pf_cgal)
-pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp DEPENDS paperfold_core_sheet)
+pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp core/mesh/occlusion_cgal.cpp
+  DEPENDS paperfold_core_sheet PRIVATE pf_cgal)
 pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
 pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_sheet.cpp
   core/creases/crease_solver.cpp core/creases/fold_angle_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_mesh paperfold_core_sheet)
@@ -59,13 +60,18 @@ if(PAPERFOLD_BUILD_STUDIO)
   file(GLOB PF_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
        ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.geom)
   pf_embed_files(TARGET paperfold_shaders NAMESPACE paperfold::shaders FILES ${PF_SHADER_FILES})
+  # Clips (GIF, MP4, PNG folders) through FFmpeg: a format, but only the studio writes them, so it is
+  # not part of paperfold_io (the package's users do not need FFmpeg).
+  add_library(paperfold_clip STATIC io/clip_writer.cpp)
+  target_include_directories(paperfold_clip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(paperfold_clip PRIVATE pf_ffmpeg pf_stb)
   add_library(paperfold_render STATIC render/render.cpp)
   target_include_directories(paperfold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(paperfold_render PUBLIC pf_gl PRIVATE paperfold_shaders)
   add_library(paperfold_app STATIC app/session.cpp app/views.cpp app/buffers.cpp app/input.cpp app/panel.cpp
-    app/screenshot.cpp app/window.cpp app/view_command.cpp app/worker.cpp app/timeline.cpp)
+    app/screenshot.cpp app/window.cpp app/view_command.cpp app/worker.cpp app/timeline.cpp app/presentation.cpp app/record.cpp)
   target_include_directories(paperfold_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(paperfold_app PUBLIC paperfold_core paperfold_io paperfold_editor paperfold_render
+  target_link_libraries(paperfold_app PUBLIC paperfold_core paperfold_io paperfold_clip paperfold_editor paperfold_render
     PRIVATE pf_imgui pf_glfw pf_glm pf_stb paperfold_assets Threads::Threads)
 endif()
 

@@ -20,6 +20,17 @@ struct ViewArgs {
   std::string texture;      // image on the sheet (empty: the grid only)
   double time = std::numeric_limits<double>::quiet_NaN();  // an animated scene's frame at this time (s)
   std::map<std::string, std::string> overrides;  // fold option flags (--polish, ...) over the scene's settings
+  bool size_given = false;  // --size on the command line (a clip's default size is 800x500)
+  // The presentation render (a picture to publish): --presentation, with --transparent and --views.
+  bool presentation = false;
+  bool transparent = false;
+  std::string views;        // "sheet" (default) or "both"
+  // A clip: --record OUT.gif|OUT.mp4|DIR/ with --time-range A,B, --fold-sweep A,B and/or --turntable.
+  std::string record;
+  std::string time_range, fold_sweep;
+  bool turntable = false;
+  double fps = 24;
+  double duration = 0;      // 0: the default of what is recorded
 };
 
 // Opens the studio on a scene (empty path: the embedded default). Returns the process exit code.

@@ -34,6 +34,58 @@ void push_line(std::vector<float>& v, const vec3& p, const vec3& q, const vec4& 
   for (const vec3& x : {p, q}) v.insert(v.end(), {x.x, x.y, x.z, c.r, c.g, c.b, c.a});
 }
 
+// A split is a crease when the sheet bends somewhere along it; the others (chords of flat pieces)
+// are drawn thin and grey in the pattern view, so they do not read as folds.
+// A fold that turns by less than the display's bend angle everywhere along it is drawn as a bend
+// (smooth shading, no crease line) in both views; the scene's own creases always show. A level
+// above the full depth shows its splits only: its pieces' triangulations are not yet its folds.
+std::vector<char> drawn_creases(const App& a, const FoldMesh& M) {
+  const auto& splits = shown_tree(a).splits;
+  const double bend = a.bend_degrees * 3.14159265358979 / 180;
+  const bool cut = a.stepper.level < a.stepper.depth;
+  std::vector<char> crease(splits.size(), 0), out(M.edges.size(), 0);
+  for (size_t e = 0; e < M.edges.size(); ++e)
+    if (M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size()) &&
+        (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley) &&
+        (splits[M.edge_split[e]].kind == SplitKind::Prescribed || std::abs(M.edge_dihedral[e]) >= bend))
+      crease[M.edge_split[e]] = 1;
+  for (size_t e = 0; e < M.edges.size(); ++e) {
+    const EdgeClass c = M.edge_class[e];
+    if (c != EdgeClass::Mountain && c != EdgeClass::Valley) continue;
+    const int s = M.edge_split[e];
+    if (M.edge_assignment[e] || (s >= 0 && s < int(splits.size()) && splits[s].kind == SplitKind::Prescribed)) out[e] = 1;
+    else if (s >= 0 && s < int(splits.size())) out[e] = crease[s];
+    else out[e] = !cut && std::abs(M.edge_dihedral[e]) >= bend;
+  }
+  return out;
+}
+
+// Shaded smooth across bends: the normal at corner k of triangle t is the area-weighted mean of the
+// triangles around the vertex that turn from t by less than the bend angle (a crease stays sharp).
+std::vector<Vec3> corner_normals(const FoldMesh& M, double bend_degrees, std::vector<Vec3>* face_normals) {
+  std::vector<Vec3> face_normal(M.triangles.size(), Vec3::Zero());
+  std::vector<double> face_area(M.triangles.size(), 0);
+  std::vector<std::vector<int>> around(M.position.size());
+  for (size_t t = 0; t < M.triangles.size(); ++t) {
+    const Tri& T = M.triangles[t];
+    const Vec3 n3 = (M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]);
+    face_area[t] = n3.norm();
+    if (face_area[t] > 0) face_normal[t] = n3 / face_area[t];
+    for (int k : T) around[k].push_back(int(t));
+  }
+  const double cos_bend = std::cos(bend_degrees * 3.14159265358979 / 180) - 1e-12;
+  std::vector<Vec3> out(M.triangles.size() * 3);
+  for (size_t t = 0; t < M.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      Vec3 sum = Vec3::Zero();
+      for (int o : around[M.triangles[t][c]])
+        if (face_normal[o].dot(face_normal[t]) >= cos_bend) sum += face_area[o] * face_normal[o];
+      out[3 * t + c] = sum.norm() > 0 ? Vec3(sum.normalized()) : face_normal[t];
+    }
+  if (face_normals) *face_normals = std::move(face_normal);
+  return out;
+}
+
 // Rebuilds the sheet and line buffers from the shown mesh (only when a new mesh arrived). In the 3D
 // view the mesh's edge lines (creases, boundary, the level's new folds, error colours, wireframe) are
 // drawn by the sheet shader itself, from three edge colours per triangle: no separate line geometry,
@@ -45,27 +97,11 @@ void upload_mesh(App& a) {
   // Per edge: its colour in the 3D view (alpha 0: not drawn, 1: drawn) and its lines in the pattern view.
   std::vector<vec4> edge_color(M.edges.size(), vec4(0.0f));
   std::vector<float> l2, flat2, curved2;
-  // A split is a crease when the sheet bends somewhere along it; the others (chords of flat pieces)
-  // are drawn thin and grey in the pattern view, so they do not read as folds.
-  // A fold that turns by less than the display's bend angle everywhere along it is drawn as a bend
-  // (smooth shading, no crease line) in both views; the scene's own creases always show. A level
-  // above the full depth shows its splits only: its pieces' triangulations are not yet its folds.
-  const double bend = a.bend_degrees * 3.14159265358979 / 180;
-  const bool cut = level < a.stepper.depth;
-  std::vector<char> crease(splits.size(), 0);
+  const std::vector<char> crease_edge = drawn_creases(a, M);
+  auto drawn_as_crease = [&](size_t e) { return bool(crease_edge[e]); };
+  std::vector<char> crease(splits.size(), 0);  // per split: drawn as a crease somewhere along it
   for (size_t e = 0; e < M.edges.size(); ++e)
-    if (M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size()) &&
-        (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley) &&
-        (splits[M.edge_split[e]].kind == SplitKind::Prescribed || std::abs(M.edge_dihedral[e]) >= bend))
-      crease[M.edge_split[e]] = 1;
-  auto drawn_as_crease = [&](size_t e) {
-    const EdgeClass c = M.edge_class[e];
-    if (c != EdgeClass::Mountain && c != EdgeClass::Valley) return false;
-    const int s = M.edge_split[e];
-    if (M.edge_assignment[e] || (s >= 0 && s < int(splits.size()) && splits[s].kind == SplitKind::Prescribed)) return true;
-    if (s >= 0 && s < int(splits.size())) return bool(crease[s]);
-    return !cut && std::abs(M.edge_dihedral[e]) >= bend;
-  };
+    if (crease_edge[e] && M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size())) crease[M.edge_split[e]] = 1;
   for (size_t e = 0; e < M.edges.size(); ++e) {
     const auto [u, v] = M.edges[e];
     vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
@@ -126,17 +162,8 @@ void upload_mesh(App& a) {
   for (const Vec2& p : M.pattern) box.extend(p);
   a.uv_offset = vec2(float(box.min().x()), float(box.min().y()));
   a.uv_scale = float(std::max(box.sizes().maxCoeff(), 1e-12));
-  std::vector<Vec3> face_normal(M.triangles.size(), Vec3::Zero());
-  std::vector<double> face_area(M.triangles.size(), 0);
-  std::vector<std::vector<int>> around(M.position.size());
-  for (size_t t = 0; t < M.triangles.size(); ++t) {
-    const Tri& T = M.triangles[t];
-    const Vec3 n3 = (M.position[T[1]] - M.position[T[0]]).cross(M.position[T[2]] - M.position[T[0]]);
-    face_area[t] = n3.norm();
-    if (face_area[t] > 0) face_normal[t] = n3 / face_area[t];
-    for (int k : T) around[k].push_back(int(t));
-  }
-  const double cos_bend = std::cos(bend) - 1e-12;
+  std::vector<Vec3> face_normal;
+  const std::vector<Vec3> smooth = corner_normals(M, a.bend_degrees, &face_normal);
   const std::vector<int>* layers = &M == &a.result.mesh && !a.result.triangle_layer.empty() ? &a.result.triangle_layer : nullptr;
   const float lift = 2e-4f * float(box.diagonal().norm());
   std::vector<float> s3, s2;
@@ -151,13 +178,9 @@ void upload_mesh(App& a) {
     }
     vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
     const int ti = int(&t - M.triangles.data());
-    for (int k : t) {
-      // Shaded smooth across bends: the normals of the triangles around the corner that turn from
-      // this one by less than the bend angle (and a crease stays sharp).
-      Vec3 sum = Vec3::Zero();
-      for (int o : around[k])
-        if (face_normal[o].dot(face_normal[ti]) >= cos_bend) sum += face_area[o] * face_normal[o];
-      const vec3 n = sum.norm() > 0 ? to_glm(sum.normalized()) : to_glm(face_normal[ti]);
+    for (int corner = 0; corner < 3; ++corner) {
+      const int k = t[corner];
+      const vec3 n = to_glm(smooth[3 * ti + corner]);
       vec3 p = to_glm(M.position[k]);
       // Stacked layers (a flat fold's): each lifted off the one below by a hair along its normal,
       // so they keep a stable order instead of fighting over depth.
@@ -203,6 +226,7 @@ void upload_mesh(App& a) {
   a.curved2d.upload(curved2);
   a.shown_stats = compute_stats(M);
   a.mesh_dirty = false;
+  a.presentation.dirty = true;  // rebuilt when next drawn in the presentation style
 }
 
 // Contour points and mismatched contour edges change every drag frame: a small buffer of their own.
@@ -239,7 +263,9 @@ void upload_points(App& a) {
   // Contour edges whose 3D length differs from the pattern length (free drags, stretched input).
   std::vector<float> f3, f2;
   const vec4 magenta(kStretched, 1);
-  for (int e : frame ? std::vector<int>{} : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
+  // (Not on an animation frame or a clip's: its contour is the frame's, not the edited one.)
+  const bool other_frame = (a.timeline.showing && a.timeline.animation) || a.recording.showing;
+  for (int e : other_frame ? std::vector<int>{} : editor::mismatched_edges(a.scene, a.flag_tolerance)) {
     size_t j = (e + 1) % a.scene.contour.size();
     push_line(f3, to_glm(a.scene.contour[e]), to_glm(a.scene.contour[j]), magenta);
     push_line(f2, vec3(float(a.scene.pattern[e].x()), float(a.scene.pattern[e].y()), 0),

@@ -442,7 +442,9 @@ void panel(App& a) {
     ImGui::TextDisabled("into %s", shown_path(a.shot_dir).c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(PAPERFOLD_SHOT_DIR sets the folder; files are never overwritten)",
                                                   a.last_shot.empty() ? "no screenshot yet" : a.last_shot.c_str());
+    presentation_widgets(a);
   }
+  record_panel(a);
   ImGui::PopItemWidth();
   a.panel_content_height = ImGui::GetCursorPosY() + ImGui::GetScrollY();
   ImGui::End();
@@ -456,6 +458,78 @@ void panel(App& a) {
     ImGui::GetForegroundDrawList()->AddRect(ImVec2(a.drag.box_start.x, a.drag.box_start.y),
                                             ImVec2(a.drag.box_end.x, a.drag.box_end.y), IM_COL32(40, 120, 220, 255));
   }
+}
+
+// The presentation style of the sheet view, its pictures and clips.
+void presentation_widgets(App& a) {
+  Presentation& P = a.presentation;
+  if (ImGui::Checkbox("Presentation", &P.enabled)) P.dirty = true;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("paper colours, ambient occlusion and a soft contact shadow in the sheet view;\nscreenshots of it are multisampled and have no panel");
+  if (!P.enabled) return;
+  ImGui::SameLine();
+  ImGui::Checkbox("transparent", &P.transparent);
+  ImGui::SameLine();
+  ImGui::Checkbox("both views", &P.both_views);
+  ImGui::ColorEdit3("front", &P.front.x, ImGuiColorEditFlags_NoInputs);
+  ImGui::SameLine();
+  ImGui::ColorEdit3("back", &P.back.x, ImGuiColorEditFlags_NoInputs);
+  ImGui::SameLine();
+  ImGui::ColorEdit3("ground", &P.background.x, ImGuiColorEditFlags_NoInputs);
+  ImGui::SliderFloat("shadow", &P.shadow, 0, 1, "%.2f");
+  ImGui::SliderFloat("occlusion", &P.occlusion, 0, 1, "%.2f");
+}
+
+// Record: a clip of the sheet view in the presentation style, one frame per loop.
+void record_panel(App& a) {
+  if (!ImGui::CollapsingHeader("Record")) return;
+  ClipSpec& c = a.clip;
+  Recording& R = a.recording;
+  if (R.active) {
+    ImGui::ProgressBar(float(R.frame_index) / float(std::max(1, R.frames)), ImVec2(-1, 0));
+    ImGui::Text("frame %d of %d", R.frame_index, R.frames);
+    if (ImGui::Button("Stop")) {
+      finish_recording(a);
+      R.writer = io::ClipWriter();  // abandoned: the partial file goes
+      set_status(a, "recording stopped; nothing written", false);
+    }
+    return;
+  }
+  ImGui::InputText("##clip", a.clip_buffer, sizeof a.clip_buffer);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("OUT.gif, OUT.mp4 or a folder DIR/ of PNGs");
+  const bool keys = a.scene.keyframes.size() >= 2, creases = is_unfolded_crease_pattern(a.scene) && !a.options.ignore_creases;
+  c.time_range = keys;
+  c.fold_sweep = !keys && creases;
+  if (keys) {
+    c.from = a.scene.keyframes.front().time;
+    c.to = a.scene.keyframes.back().time;
+    ImGui::Text("keyframes %.2f to %.2f s", c.from, c.to);
+  } else if (creases) {
+    float ab[2] = {float(c.from), float(c.to)};
+    ImGui::SliderFloat2("fold sweep", ab, 0, 1, "%.2f");
+    c.from = ab[0], c.to = ab[1];
+  }
+  ImGui::Checkbox("turntable", &c.turntable);
+  float fps = float(c.fps), seconds = float(c.duration);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::InputFloat("fps", &fps, 0, 0, "%.0f");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::InputFloat("seconds (0: default)", &seconds, 0, 0, "%.1f");
+  c.fps = std::clamp(double(fps), 1.0, 120.0);
+  c.duration = std::clamp(double(seconds), 0.0, 600.0);
+  if (ImGui::Button("Record")) {
+    std::string why;
+    c.path = a.clip_buffer;
+    if (!io::clip_format_of(c.path, c.format, why)) {
+      set_status(a, why, true);
+    } else {
+      const int w = int(a.presentation.both_views ? a.rect2.w + a.rect3.w : a.rect3.w), h = int(a.rect3.h);
+      const std::string e = start_recording(a, c, w, h);
+      if (!e.empty()) set_status(a, e, true);
+    }
+  }
+  if (!R.last.empty()) ImGui::TextWrapped("%s", R.last.c_str());
 }
 
 }  // namespace paperfold::app

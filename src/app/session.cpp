@@ -20,6 +20,7 @@ using glm::vec3;
 using glm::vec4;
 
 const FoldMesh& shown_mesh(const App& a) {
+  if (a.recording.showing) return a.recording.frame;
   if (a.timeline.showing && a.timeline.animation) return a.timeline.frame;
   return (a.stepper.level < a.stepper.depth && !a.level_mesh.triangles.empty()) ? a.level_mesh : a.result.mesh;
 }

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <glm/glm.hpp>
 #include <optional>
 #include <set>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "app/worker.h"
+#include "io/clip_writer.h"
 #include "core/animation/animation.h"
 #include "editor/editor.h"
 #include "editor/gesture.h"
@@ -102,6 +104,62 @@ struct Timeline {
   std::string error;          // why the keyframes do not animate
 };
 
+// The presentation render: the look of a picture to publish rather than of a working view. Paper in a
+// front and a back colour with baked ambient occlusion, on a ground that only shows the sheet's soft
+// contact shadow, multisampled, the sheet framed to fill the picture. The studio's toggle draws the
+// sheet view this way (markers stay, for dragging); `view --presentation` and the Record button
+// render it off screen.
+struct Presentation {
+  bool enabled = false;      // the sheet view and its screenshots and clips
+  bool transparent = false;  // no background, ground or shadow: alpha 0 around the sheet
+  bool both_views = false;   // pictures: the pattern and the sheet side by side (else the sheet alone)
+  glm::vec3 front{0.86f, 0.35f, 0.26f}, back{0.96f, 0.95f, 0.91f};
+  glm::vec3 background{0.91f, 0.91f, 0.9f};
+  float shadow = 0.55f;      // the contact shadow's darkness where the paper touches the ground (0: none)
+  float occlusion = 1.0f;    // how much the ambient occlusion darkens (0: none)
+  int samples = 4;           // multisampling of pictures
+
+  // GL objects, made with the window and released before it closes; the streams are rebuilt from the
+  // shown mesh when it changes (upload_presentation).
+  struct Gpu {
+    render::VertexStream sheet, ground;
+    render::TextureTarget shadow_map, shadow_blur;
+    render::FullscreenPass fullscreen;
+  };
+  std::unique_ptr<Gpu> gpu;
+  bool dirty = true;
+  float ground_z = 0, shadow_reach = 1;
+  glm::vec2 shadow_min{0.0f}, shadow_max{1.0f};  // the shadow map's square on the ground
+  int refined_triangles = 0, occlusion_points = 0;
+  double bake_ms = 0;        // refinement + ambient occlusion of the last upload
+};
+
+// What a clip shows. Time ranges and sweeps have round(duration * fps) + 1 frames, both ends
+// included; a turntable alone has round(duration * fps), its last frame one step before the first,
+// so the clip loops. With a time range or a sweep, a turntable makes one orbit over the clip.
+struct ClipSpec {
+  std::string path;
+  io::ClipFormat format = io::ClipFormat::Gif;
+  bool time_range = false, fold_sweep = false, turntable = false;
+  double from = 0, to = 1;   // seconds (time range) or fold amounts (sweep)
+  double fps = 24;
+  double duration = 0;       // seconds; 0: the time range's own length, 3 s for a sweep, 6 s for a turntable
+  float scale = 1;           // line widths (a clip at twice the window's size: 2)
+};
+
+// A clip being recorded: the writer, the frame it is at, and the frame on screen while it runs.
+struct Recording {
+  bool active = false;
+  ClipSpec spec;
+  io::ClipWriter writer;
+  int frames = 0, frame_index = 0, width = 0, height = 0;
+  Camera3D start_camera;
+  std::optional<AnimatedFold> sweep;  // a fold sweep's frames
+  FoldMesh frame;                     // its frame on screen
+  bool showing = false;
+  std::string last;                   // what the last clip did, for the panel
+};
+
 struct App {
   GLFWwindow* window = nullptr;
   render::Shaders shaders;
@@ -151,6 +209,10 @@ struct App {
   int hovered_anchor = -1;  // the anchor under the cursor (when no contour point is)
   DragState drag;
 
+  Presentation presentation;
+  Recording recording;
+  ClipSpec clip;  // the panel's Record settings
+  char clip_buffer[512] = "paperfold.gif";
   Camera3D cam3;
   Camera2D cam2;
   float split = 0.5f;  // share of the view area given to the pattern view
@@ -207,10 +269,16 @@ glm::mat4 view_proj3(const App& a, float aspect);
 glm::vec3 eye3(const App& a);
 glm::mat4 view_proj2(const App& a, float aspect);
 void frame_all(App& a);
+// The sheet view's camera keeps its direction and moves so the sheet fills a picture of this aspect
+// (width / height), with `margin` (under 1) of it used.
+void frame_sheet(App& a, float aspect, float margin);
+void frame_points(App& a, const std::vector<Vec3>& pts, float aspect, float margin);  // the same, on these points
 void view_from_sheet(App& a);  // the 3D camera above the sheet, oriented like the pattern view
 void show_message(App& a, const Message& m);  // frames the point or edge a message names, error colours on
 bool set_camera(App& a, const std::string& name);
-void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale = 1);
+void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale = 1,
+               bool markers = true);
+void draw_markers(App& a, bool flat, const glm::mat4& vp, int ph, float scale);  // contour points and anchors
 void layout_views(App& a);
 void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {});
 glm::vec2 project(const glm::mat4& vp, const Rect& r, const glm::vec3& p);
@@ -229,6 +297,10 @@ glm::vec3 colormap(float t);
 glm::vec3 level_color(int level);
 void push_line(std::vector<float>& v, const glm::vec3& p, const glm::vec3& q, const glm::vec4& c);
 void upload_mesh(App& a);
+// Per mesh edge: drawn as a crease (the scene's creases, and folds that turn by the bend angle or more).
+std::vector<char> drawn_creases(const App& a, const FoldMesh& M);
+// Per triangle corner (3t + k): the normal shaded smooth across bends; also the unit face normals.
+std::vector<Vec3> corner_normals(const FoldMesh& M, double bend_degrees, std::vector<Vec3>* face_normals = nullptr);
 void upload_points(App& a);
 
 // input.cpp: mouse and keys.
@@ -253,6 +325,8 @@ void timeline_edited(App& a);             // the contour changed: the fold is sh
 void option_widgets(App& a);
 void unsaved_prompt(App& a);
 void panel(App& a);
+void presentation_widgets(App& a);
+void record_panel(App& a);
 
 // screenshot.cpp
 std::string save_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba);
@@ -260,6 +334,27 @@ std::string screenshot(App& a, const std::string& path, int target, int scale);
 // The next paperfold-NNN.png in `dir` that does not exist yet (F12 never overwrites a file).
 std::string next_shot_path(const std::string& dir, int& counter);
 void take_screenshot(App& a);
+
+// presentation.cpp: the presentation render.
+void upload_presentation(App& a);  // when the shown mesh changed: refined sheet, occlusion, ground
+// The sheet view in the presentation style into the bound framebuffer's viewport (px, py, pw, ph);
+// `markers`: the contour points too (the studio's live view).
+void draw_presentation(App& a, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale,
+                       bool markers);
+// A presentation picture of w x h pixels (the sheet alone, or both views when both_views), top row
+// first, RGBA with straight alpha. Frames the sheet first when `frame` is set. Empty on failure.
+std::vector<unsigned char> render_presentation(App& a, int w, int h, float scale, bool frame, std::string& error);
+
+// record.cpp: clips.
+int clip_frame_count(const ClipSpec& s);                    // s.duration already resolved
+double clip_duration(const ClipSpec& s, const Scene& scene);  // s.duration, or its default
+void show_clip_frame(App& a, int k);
+// Checks the clip against the scene ("[code] text" when it cannot be made), folds a sweep, frames the
+// camera on every frame and opens the writer; width x height pixels (MP4: made even).
+std::string start_recording(App& a, const ClipSpec& spec, int width, int height);
+// Renders and writes the next frame; false when the clip is done (closed) or failed (`error`).
+bool record_step(App& a, std::string& error);
+void finish_recording(App& a);
 
 // window.cpp: the window's lifetime and one frame of the loop.
 std::string no_display_message();

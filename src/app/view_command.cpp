@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <unordered_map>
 
 #include "app/app.h"
@@ -111,11 +112,72 @@ void bench_drag(App& a, int n) {
   frame(a);
 }
 
+namespace {
+int refuse(const std::string& code, const std::string& text) {
+  std::cerr << "paperfold: error [" << code << "]: " << text << "\n";
+  return 2;
+}
+
+// "A,B" as two numbers.
+bool parse_pair(const std::string& text, double& a, double& b) {
+  char comma = 0, extra = 0;
+  std::istringstream in(text);
+  return bool(in >> a >> comma >> b) && comma == ',' && !(in >> extra) && std::isfinite(a) && std::isfinite(b);
+}
+
+// The clip's arguments, checked before the scene is read and before anything is written: 0, or the
+// exit code of the refusal.
+int clip_spec_of(const ViewArgs& args, ClipSpec& s) {
+  const bool wants_clip = !args.time_range.empty() || !args.fold_sweep.empty() || args.turntable || args.duration != 0 || args.fps != 24;
+  if (args.record.empty()) {
+    if (wants_clip) return refuse("needs_record", "--time-range, --fold-sweep, --turntable, --fps and --duration describe a clip: add --record OUT");
+    return 0;
+  }
+  std::string why;
+  if (!io::clip_format_of(args.record, s.format, why)) return refuse("unknown_extension", why);
+  s.path = args.record;
+  if (!args.time_range.empty()) {
+    s.time_range = true;
+    if (!parse_pair(args.time_range, s.from, s.to) || !(s.to > s.from))
+      return refuse("bad_range", "--time-range takes two times A,B in seconds with A < B, not '" + args.time_range + "'");
+  }
+  if (!args.fold_sweep.empty()) {
+    if (s.time_range) return refuse("bad_range", "a clip takes a --time-range or a --fold-sweep, not both");
+    s.fold_sweep = true;
+    if (!parse_pair(args.fold_sweep, s.from, s.to) || !(s.from >= 0 && s.from <= 1) || !(s.to >= 0 && s.to <= 1))
+      return refuse("bad_sweep", "--fold-sweep takes two fold amounts in [0, 1] as A,B, not '" + args.fold_sweep + "'");
+  }
+  s.turntable = args.turntable;
+  if (!s.time_range && !s.fold_sweep && !s.turntable)
+    return refuse("nothing_to_record", "--record needs a --time-range, a --fold-sweep or --turntable");
+  if (!(args.fps > 0 && args.fps <= 120)) return refuse("bad_fps", "--fps must be in (0, 120], not " + std::to_string(args.fps));
+  if (!(args.duration >= 0 && args.duration <= 600))
+    return refuse("bad_duration", "--duration must be in (0, 600] seconds, not " + std::to_string(args.duration));
+  s.fps = args.fps;
+  s.duration = args.duration;
+  if (args.transparent && s.format != io::ClipFormat::PngFolder)
+    return refuse("bad_option", "--transparent clips are PNG folders (GIF and MP4 keep no alpha), not '" + args.record + "'");
+  if (clip_frame_count({s.path, s.format, s.time_range, s.fold_sweep, s.turntable, s.from, s.to, s.fps,
+                        s.duration > 0 ? s.duration : s.time_range ? s.to - s.from : 6}) > 10000)
+    return refuse("bad_duration", "a clip of more than 10,000 frames (--duration times --fps)");
+  return 0;
+}
+}  // namespace
+
 int run_view(const ViewArgs& args) {
   App a;
   std::string error;
   int w = 1280, h = 720;
-  if (std::sscanf(args.size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192) {
+  ClipSpec clip;
+  if (args.screenshot.empty() && args.record.empty())
+    return refuse("nothing_to_write", "view writes a --screenshot PNG, a --record clip or both");
+  if (args.views != "" && args.views != "sheet" && args.views != "both")
+    return refuse("bad_views", "--views is sheet or both, not '" + args.views + "'");
+  if ((args.transparent || !args.views.empty()) && !args.presentation)
+    return refuse("needs_presentation", "--transparent and --views shape the presentation render: add --presentation");
+  if (int code = clip_spec_of(args, clip); code) return code;
+  const std::string size = args.size_given || args.record.empty() ? args.size : "800x500";
+  if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192) {
     std::cerr << "paperfold: --size must be WxH between 64 and 8192, not '" << args.size << "'\n";
     return 2;
   }
@@ -145,6 +207,9 @@ int run_view(const ViewArgs& args) {
   const Camera3D chosen = a.cam3;
   a.show_error = args.show_error;
   a.wireframe = args.wireframe;
+  a.presentation.enabled = args.presentation;
+  a.presentation.transparent = args.transparent;
+  a.presentation.both_views = args.views == "both";
   if (!open_window(a, w, h, true, error)) {
     std::cerr << error;
     return 2;
@@ -197,13 +262,45 @@ int run_view(const ViewArgs& args) {
   }
   a.draft_while_dragging = !args.full_folds;
   if (args.bench_drag > 0) bench_drag(a, args.bench_drag);
-  std::string err = screenshot(a, args.screenshot, 0, args.scale);
+  std::string err;
+  if (!args.screenshot.empty()) {
+    if (args.presentation) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<unsigned char> px = render_presentation(a, w * args.scale, h * args.scale, float(args.scale), true, err);
+      if (err.empty()) err = save_png(args.screenshot, w * args.scale, h * args.scale, px);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("paperfold: presentation %dx%d in %.0f ms (%d refined triangles, occlusion at %d points in %.0f ms)\n",
+                  w * args.scale, h * args.scale, ms, a.presentation.refined_triangles, a.presentation.occlusion_points,
+                  a.presentation.bake_ms);
+    } else {
+      err = screenshot(a, args.screenshot, 0, args.scale);
+    }
+    if (err.empty()) std::cout << "paperfold: wrote " << args.screenshot << "\n";
+  }
+  if (err.empty() && !args.record.empty()) {
+    a.presentation.both_views = args.views == "both";
+    if (std::string e = start_recording(a, clip, w, h); !e.empty()) {
+      close_window(a);
+      if (e.size() > 2 && e[0] == '[') {  // "[code] text": the scene cannot make this clip
+        const size_t end = e.find(']');
+        return refuse(e.substr(1, end - 1), e.substr(std::min(e.size(), end + 2)));
+      }
+      std::cerr << "paperfold: error [write_failed]: " << e << "\n";
+      return 1;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    while (record_step(a, err)) {
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (err.empty())
+      std::printf("paperfold: wrote %s: %d frames of %dx%d at %g fps (%.2f s) in %.1f s\n", args.record.c_str(),
+                  a.recording.frames, a.recording.width, a.recording.height, clip.fps, a.recording.frames / clip.fps, s);
+  }
   close_window(a);
   if (!err.empty()) {
     std::cerr << "paperfold: " << err << "\n";
     return 1;
   }
-  std::cout << "paperfold: wrote " << args.screenshot << "\n";
   std::cout << "paperfold: panel content " << int(a.panel_content_height) << " of " << a.height << " px"
             << (a.panel_content_height <= a.height ? " (fits)" : " (scrolls)") << "\n";
   return 0;

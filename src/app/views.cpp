@@ -53,16 +53,28 @@ mat4 view_proj2(const App& a, float aspect) {
 // sheet's extent across the view, the distance the least at which every shown point is inside the
 // view with a small margin. The pattern view fits the pattern's box.
 void frame_all(App& a) {
-  const std::vector<Vec3> pts = shown_points(a);
+  frame_sheet(a, a.rect3.w / std::max(1.0f, a.rect3.h), 0.92f);
+  Eigen::AlignedBox2d p;
+  for (const auto& q : a.scene.pattern) p.extend(q);
+  if (!p.isEmpty()) {
+    a.cam2.center = vec2(float(p.center().x()), float(p.center().y()));
+    float aspect = a.rect2.w / std::max(1.0f, a.rect2.h);
+    a.cam2.half_height = 0.6f * std::max(float(p.sizes().y()), float(p.sizes().x()) / std::max(0.2f, aspect));
+    a.grid_spacing = std::pow(10.0f, std::floor(std::log10(std::max(1e-6f, float(p.diagonal().norm()))))) / 10.0f;
+  }
+}
+
+void frame_sheet(App& a, float aspect, float margin) { frame_points(a, shown_points(a), aspect, margin); }
+
+void frame_points(App& a, const std::vector<Vec3>& pts, float aspect, float margin) {
   if (!pts.empty()) {
     const vec3 dir(std::cos(a.cam3.pitch) * std::cos(a.cam3.yaw), std::cos(a.cam3.pitch) * std::sin(a.cam3.yaw),
                    std::sin(a.cam3.pitch));
     vec3 side = glm::cross(-dir, vec3(0, 0, 1));
     side = glm::length(side) > 1e-6f ? glm::normalize(side) : vec3(1, 0, 0);
     const vec3 up = glm::cross(side, -dir);
-    const float margin = 0.92f;
     const float tan_v = std::tan(glm::radians(20.0f)) * margin;
-    const float tan_h = tan_v * a.rect3.w / std::max(1.0f, a.rect3.h);
+    const float tan_h = tan_v * aspect;
     float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f, lo_z = 1e30f, hi_z = -1e30f;
     for (const Vec3& p : pts) {
       const vec3 q = to_glm(p);
@@ -78,14 +90,6 @@ void frame_all(App& a) {
       distance = std::max({distance, z + std::abs(glm::dot(q, side)) / tan_h, z + std::abs(glm::dot(q, up)) / tan_v});
     }
     a.cam3.distance = std::max(1e-3f, distance);
-  }
-  Eigen::AlignedBox2d p;
-  for (const auto& q : a.scene.pattern) p.extend(q);
-  if (!p.isEmpty()) {
-    a.cam2.center = vec2(float(p.center().x()), float(p.center().y()));
-    float aspect = a.rect2.w / std::max(1.0f, a.rect2.h);
-    a.cam2.half_height = 0.6f * std::max(float(p.sizes().y()), float(p.sizes().x()) / std::max(0.2f, aspect));
-    a.grid_spacing = std::pow(10.0f, std::floor(std::log10(std::max(1e-6f, float(p.diagonal().norm()))))) / 10.0f;
   }
 }
 
@@ -140,7 +144,11 @@ bool set_camera(App& a, const std::string& name) {
 }
 
 // `scale`: pixels per window pixel (screenshots at 2x and 4x keep lines and points their look).
-void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph, float scale) {
+void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph, float scale, bool markers) {
+  if (!flat && a.presentation.enabled) {
+    draw_presentation(a, vp, eye, px, py, pw, ph, scale, markers);
+    return;
+  }
   glViewport(px, py, pw, ph);
   glEnable(GL_SCISSOR_TEST);
   glScissor(px, py, pw, ph);
@@ -184,6 +192,11 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   }
   glUniform1f(glGetUniformLocation(lp, "u_width"), 4.0f * scale);
   (flat ? a.flagged2d : a.flagged3d).draw();
+  if (markers) draw_markers(a, flat, vp, ph, scale);
+  glDisable(GL_DEPTH_TEST);
+}
+
+void draw_markers(App& a, bool flat, const mat4& vp, int ph, float scale) {
   GLuint pp = a.shaders.point.get();
   glUseProgram(pp);
   glUniformMatrix4fv(glGetUniformLocation(pp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
@@ -199,7 +212,6 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform1f(glGetUniformLocation(pp, "u_size"), 11.0f * scale * std::clamp(extent / 350.0f, 0.35f, 1.0f));
   glEnable(GL_PROGRAM_POINT_SIZE);
   (flat ? a.points2d : a.points3d).draw(GL_POINTS);
-  glDisable(GL_DEPTH_TEST);
 }
 
 void layout_views(App& a) {

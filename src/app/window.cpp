@@ -70,6 +70,9 @@ bool open_window(App& a, int w, int h, bool visible, std::string& error) {
   }
   for (auto* s : {&a.sheet3d, &a.sheet2d}) s->init({3, 2, 3, 3, 4, 4, 4});
   for (auto* s : {&a.points3d, &a.points2d}) s->init({3, 4});
+  a.presentation.gpu = std::make_unique<Presentation::Gpu>();
+  a.presentation.gpu->sheet.init({3, 2, 2, 3, 3, 4, 4, 4});
+  a.presentation.gpu->ground.init({2});
   for (auto* s : {&a.lines2d, &a.flat2d, &a.curved2d, &a.flagged3d, &a.flagged2d}) s->init();
   layout_views(a);
   return true;
@@ -82,6 +85,7 @@ void close_window(App& a) {
   // Every GL object goes while its context is still current.
   a.shaders = {};
   a.image.reset();
+  a.presentation.gpu.reset();
   for (auto* v : {&a.sheet3d, &a.sheet2d, &a.points3d, &a.points2d}) *v = {};
   for (auto* l : {&a.lines2d, &a.flat2d, &a.curved2d, &a.flagged3d, &a.flagged2d}) *l = {};
   glfwDestroyWindow(a.window);
@@ -105,6 +109,14 @@ void frame(App& a) {
   unsaved_prompt(a);
   keys(a);
   handle_mouse(a);
+  if (a.recording.active) {  // the Record button's clip, a frame per loop
+    std::string e;
+    const bool more = record_step(a, e);
+    if (!more) {
+      a.recording.last = e.empty() ? "recorded " + std::to_string(a.recording.frames) + " frames to " + shown_path(a.recording.spec.path) : e;
+      set_status(a, a.recording.last, !e.empty());
+    }
+  }
   if (a.stepper.level != level_before) {
     request_fold(a);  // reuses the tree; cuts at the new level
     if (a.timeline.showing) timeline_show(a, a.timeline.time);  // the level on the animation's frame

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> view_storage;
   auto* view = app.add_subcommand("view", "open the studio window on a scene, render, save a screenshot, exit");
   view->add_option("scene", view_args.scene, "scene JSON (default: the embedded default scene)");
-  view->add_option("--screenshot", view_args.screenshot, "PNG to write")->required();
+  view->add_option("--screenshot", view_args.screenshot, "PNG to write");
   view->add_option("--level", view_args.level, "subdivision level to show");
   view->add_option("--size", view_args.size, "window size WxH, e.g. 1280x720");
   view->add_option("--camera", view_args.camera, "3D view direction: sheet (the studio's, default), front, back, left, right, top, iso or yaw,pitch");
@@ -103,6 +103,15 @@ int main(int argc, char** argv) {
   view->add_flag("--wireframe", view_args.wireframe, "show every mesh edge");
   view->add_option("--texture", view_args.texture, "image on the sheet, through the pattern coordinates");
   view->add_option("--time", view_args.time, "an animated scene's frame at this time, in seconds");
+  view->add_flag("--presentation", view_args.presentation, "a picture to publish: paper colours, ambient occlusion, a soft contact shadow, multisampled, framed to fill (no panel)");
+  view->add_flag("--transparent", view_args.transparent, "with --presentation: no background, ground or shadow (alpha 0 around the sheet)");
+  view->add_option("--views", view_args.views, "with --presentation: sheet (the sheet view alone, default) or both (pattern and sheet side by side)");
+  view->add_option("--record", view_args.record, "write a clip: OUT.gif, OUT.mp4 or a folder DIR/ of PNGs");
+  view->add_option("--time-range", view_args.time_range, "with --record: a keyframed scene from A to B seconds, as A,B");
+  view->add_option("--fold-sweep", view_args.fold_sweep, "with --record: a crease pattern's fold amount from A to B, as A,B (each in [0, 1])");
+  view->add_flag("--turntable", view_args.turntable, "with --record: one full orbit of the camera");
+  view->add_option("--fps", view_args.fps, "with --record: frames per second (default 24)");
+  view->add_option("--duration", view_args.duration, "with --record: seconds (default: the time range's length, 3 for a sweep, 6 for a turntable)");
   add_option_flags(view, view_args.overrides, view_storage);
 #endif
 
@@ -117,7 +126,10 @@ int main(int argc, char** argv) {
   if (drag->parsed()) return paperfold::cli::run_drag(drag_args);
   if (animate->parsed()) return paperfold::cli::run_animate(animate_args);
 #ifdef PAPERFOLD_HAS_STUDIO
-  if (view->parsed()) return paperfold::app::run_view(view_args);
+  if (view->parsed()) {
+    view_args.size_given = view->count("--size") > 0;
+    return paperfold::app::run_view(view_args);
+  }
   return paperfold::app::run_studio(studio_scene);
 #else
   std::cerr << "paperfold: this build has no studio; use `paperfold fold SCENE`\n";

@@ -82,6 +82,14 @@ std::string load_shaders(Shaders& s) {
   if (!err.empty()) return "line: " + err;
   s.point = build_program(src("point.vert"), "", src("point.frag"), err);
   if (!err.empty()) return "point: " + err;
+  s.paper = build_program(src("paper.vert"), "", src("paper.frag"), err);
+  if (!err.empty()) return "paper: " + err;
+  s.ground = build_program(src("ground.vert"), "", src("ground.frag"), err);
+  if (!err.empty()) return "ground: " + err;
+  s.shadow = build_program(src("shadow.vert"), "", src("shadow.frag"), err);
+  if (!err.empty()) return "shadow: " + err;
+  s.blur = build_program(src("fullscreen.vert"), "", src("blur.frag"), err);
+  if (!err.empty()) return "blur: " + err;
   return {};
 }
 
@@ -147,20 +155,34 @@ void LineStream::upload(const std::vector<float>& seg) {
   stream_.upload(expanded_);
 }
 
-bool OffscreenTarget::create(int w, int h) {
+bool OffscreenTarget::create(int w, int h, int samples) {
   w_ = w;
   h_ = h;
+  samples_ = std::max(1, samples);
+  auto storage = [&](GLenum format) {
+    if (samples_ > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, w, h);
+    else glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+  };
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glGenRenderbuffers(1, &color_);
   glBindRenderbuffer(GL_RENDERBUFFER, color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  storage(GL_RGBA8);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
   glGenRenderbuffers(1, &depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  storage(GL_DEPTH_COMPONENT24);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  if (ok && samples_ > 1) {
+    glGenFramebuffers(1, &resolve_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glGenRenderbuffers(1, &resolve_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+    ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return ok;
 }
@@ -177,16 +199,68 @@ std::vector<unsigned char> read_pixels(int x, int y, int w, int h) {
 }
 
 std::vector<unsigned char> OffscreenTarget::read_rgba() const {
-  bind();
+  if (samples_ > 1) {  // resolve: the samples of each pixel averaged into the single-sample copy
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  } else {
+    bind();
+  }
   auto px = read_pixels(0, 0, w_, h_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return px;
 }
 
 OffscreenTarget::~OffscreenTarget() {
+  if (resolve_color_) glDeleteRenderbuffers(1, &resolve_color_);
+  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
   if (depth_) glDeleteRenderbuffers(1, &depth_);
   if (color_) glDeleteRenderbuffers(1, &color_);
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
+}
+
+bool TextureTarget::create(int w, int h) {
+  if (tex_ && w == w_ && h == h_) return true;
+  if (tex_) glDeleteTextures(1, &tex_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  w_ = w;
+  h_ = h;
+  glGenTextures(1, &tex_);
+  glBindTexture(GL_TEXTURE_2D, tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex_, 0);
+  const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ok;
+}
+
+void TextureTarget::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, w_, h_);
+}
+
+TextureTarget::~TextureTarget() {
+  if (tex_) glDeleteTextures(1, &tex_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+}
+
+void FullscreenPass::draw() {
+  if (!vao_.get()) {
+    GLuint vao = 0;
+    glGenVertexArrays(1, &vao);
+    vao_ = VertexArray(vao);
+  }
+  glBindVertexArray(vao_.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
 }
 
 }  // namespace paperfold::render

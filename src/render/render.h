@@ -77,6 +77,7 @@ class LineStream {
 
 struct Shaders {
   Program sheet, line, point;
+  Program paper, ground, shadow, blur;  // the presentation render's
 };
 // Builds the three programs from the embedded shader files; empty string on success.
 std::string load_shaders(Shaders& s);
@@ -88,10 +89,11 @@ struct ViewParams {
   bool flat = false;     // 2D pattern view
 };
 
-// Offscreen colour+depth framebuffer for screenshots at any resolution.
+// Offscreen colour+depth framebuffer for screenshots at any resolution; with `samples` > 1 it is
+// multisampled and read_rgba() resolves it first.
 class OffscreenTarget {
  public:
-  bool create(int width, int height);  // false if the framebuffer is incomplete
+  bool create(int width, int height, int samples = 1);  // false if the framebuffer is incomplete
   void bind() const;
   std::vector<unsigned char> read_rgba() const;  // top row first
   ~OffscreenTarget();
@@ -100,7 +102,33 @@ class OffscreenTarget {
 
  private:
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  GLuint resolve_fbo_ = 0, resolve_color_ = 0;  // multisampled: the single-sample copy that is read
+  int w_ = 0, h_ = 0, samples_ = 1;
+};
+
+// A colour texture to render into (one channel is enough for a shadow; RGBA8 for simplicity),
+// sampled linearly and clamped to its edge.
+class TextureTarget {
+ public:
+  bool create(int width, int height);  // keeps the texture when the size is unchanged
+  void bind() const;                   // and sets the viewport to the whole texture
+  GLuint texture() const { return tex_; }
+  ~TextureTarget();
+  int width() const { return w_; }
+  int height() const { return h_; }
+
+ private:
+  GLuint fbo_ = 0, tex_ = 0;
   int w_ = 0, h_ = 0;
+};
+
+// One triangle that covers the viewport (a full-screen pass): the vertex shader makes its corners
+// from gl_VertexID, so the vertex array it binds is empty (the core profile needs one bound).
+class FullscreenPass {
+ public:
+  void draw();
+ private:
+  VertexArray vao_;
 };
 
 // Reads the bound framebuffer's pixels (top row first) at the given rectangle.

@@ -1,6 +1,7 @@
 #version 330 core
 // The ground takes the background's colour, so it has no edge or horizon; only the sheet's contact
-// shadow shows on it, read from the blurred shadow map over the square u_shadow_min .. u_shadow_max.
+// shadow shows on it, read from the blurred shadow map over the square u_shadow_min .. u_shadow_max
+// (the ground is drawn over that square alone, and the map is 0 at its border).
 in vec2 v_xy;
 uniform vec3 u_color;
 uniform float u_strength;

@@ -5,7 +5,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(worker_tests app/worker_test.cpp app/session_test.cpp)
 target_link_libraries(worker_tests PRIVATE paperfold_app pf_imgui pf_glfw pf_glm GTest::gtest_main)
 gtest_discover_tests(worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
-add_executable(view_tests app/view_test.cpp)
+add_executable(view_tests app/view_test.cpp app/presentation_test.cpp)
 target_link_libraries(view_tests PRIVATE pf_stb GTest::gtest_main)
 target_compile_definitions(view_tests PRIVATE
   PAPERFOLD_BIN="$<TARGET_FILE:paperfold>" PAPERFOLD_ASSETS="${PROJECT_SOURCE_DIR}/assets" XVFB_RUN="${XVFB_RUN}"
@@ -19,3 +19,8 @@ if(PAPERFOLD_SANITIZE)
   set(_view_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ${_view_env})
+# Clips (FFmpeg), read back by ffprobe.
+find_program(FFPROBE ffprobe REQUIRED)
+add_executable(clip_tests io/clip_writer_test.cpp)
+target_link_libraries(clip_tests PRIVATE paperfold_clip GTest::gtest_main)
+gtest_discover_tests(clip_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

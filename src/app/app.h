@@ -25,6 +25,8 @@ struct ViewArgs {
   bool presentation = false;
   bool transparent = false;
   std::string views;        // "sheet" (default) or "both"
+  int samples = 4;          // the presentation's multisampling: 1, 2, 4 or 8
+  double shadow = -1;       // the contact shadow's darkness in [0, 1] (< 0: the default)
   // A clip: --record OUT.gif|OUT.mp4|DIR/ with --time-range A,B, --fold-sweep A,B and/or --turntable.
   std::string record;
   std::string time_range, fold_sweep;

@@ -468,9 +468,8 @@ void presentation_widgets(App& a) {
     ImGui::SetTooltip("paper colours, ambient occlusion and a soft contact shadow in the sheet view;\nscreenshots of it are multisampled and have no panel");
   if (!P.enabled) return;
   ImGui::SameLine();
-  ImGui::Checkbox("transparent", &P.transparent);
-  ImGui::SameLine();
-  ImGui::Checkbox("both views", &P.both_views);
+  ImGui::Checkbox("transparent PNG", &P.transparent);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("screenshots (and PNG-folder clips) with alpha 0 around the sheet:\nno background, ground or shadow");
   ImGui::ColorEdit3("front", &P.front.x, ImGuiColorEditFlags_NoInputs);
   ImGui::SameLine();
   ImGui::ColorEdit3("back", &P.back.x, ImGuiColorEditFlags_NoInputs);
@@ -495,6 +494,7 @@ void record_panel(App& a) {
     }
     return;
   }
+  ImGui::SetNextItemWidth(-1);
   ImGui::InputText("##clip", a.clip_buffer, sizeof a.clip_buffer);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("OUT.gif, OUT.mp4 or a folder DIR/ of PNGs");
   const bool keys = a.scene.keyframes.size() >= 2, creases = is_unfolded_crease_pattern(a.scene) && !a.options.ignore_creases;
@@ -515,16 +515,18 @@ void record_panel(App& a) {
   ImGui::InputFloat("fps", &fps, 0, 0, "%.0f");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::InputFloat("seconds (0: default)", &seconds, 0, 0, "%.1f");
+  ImGui::InputFloat("seconds", &seconds, 0, 0, "%.1f");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the keyframes' length, 3 s for a fold sweep, 6 s for a turntable");
   c.fps = std::clamp(double(fps), 1.0, 120.0);
   c.duration = std::clamp(double(seconds), 0.0, 600.0);
-  if (ImGui::Button("Record")) {
+  if (ImGui::Button("Record clip")) {
     std::string why;
     c.path = a.clip_buffer;
     if (!io::clip_format_of(c.path, c.format, why)) {
       set_status(a, why, true);
     } else {
-      const int w = int(a.presentation.both_views ? a.rect2.w + a.rect3.w : a.rect3.w), h = int(a.rect3.h);
+      a.presentation.both_views = false;  // a clip is the sheet view
+      const int w = int(a.rect3.w), h = int(a.rect3.h);
       const std::string e = start_recording(a, c, w, h);
       if (!e.empty()) set_status(a, e, true);
     }

@@ -20,7 +20,7 @@ namespace {
 constexpr int kShadowMapSize = 512;
 constexpr float kCreaseShade = 0.62f;   // a crease line: the paper's colour times this
 constexpr float kOutlineShade = 0.5f;   // the outline's line
-constexpr double kPieceEdge = 1.0 / 40;  // refined triangles' longest edge, as a share of the diagonal
+constexpr double kPieceEdge = 1.0 / 32;  // refined triangles' longest edge, as a share of the diagonal
 // A picture shades smooth across folds that turn by less than this and draws no line on them: the
 // rulings of a bend read as one curved surface. The scene's own creases always get their line.
 constexpr double kSmoothDegrees = 30;
@@ -178,8 +178,10 @@ void upload_presentation(App& a) {
   const float pad = float(0.2 * diag);
   P.shadow_min = vec2(float(box.min().x()) - pad, float(box.min().y()) - pad);
   P.shadow_max = vec2(float(box.max().x()) + pad, float(box.max().y()) + pad);
-  const float cx = float(box.center().x()), cy = float(box.center().y()), r = float(6 * diag);
-  G.ground.upload({cx - r, cy - r, cx + r, cy - r, cx + r, cy + r, cx - r, cy - r, cx + r, cy + r, cx - r, cy + r});
+  // The ground is drawn over the shadow map's square only: elsewhere it is the background's colour,
+  // which the clear has already put there (a software renderer pays for every pixel it shades).
+  const vec2 lo = P.shadow_min, hi = P.shadow_max;
+  G.ground.upload({lo.x, lo.y, hi.x, lo.y, hi.x, hi.y, lo.x, lo.y, hi.x, hi.y, lo.x, hi.y});
   P.bake_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -189,7 +191,11 @@ void draw_presentation(App& a, const mat4& vp, const vec3& eye, int px, int py, 
   if (P.dirty) upload_presentation(a);
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  const bool shadow = !P.transparent && P.shadow > 0 && G.sheet.count() > 0;
+  // On screen (with markers) the background stays: a window has nothing to show through it.
+  const bool transparent = P.transparent && !markers;
+  // Seen from below the ground, the ground would hide the sheet: it and its shadow are left out.
+  const bool above = eye.z > P.ground_z;
+  const bool shadow = !transparent && above && P.shadow > 0 && G.sheet.count() > 0;
   if (shadow && G.shadow_map.create(kShadowMapSize, kShadowMapSize) && G.shadow_blur.create(kShadowMapSize, kShadowMapSize)) {
     // The sheet from straight above, darkest where it is lowest, then blurred twice each way.
     glDisable(GL_DEPTH_TEST);
@@ -231,12 +237,12 @@ void draw_presentation(App& a, const mat4& vp, const vec3& eye, int px, int py, 
   glViewport(px, py, pw, ph);
   glEnable(GL_SCISSOR_TEST);
   glScissor(px, py, pw, ph);
-  if (P.transparent) glClearColor(0, 0, 0, 0);
+  if (transparent) glClearColor(0, 0, 0, 0);
   else glClearColor(P.background.r, P.background.g, P.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
-  if (!P.transparent) {
+  if (shadow) {
     const GLuint gp = a.shaders.ground.get();
     glUseProgram(gp);
     glUniformMatrix4fv(glGetUniformLocation(gp, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(vp));

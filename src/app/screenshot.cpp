@@ -21,11 +21,12 @@ std::string save_png(const std::string& path, int w, int h, const std::vector<un
 // Whole window (at 1x, from the back buffer) or one view at `scale` through an offscreen framebuffer.
 std::string screenshot(App& a, const std::string& path, int target, int scale) {
   if (a.presentation.enabled && target != 1) {
-    // The presentation picture, without the panel: the sheet view (or both views) as on screen.
-    const bool both = a.presentation.both_views;
-    const int w = int((target == 0 && both ? a.rect2.w + a.rect3.w : a.rect3.w) * scale), h = int(a.rect3.h * scale);
+    // The presentation picture, without the panel: "whole window" is both views side by side, "sheet
+    // view" the sheet alone, each at its size on screen.
+    const bool both = target == 0;
+    const int w = int((both ? a.rect2.w + a.rect3.w : a.rect3.w) * scale), h = int(a.rect3.h * scale);
     const bool kept = a.presentation.both_views;
-    a.presentation.both_views = target == 0 && both;
+    a.presentation.both_views = both;
     std::string err;
     const std::vector<unsigned char> px = render_presentation(a, w, h, float(scale), false, err);
     a.presentation.both_views = kept;

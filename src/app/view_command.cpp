@@ -173,8 +173,12 @@ int run_view(const ViewArgs& args) {
     return refuse("nothing_to_write", "view writes a --screenshot PNG, a --record clip or both");
   if (args.views != "" && args.views != "sheet" && args.views != "both")
     return refuse("bad_views", "--views is sheet or both, not '" + args.views + "'");
-  if ((args.transparent || !args.views.empty()) && !args.presentation)
-    return refuse("needs_presentation", "--transparent and --views shape the presentation render: add --presentation");
+  if (args.samples != 1 && args.samples != 2 && args.samples != 4 && args.samples != 8)
+    return refuse("bad_option", "--samples is 1, 2, 4 or 8, not " + std::to_string(args.samples));
+  if (!(args.shadow == -1 || (args.shadow >= 0 && args.shadow <= 1)))
+    return refuse("bad_option", "--shadow is a darkness in [0, 1], not " + std::to_string(args.shadow));
+  if ((args.transparent || !args.views.empty() || args.samples != 4 || args.shadow != -1) && !args.presentation)
+    return refuse("needs_presentation", "--transparent, --views, --samples and --shadow shape the presentation render: add --presentation");
   if (int code = clip_spec_of(args, clip); code) return code;
   const std::string size = args.size_given || args.record.empty() ? args.size : "800x500";
   if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192) {
@@ -210,6 +214,8 @@ int run_view(const ViewArgs& args) {
   a.presentation.enabled = args.presentation;
   a.presentation.transparent = args.transparent;
   a.presentation.both_views = args.views == "both";
+  a.presentation.samples = args.samples;
+  if (args.shadow >= 0) a.presentation.shadow = float(args.shadow);
   if (!open_window(a, w, h, true, error)) {
     std::cerr << error;
     return 2;

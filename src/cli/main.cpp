@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
   view->add_flag("--presentation", view_args.presentation, "a picture to publish: paper colours, ambient occlusion, a soft contact shadow, multisampled, framed to fill (no panel)");
   view->add_flag("--transparent", view_args.transparent, "with --presentation: no background, ground or shadow (alpha 0 around the sheet)");
   view->add_option("--views", view_args.views, "with --presentation: sheet (the sheet view alone, default) or both (pattern and sheet side by side)");
+  view->add_option("--shadow", view_args.shadow, "with --presentation: the contact shadow's darkness, 0 (none) to 1 (default 0.55)");
+  view->add_option("--samples", view_args.samples, "with --presentation: multisampling, 1, 2, 4 (default) or 8");
   view->add_option("--record", view_args.record, "write a clip: OUT.gif, OUT.mp4 or a folder DIR/ of PNGs");
   view->add_option("--time-range", view_args.time_range, "with --record: a keyframed scene from A to B seconds, as A,B");
   view->add_option("--fold-sweep", view_args.fold_sweep, "with --record: a crease pattern's fold amount from A to B, as A,B (each in [0, 1])");

@@ -1,6 +1,8 @@
 // Runs `paperfold view` in a real window under Xvfb and asserts on the pixels of the screenshot.
 #include <gtest/gtest.h>
 
+#include "view_support.h"
+
 #include <cmath>
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -24,31 +26,6 @@ struct Image {
   std::vector<unsigned char> rgb;
   const unsigned char* at(int x, int y) const { return &rgb[(size_t(y) * w + x) * 3]; }
 };
-
-std::string tmp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("pf_view_" + std::to_string(getpid()) + "_" + name)).string();
-}
-
-int shell(const std::string& cmd) {
-  int s = std::system(cmd.c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
-
-// Runs the binary with `args` (under Xvfb unless `xvfb` is false): exit code and stderr.
-struct BinaryRun {
-  int code;
-  std::string err;
-};
-BinaryRun run_binary(const std::string& args, const std::string& tag, bool xvfb = true) {
-  const std::string err = tmp(tag + ".err");
-  const std::string cmd = xvfb ? std::string("timeout 60 ") + XVFB_RUN + " -a " + PAPERFOLD_BIN + " " + args
-                               : std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PAPERFOLD_BIN + " " + args;
-  const int code = shell(cmd + " 2>" + err);
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {code, text.str()};
-}
 
 // Renders `scene` (asset name) with extra args; fails the test if the window could not be used.
 Image view(const std::string& scene, const std::string& extra, const std::string& png) {

@@ -10,7 +10,7 @@
 namespace paperfold {
 
 struct OcclusionOptions {
-  int rays = 128;         // per point, a fixed cosine-weighted pattern turned about the normal per point
+  int rays = 96;          // per point, a fixed cosine-weighted pattern turned about the normal per point
   double radius = 0.35;   // how far a ray looks, as a share of the mesh's bounding-box diagonal
   double offset = 1e-4;   // rays start this share of the diagonal off the surface (no self-hits)
 };

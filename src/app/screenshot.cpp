@@ -14,6 +14,10 @@ using glm::vec3;
 using glm::vec4;
 
 std::string save_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgba) {
+  // stb's writer tries five row filters and compresses hard by default: a 4x picture (20 Mpx) took
+  // 2.4 s. The "up" filter alone at level 4 takes 1.3 s for files 1 % larger.
+  stbi_write_png_compression_level = 4;
+  stbi_write_force_png_filter = 2;
   if (!stbi_write_png(path.c_str(), w, h, 4, rgba.data(), w * 4)) return "cannot write " + path;
   return {};
 }

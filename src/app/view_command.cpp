@@ -273,11 +273,13 @@ int run_view(const ViewArgs& args) {
     if (args.presentation) {
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<unsigned char> px = render_presentation(a, w * args.scale, h * args.scale, float(args.scale), true, err);
+      const auto t1 = std::chrono::steady_clock::now();
       if (err.empty()) err = save_png(args.screenshot, w * args.scale, h * args.scale, px);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("paperfold: presentation %dx%d in %.0f ms (%d refined triangles, occlusion at %d points in %.0f ms)\n",
-                  w * args.scale, h * args.scale, ms, a.presentation.refined_triangles, a.presentation.occlusion_points,
-                  a.presentation.bake_ms);
+      auto ms = [](auto from, auto to) { return std::chrono::duration<double, std::milli>(to - from).count(); };
+      std::printf("paperfold: presentation %dx%d: drawn in %.0f ms, PNG written in %.0f ms; %d refined triangles, occlusion at %d "
+                  "points baked in %.0f ms\n",
+                  w * args.scale, h * args.scale, ms(t0, t1), ms(t1, std::chrono::steady_clock::now()), a.presentation.refined_triangles,
+                  a.presentation.occlusion_points, a.presentation.bake_ms);
     } else {
       err = screenshot(a, args.screenshot, 0, args.scale);
     }

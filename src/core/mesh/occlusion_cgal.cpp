@@ -4,8 +4,10 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <list>
+#include <thread>
 
 #include "core/mesh/occlusion.h"
 
@@ -51,13 +53,14 @@ std::vector<double> ambient_visibility(const std::vector<Vec3>& position, const 
   }
   if (faces.empty() || points.empty()) return open;
   Tree tree(faces.begin(), faces.end());
-  tree.accelerate_distance_queries();
+  tree.build();  // before the threads: the tree is built lazily by its first query otherwise
   const double diag = std::max(box.diagonal().norm(), 1e-300);
   const double reach = options.radius * diag, lift = options.offset * diag;
   const std::vector<Vec3> sky = hemisphere(std::max(1, options.rays));
-  for (size_t i = 0; i < points.size(); ++i) {
+  // Points are independent and the built tree is only read: the machine's cores share them.
+  auto shade = [&](size_t i) {
     const Vec3 n = normals[i].normalized();
-    if (!n.allFinite()) continue;
+    if (!n.allFinite()) return;
     // A frame about the normal, turned by a per-point angle so the pattern's gaps do not line up
     // from one point to the next.
     Vec3 t = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -72,7 +75,18 @@ std::vector<double> ambient_visibility(const std::vector<Vec3>& position, const 
       if (tree.do_intersect(K::Segment_3(point(from), point(from + reach * d)))) ++hidden;
     }
     open[i] = 1.0 - double(hidden) / double(sky.size());
+  };
+  const size_t workers = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
+  if (workers == 1 || points.size() < 256) {
+    for (size_t i = 0; i < points.size(); ++i) shade(i);
+    return open;
   }
+  std::vector<std::thread> pool;
+  for (size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      for (size_t i = w; i < points.size(); i += workers) shade(i);
+    });
+  for (auto& t : pool) t.join();
   return open;
 }
 

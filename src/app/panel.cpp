@@ -442,6 +442,7 @@ void panel(App& a) {
     ImGui::TextDisabled("into %s", shown_path(a.shot_dir).c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(PAPERFOLD_SHOT_DIR sets the folder; files are never overwritten)",
                                                   a.last_shot.empty() ? "no screenshot yet" : a.last_shot.c_str());
+    ImGui::SameLine();
     presentation_widgets(a);
   }
   record_panel(a);
@@ -467,7 +468,6 @@ void presentation_widgets(App& a) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("paper colours, ambient occlusion and a soft contact shadow in the sheet view;\nscreenshots of it are multisampled and have no panel");
   if (!P.enabled) return;
-  ImGui::SameLine();
   ImGui::Checkbox("transparent PNG", &P.transparent);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("screenshots (and PNG-folder clips) with alpha 0 around the sheet:\nno background, ground or shadow");
   ImGui::ColorEdit3("front", &P.front.x, ImGuiColorEditFlags_NoInputs);

@@ -18,7 +18,9 @@ set(_view_env "")
 if(PAPERFOLD_SANITIZE)
   set(_view_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
-gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ${_view_env})
+# One window test at a time (each starts its own Xvfb, and xvfb-run -a can race for a display), but
+# beside the other tests rather than alone: the suite's wall time is not their sum.
+gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ${_view_env})
 # Clips (FFmpeg), read back by ffprobe.
 find_program(FFPROBE ffprobe REQUIRED)
 add_executable(clip_tests io/clip_writer_test.cpp)

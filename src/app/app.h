@@ -27,6 +27,7 @@ struct ViewArgs {
   std::string views;        // "sheet" (default) or "both"
   int samples = 4;          // the presentation's multisampling: 1, 2, 4 or 8
   double shadow = -1;       // the contact shadow's darkness in [0, 1] (< 0: the default)
+  double occlusion = -1;    // the ambient occlusion's strength in [0, 1] (< 0: the default, 1; 0: not baked)
   // A clip: --record OUT.gif|OUT.mp4|DIR/ with --time-range A,B, --fold-sweep A,B and/or --turntable.
   std::string record;
   std::string time_range, fold_sweep;

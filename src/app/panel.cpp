@@ -476,7 +476,9 @@ void presentation_widgets(App& a) {
   ImGui::SameLine();
   ImGui::ColorEdit3("ground", &P.background.x, ImGuiColorEditFlags_NoInputs);
   ImGui::SliderFloat("shadow", &P.shadow, 0, 1, "%.2f");
+  const bool baked = P.occlusion > 0;
   ImGui::SliderFloat("occlusion", &P.occlusion, 0, 1, "%.2f");
+  if (baked != (P.occlusion > 0)) P.dirty = true;  // from or to 0: baked again
 }
 
 // Record: a clip of the sheet view in the presentation style, one frame per loop.

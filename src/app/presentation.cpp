@@ -157,7 +157,9 @@ void upload_presentation(App& a) {
       piece_triangle.push_back(int(t));
     }
   }
-  const std::vector<double> open = ambient_visibility(M.position, M.triangles, points, normals);
+  // With the occlusion off there is nothing to bake (its slider turning it on marks the sheet dirty).
+  const std::vector<double> open = P.occlusion > 0 ? ambient_visibility(M.position, M.triangles, points, normals)
+                                                   : std::vector<double>(points.size(), 1.0);
   std::vector<float> v;
   v.reserve(corners.size() * 25);
   for (size_t i = 0; i < corners.size(); ++i) {

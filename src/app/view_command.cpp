@@ -177,8 +177,11 @@ int run_view(const ViewArgs& args) {
     return refuse("bad_option", "--samples is 1, 2, 4 or 8, not " + std::to_string(args.samples));
   if (!(args.shadow == -1 || (args.shadow >= 0 && args.shadow <= 1)))
     return refuse("bad_option", "--shadow is a darkness in [0, 1], not " + std::to_string(args.shadow));
-  if ((args.transparent || !args.views.empty() || args.samples != 4 || args.shadow != -1) && !args.presentation)
-    return refuse("needs_presentation", "--transparent, --views, --samples and --shadow shape the presentation render: add --presentation");
+  if (!(args.occlusion == -1 || (args.occlusion >= 0 && args.occlusion <= 1)))
+    return refuse("bad_option", "--occlusion is a strength in [0, 1], not " + std::to_string(args.occlusion));
+  const bool presentation_flags = args.transparent || !args.views.empty() || args.samples != 4 || args.shadow != -1 || args.occlusion != -1;
+  if (presentation_flags && !args.presentation && args.record.empty())  // a clip is always a presentation
+    return refuse("needs_presentation", "--transparent, --views, --samples, --shadow and --occlusion shape the presentation render: add --presentation (or --record)");
   if (int code = clip_spec_of(args, clip); code) return code;
   const std::string size = args.size_given || args.record.empty() ? args.size : "800x500";
   if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192) {
@@ -216,6 +219,7 @@ int run_view(const ViewArgs& args) {
   a.presentation.both_views = args.views == "both";
   a.presentation.samples = args.samples;
   if (args.shadow >= 0) a.presentation.shadow = float(args.shadow);
+  if (args.occlusion >= 0) a.presentation.occlusion = float(args.occlusion);
   if (!open_window(a, w, h, true, error)) {
     std::cerr << error;
     return 2;

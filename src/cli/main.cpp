@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
   view->add_flag("--transparent", view_args.transparent, "with --presentation: no background, ground or shadow (alpha 0 around the sheet)");
   view->add_option("--views", view_args.views, "with --presentation: sheet (the sheet view alone, default) or both (pattern and sheet side by side)");
   view->add_option("--shadow", view_args.shadow, "with --presentation: the contact shadow's darkness, 0 (none) to 1 (default 0.55)");
+  view->add_option("--occlusion", view_args.occlusion, "with --presentation: the ambient occlusion's strength, 0 (none, and no bake) to 1 (default)");
   view->add_option("--samples", view_args.samples, "with --presentation: multisampling, 1, 2, 4 (default) or 8");
   view->add_option("--record", view_args.record, "write a clip: OUT.gif, OUT.mp4 or a folder DIR/ of PNGs");
   view->add_option("--time-range", view_args.time_range, "with --record: a keyframed scene from A to B seconds, as A,B");

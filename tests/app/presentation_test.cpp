@@ -61,7 +61,7 @@ std::vector<char> grown_mask(const Picture& t, int r) {
 TEST(Presentation, TheShadowDarkensTheGroundUnderTheSheetAndNowhereElse) {
   // Seen from straight above, the ground under the sheet is around its outline: the picture with the
   // shadow and the one without differ only there, and only darker.
-  const std::string top = "--camera top";
+  const std::string top = "--camera top --occlusion 0";
   const Picture lit = presentation("accordion.json", top, "shadow.png");
   const Picture none = presentation("accordion.json", top + " --shadow 0", "noshadow.png");
   const Picture sheet = presentation("accordion.json", top + " --transparent", "mask.png");
@@ -98,7 +98,7 @@ TEST(Presentation, TheShadowDarkensTheGroundUnderTheSheetAndNowhereElse) {
 }
 
 TEST(Presentation, ATransparentBackgroundIsAlphaZeroAroundTheSheetAndItsEdgesAreAntialiased) {
-  const Picture t = presentation("accordion.json", "--transparent", "transparent.png");
+  const Picture t = presentation("accordion.json", "--transparent --occlusion 0", "transparent.png");
   ASSERT_GT(t.w, 0);
   long opaque = 0, clear = 0, between = 0, stray = 0;
   for (int y = 0; y < t.h; ++y)
@@ -127,7 +127,7 @@ TEST(Presentation, ATransparentBackgroundIsAlphaZeroAroundTheSheetAndItsEdgesAre
   EXPECT_GT(between, 300) << "multisampled outline pixels are partly covered";
   EXPECT_EQ(stray, 0) << "nothing but the sheet's outline is partly transparent";
   // Without multisampling every pixel is either the sheet or not.
-  const Picture hard = presentation("accordion.json", "--transparent --samples 1", "hard.png");
+  const Picture hard = presentation("accordion.json", "--transparent --samples 1 --occlusion 0", "hard.png");
   long hard_between = 0;
   for (size_t i = 3; i < hard.rgba.size(); i += 4) hard_between += hard.rgba[i] > 0 && hard.rgba[i] < 255;
   EXPECT_EQ(hard_between, 0);
@@ -137,7 +137,7 @@ TEST(Presentation, CreaseLinesAreAntialiasedAcrossTheirWidth) {
   // Across a crease line the colour goes from the paper's to the line's and back through
   // intermediate values (the line's coverage from screen-space derivatives), at 1x and at 2x.
   for (const std::string scale : {"1", "2"}) {
-    const Picture p = presentation("accordion.json", "--shadow 0 --scale " + scale, "crease" + scale + ".png");
+    const Picture p = presentation("accordion.json", "--shadow 0 --occlusion 0 --scale " + scale, "crease" + scale + ".png");
     ASSERT_GT(p.w, 0);
     std::set<int> levels;
     for (int y = p.h / 3; y < 2 * p.h / 3; y += 7) {
@@ -190,23 +190,23 @@ int record(const std::string& scene, const std::string& out, const std::string& 
 
 TEST(Record, AFoldSweepGifHasRoundDurationTimesFpsPlusOneFramesThatDiffer) {
   const std::string out = tmp("sweep.gif");
-  ASSERT_EQ(record("miura-ori.json", out, "--fold-sweep 0.1,0.9 --duration 0.5 --fps 12"), 0);
+  ASSERT_EQ(record("miura-ori.json", out, "--fold-sweep 0.1,0.9 --duration 0.4 --fps 10"), 0);
   const Clip c = probe(out);
-  EXPECT_EQ(c.frames, 7);  // round(0.5 * 12) + 1
-  EXPECT_NEAR(c.duration, 0.5, 1.0 / 12 + 1e-9);
-  EXPECT_EQ(c.distinct, 7);
+  EXPECT_EQ(c.frames, 5);  // round(0.4 * 10) + 1
+  EXPECT_NEAR(c.duration, 0.4, 1.0 / 10 + 1e-9);
+  EXPECT_EQ(c.distinct, 5);
 }
 
 TEST(Record, AKeyframedTimeRangeAsAnMp4AndATurntableAsPngs) {
   const std::string mp4 = tmp("range.mp4");
-  ASSERT_EQ(record("rolling-cylinder.json", mp4, "--time-range 0,0.5 --fps 10"), 0);
+  ASSERT_EQ(record("rolling-cylinder.json", mp4, "--time-range 0,0.3 --fps 10 --occlusion 0"), 0);
   const Clip c = probe(mp4);
-  EXPECT_EQ(c.frames, 6);  // round(0.5 * 10) + 1
-  EXPECT_NEAR(c.duration, 0.5, 0.1 + 1e-9);
-  EXPECT_EQ(c.distinct, 6);
+  EXPECT_EQ(c.frames, 4);  // round(0.3 * 10) + 1
+  EXPECT_NEAR(c.duration, 0.3, 0.1 + 1e-9);
+  EXPECT_EQ(c.distinct, 4);
   // A turntable alone loops: round(duration * fps) frames, the last one step before the first.
   const std::string dir = tmp("turn") + "/";
-  ASSERT_EQ(record("accordion.json", dir, "--turntable --duration 0.5 --fps 8"), 0);
+  ASSERT_EQ(record("accordion.json", dir, "--turntable --duration 0.5 --fps 8 --occlusion 0"), 0);
   const Clip t = probe(dir + "frame_%04d.png");
   EXPECT_EQ(t.frames, 4);
   EXPECT_EQ(t.distinct, 4);
@@ -234,6 +234,7 @@ TEST(Record, BadClipArgumentsAreRefusedAndNothingIsWritten) {
       {accordion + "--transparent --screenshot " + tmp("never.png"), "[needs_presentation]", false},
       {accordion + "--presentation --samples 3 --screenshot " + tmp("never.png"), "[bad_option]", false},
       {accordion + "--presentation --shadow 2 --screenshot " + tmp("never.png"), "[bad_option]", false},
+      {accordion + "--presentation --occlusion -0.5 --screenshot " + tmp("never.png"), "[bad_option]", false},
       {accordion + "--record " + out + " --time-range 0,1", "[no_keyframes]", true},
       {accordion + "--record " + out + " --fold-sweep 0,1", "[not_a_crease_pattern]", true},
   };

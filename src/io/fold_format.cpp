@@ -200,6 +200,8 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     for (const Vec2& p : U.flat) flat_coords.emplace_back(p.x(), p.y(), 0);
     flat_frame = f;
     unfolded = true;
+    if (!U.rounded.empty())
+      L.warnings.push_back({Message::Severity::Warning, "rounded_unfold", source + ": " + U.rounded, -1});
     L.warnings.push_back({Message::Severity::Warning, "unfolded",
                           source + ": a folded form only; its " + std::to_string(faces.size()) +
                               " faces were laid flat to make the pattern",

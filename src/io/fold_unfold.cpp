@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 
@@ -76,11 +77,27 @@ Unfolding unfold_faces(const std::vector<Vec3>& X, const std::vector<std::vector
     if (fs.size() > 2) return fail("bad_face", "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
                                                    " has " + std::to_string(fs.size()) + " faces", e.first);
   }
-  for (int v = 0; v < nv; ++v)
-    if (used[v] && !border[v] && std::abs(angle_sum[v] - 2 * M_PI) > 1e-3)  // 0.06 degrees: files keep a few digits
-      return fail("not_developable", "the faces around vertex " + std::to_string(v) + " have " +
-                                         std::to_string(angle_sum[v] * 180 / M_PI) + " degrees, not 360: no flat sheet folds to this",
+  // Off by up to 0.06 degrees is a file's last digits and passes silently; up to the rounding limit
+  // it is laid flat with a warning, and the corners may then land apart by what the defects add up to.
+  double worst = 0, total = 0;
+  int worst_vertex = -1;
+  for (int v = 0; v < nv; ++v) {
+    if (!used[v] || border[v]) continue;
+    const double defect = std::abs(angle_sum[v] - 2 * M_PI);
+    if (defect > kMaxAngleDefectDegrees * M_PI / 180) {
+      char degrees[32];
+      std::snprintf(degrees, sizeof degrees, "%.2f", angle_sum[v] * 180 / M_PI);
+      return fail("not_developable", "the faces around vertex " + std::to_string(v) + " have " + degrees +
+                                         " degrees, not 360 (more than the " + std::to_string(kMaxAngleDefectDegrees).substr(0, 3) +
+                                         " degrees rounding explains): no flat sheet folds to this",
                   v);
+    }
+    total += defect;
+    if (defect > worst) worst = defect, worst_vertex = v;
+  }
+  const bool rounded = worst > 1e-3;
+  const double land = rounded ? std::max(tol * 100, 2 * total * box.diagonal().norm()) : tol * 100;
+  double gap = 0;  // the farthest a corner lands from where an earlier face put it
   // Breadth-first across shared edges, each face by the rigid motion that puts its shared edge on the
   // placed one.
   std::vector<char> placed_face(nf, 0), placed(nv, 0);
@@ -104,7 +121,8 @@ Unfolding unfold_faces(const std::vector<Vec3>& X, const std::vector<std::vector
         for (size_t k = 0; k < G.size(); ++k) {
           const Vec2 p = U.flat[a] + R * (local[g][k] - la);
           if (placed[G[k]]) {
-            if ((U.flat[G[k]] - p).norm() > tol * 100)
+            gap = std::max(gap, (U.flat[G[k]] - p).norm());
+            if ((U.flat[G[k]] - p).norm() > land)
               return fail("not_developable", "vertex " + std::to_string(G[k]) + " lands in two places when the faces are "
                                                  "laid flat: no flat sheet folds to this", G[k]);
           } else {
@@ -122,6 +140,15 @@ Unfolding unfold_faces(const std::vector<Vec3>& X, const std::vector<std::vector
     int f = 0;
     while (placed_face[f]) ++f;
     return fail("several_pieces", "faces_vertices[" + std::to_string(f) + "] is not joined to face 0 by shared edges", f);
+  }
+  if (rounded) {
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "the faces around vertex %d have %.2f degrees, %.2f off 360 (rounding in the file): laid flat anyway, "
+                  "their corners land up to %.2g of the diagonal apart",
+                  worst_vertex, angle_sum[worst_vertex] * 180 / M_PI, worst * 180 / M_PI, gap / box.diagonal().norm());
+    U.rounded = text;
+    U.rounded_vertex = worst_vertex;
   }
   // No two faces may overlap in the plane (fans of triangles, interiors only).
   if (nf <= 4000) {

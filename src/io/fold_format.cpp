@@ -1,6 +1,7 @@
 #include "io/fold_format.h"
 
 #include "core/sheet/polygon.h"
+#include "io/fold_border.h"
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 
@@ -169,7 +170,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     bool folded_form = false;
     if (f.contains("frame_classes") && f["frame_classes"].is_array())
       for (const json& c2 : f["frame_classes"]) folded_form |= c2 == "foldedForm";
-    if (planar && f.contains("edges_vertices") && !folded_form) {
+    if (planar && (f.contains("edges_vertices") || f.contains("faces_vertices")) && !folded_form) {
       flat = k;
       flat_coords = c;
       flat_frame = f;
@@ -246,8 +247,14 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
                                std::to_string(flat_coords.size()) + "; no frame folds the flat one"));
     return L;
   }
-  const json& F = flat_frame;
   const int nv = int(flat_coords.size());
+  if (const BorderRepair R = border_from_faces(flat_frame, nv); !R.code.empty())
+    L.warnings.push_back({Message::Severity::Warning, R.code, source + ": " + R.text, -1});
+  const json& F = flat_frame;
+  if (!F.contains("edges_vertices")) {
+    L.errors.push_back(file_error(source, "missing_field", "edges_vertices is missing, and the faces do not give the edges"));
+    return L;
+  }
   if (!F["edges_vertices"].is_array()) {
     L.errors.push_back(file_error(source, "wrong_type", "edges_vertices must be an array"));
     return L;

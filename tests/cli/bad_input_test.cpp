@@ -177,7 +177,11 @@ const std::vector<Row>& rows() {
       {"fold_folded_only_without_faces", [] { return std::string(R"({"frame_classes": ["foldedForm"], "vertices_coords": [[0,1,0],[0,0,1],[0,-1,0],[1,0,0]], "edges_vertices": [[0,1],[1,2],[2,3],[3,0]], "edges_assignment": ["B","B","B","B"], "faces_vertices": []})"); }, ".fold", 2, "bad_face"},
       {"fold_unknown_assignment", [] { return replace(kFoldSquare, R"("V"])", R"("Q"])"); }, ".fold", 2, "unknown_assignment"},
       {"fold_mismatched_lengths", [] { return replace(kFoldSquare, R"(,"V"])", "]"); }, ".fold", 2, "count_mismatch"},
-      {"fold_no_border", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"); }, ".fold", 2, "no_border"},
+      {"fold_no_border", [] { return replace(replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"), R"("faces_vertices": [[0,1,2],[0,2,3]])", R"("faces_vertices": [])"); }, ".fold", 2, "no_border"},
+      // Faces make the border plain where the edges do not give it.
+      {"fold_border_from_faces", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"); }, ".fold", 0, "border_from_faces"},
+      {"fold_border_vertex_with_one_border_edge", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["B","B","B","U","V"])"); }, ".fold", 0, "border_from_faces"},
+      {"fold_faces_without_edges", [] { return std::string(R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1],[0.5,0.5]], "faces_vertices": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]})"); }, ".fold", 0, "edges_from_faces"},
   };
   return r;
 }

@@ -118,6 +118,51 @@ TEST(FoldCreases, VerticesARoundingErrorApartMergeAndTheBorderCloses) {
 
 // Flat-folded files stack their layers in one plane: those are stacked layer pairs, not a sheet
 // passing through itself.
+// A waterbomb-like square (four triangles around a centre, two mountains and two valleys) written
+// with its border, without B assignments, with a border edge missing, and without edges: the faces
+// give the same border every time, so each reads as the same scene and folds as the same sheet.
+TEST(FoldCreases, FacesGiveTheBorderTheEdgesDoNot) {
+  const std::string coords = R"("vertices_coords": [[0,0],[2,0],[2,2],[0,2],[1,1]], "faces_vertices": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]])";
+  auto with = [&](const std::string& edges) { return "{" + coords + (edges.empty() ? "" : ", " + edges) + "}"; };
+  const std::string spokes = R"([0,4],[1,4],[2,4],[3,4])";
+  const io::SceneLoad full = io::parse_fold(
+      with(R"("edges_vertices": [[0,1],[1,2],[2,3],[3,0],)" + spokes + R"(], "edges_assignment": ["B","B","B","B","M","V","M","V"])"), "full");
+  ASSERT_TRUE(full.ok()) << full.errors[0].text;
+  struct Case {
+    std::string name, file, warning;
+  };
+  const std::vector<Case> cases = {
+      {"no B", with(R"("edges_vertices": [[0,1],[1,2],[2,3],[3,0],)" + spokes + R"(], "edges_assignment": ["F","F","F","F","M","V","M","V"])"), "border_from_faces"},
+      {"a border edge missing", with(R"("edges_vertices": [[0,1],[1,2],[2,3],)" + spokes + R"(], "edges_assignment": ["B","B","B","M","V","M","V"])"), "border_from_faces"},
+      {"no assignment", with(R"("edges_vertices": [[0,1],[1,2],[2,3],[3,0],)" + spokes + "]"), "border_from_faces"},
+      {"no edges", with(""), "edges_from_faces"},
+  };
+  FoldOptions o;
+  o.fold_amount = 0.5;
+  const FoldResult reference = fold(*full.scene, o);
+  ASSERT_TRUE(reference.ok);
+  for (const Case& c : cases) {
+    const io::SceneLoad L = io::parse_fold(c.file, c.name);
+    ASSERT_TRUE(L.ok()) << c.name << ": " << L.errors[0].text;
+    bool warned = false;
+    for (const Message& m : L.warnings) warned |= m.code == c.warning;
+    EXPECT_TRUE(warned) << c.name;
+    EXPECT_EQ(L.scene->pattern, full.scene->pattern) << c.name;
+    EXPECT_EQ(L.scene->creases.size(), full.scene->creases.size()) << c.name;
+    // The explicit file's assignments where the case keeps them; unassigned spokes turn freely.
+    const FoldResult r = fold(*L.scene, o);
+    ASSERT_TRUE(r.ok) << c.name;
+    EXPECT_LT(r.stats.max_rel_edge_error, 1e-6) << c.name;
+    if (c.name == "no B" || c.name == "a border edge missing")
+      for (size_t i = 0; i < r.mesh.position.size(); ++i)
+        EXPECT_LT((r.mesh.position[i] - reference.mesh.position[i]).norm(), 1e-6) << c.name << " vertex " << i;
+  }
+  // Faces whose one-face sides do not close into loops give no border: the file's own error stays.
+  const io::SceneLoad open = io::parse_fold(
+      R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1]], "edges_vertices": [[0,1],[1,2],[2,3],[3,0]], "edges_assignment": ["F","F","F","F"], "faces_vertices": [[0,1,2],[0,1,2]]})", "open");
+  EXPECT_FALSE(open.ok());
+}
+
 TEST(FoldCreases, FlatFoldedLayersAreStackedNotCrossing) {
   const std::filesystem::path dir = std::filesystem::path(PAPERFOLD_SOURCE_DIR) / ".." / "shared" / "fold-examples";
   if (!std::filesystem::exists(dir / "maze-u.fold")) GTEST_SKIP() << "no shared FOLD examples";

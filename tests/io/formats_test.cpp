@@ -190,6 +190,7 @@ TEST(FoldFormat, ReadsTheFoldedFrameThroughInheritance) {
 TEST(FoldFormat, RejectionsNameTheFieldAndIndex) {
   auto j = square_fold();
   j["edges_assignment"] = {"F", "F", "F", "F", "V"};
+  j.erase("faces_vertices");  // with faces, the border is read from them (FoldCreases.FacesGiveTheBorderTheEdgesDoNot)
   EXPECT_NE(first_error(parse(j)).find("no border edges"), std::string::npos);
 
   j = square_fold();

@@ -1,0 +1,96 @@
+#include "io/fold_border.h"
+
+#include <map>
+#include <vector>
+
+namespace paperfold::io {
+
+using json = nlohmann::json;
+
+BorderRepair border_from_faces(json& frame, int vertex_count) {
+  if (!frame.contains("faces_vertices") || !frame["faces_vertices"].is_array() || frame["faces_vertices"].empty()) return {};
+  // How many faces each side bounds, in the order the sides first appear.
+  std::map<std::pair<int, int>, int> faces_of;
+  std::vector<std::pair<int, int>> sides;
+  for (const json& f : frame["faces_vertices"]) {
+    if (!f.is_array() || f.size() < 3) return {};
+    for (size_t i = 0; i < f.size(); ++i) {
+      const json &a = f[i], &b = f[(i + 1) % f.size()];
+      if (!a.is_number_integer() || !b.is_number_integer()) return {};
+      const long long u = a.get<long long>(), v = b.get<long long>();
+      if (u < 0 || v < 0 || u >= vertex_count || v >= vertex_count || u == v) return {};
+      const std::pair<int, int> key{int(std::min(u, v)), int(std::max(u, v))};
+      if (faces_of[key]++ == 0) sides.push_back(key);
+    }
+  }
+  // The one-face sides must close into loops: every vertex on them has two.
+  std::map<int, int> degree;
+  int border = 0;
+  for (const auto& [side, n] : faces_of)
+    if (n == 1) ++degree[side.first], ++degree[side.second], ++border;
+  if (border == 0) return {};
+  for (const auto& [v, d] : degree)
+    if (d != 2) return {};
+
+  const bool has_edges = frame.contains("edges_vertices") && frame["edges_vertices"].is_array();
+  if (!has_edges) {
+    json edges = json::array(), assignment = json::array();
+    for (const auto& s : sides) {
+      edges.push_back({s.first, s.second});
+      assignment.push_back(faces_of[s] == 1 ? "B" : "U");
+    }
+    frame["edges_vertices"] = edges;
+    frame["edges_assignment"] = assignment;
+    frame.erase("edges_foldAngle");
+    return {"edges_from_faces", "no edges_vertices: the " + std::to_string(sides.size()) + " edges are the faces' sides, the " +
+                                    std::to_string(border) + " that bound one face the border (B), the others unassigned (U)"};
+  }
+  json& E = frame["edges_vertices"];
+  for (const json& e : E)
+    if (!e.is_array() || e.size() != 2 || !e[0].is_number_integer() || !e[1].is_number_integer()) return {};
+  const bool has_assignment = frame.contains("edges_assignment") && frame["edges_assignment"].is_array() &&
+                              frame["edges_assignment"].size() == E.size();
+  std::string why;
+  if (!has_assignment) {
+    if (frame.contains("edges_assignment")) return {};  // present but malformed: the reader says so
+    why = "no edges_assignment";
+  } else {
+    std::map<long long, int> b_degree;
+    int b_edges = 0;
+    for (size_t e = 0; e < E.size(); ++e) {
+      const json& a = frame["edges_assignment"][e];
+      if (a == "B" || a == "b") ++b_degree[E[e][0].get<long long>()], ++b_degree[E[e][1].get<long long>()], ++b_edges;
+    }
+    if (b_edges == 0) why = "no border edges (B)";
+    for (const auto& [v, d] : b_degree)
+      if (d != 2 && why.empty()) why = "border vertex " + std::to_string(v) + " has " + std::to_string(d) + " border edges, not 2";
+    if (why.empty()) return {};  // the file's own border reads
+  }
+  json assignment = json::array();
+  std::map<std::pair<int, int>, bool> listed;
+  for (size_t e = 0; e < E.size(); ++e) {
+    const long long u = E[e][0].get<long long>(), v = E[e][1].get<long long>();
+    const std::pair<int, int> key{int(std::min(u, v)), int(std::max(u, v))};
+    listed[key] = true;
+    const auto it = faces_of.find(key);
+    const json old = has_assignment ? frame["edges_assignment"][e] : json("U");
+    if (it != faces_of.end() && it->second == 1) assignment.push_back("B");
+    else if (old == "B" || old == "b") assignment.push_back("U");
+    else assignment.push_back(old);
+  }
+  const bool angles = frame.contains("edges_foldAngle") && frame["edges_foldAngle"].is_array() &&
+                      frame["edges_foldAngle"].size() == E.size();
+  int added = 0;
+  for (const auto& s : sides)
+    if (faces_of[s] == 1 && !listed.count(s)) {
+      E.push_back({s.first, s.second});
+      assignment.push_back("B");
+      if (angles) frame["edges_foldAngle"].push_back(0);
+      ++added;
+    }
+  frame["edges_assignment"] = assignment;
+  return {"border_from_faces", why + ": the border is the " + std::to_string(border) + " edges that bound one face" +
+                                   (added ? " (" + std::to_string(added) + " of them added)" : "")};
+}
+
+}  // namespace paperfold::io

@@ -176,12 +176,12 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       flat_frame = f;
     }
   }
-  // A folded-only file: lay its faces flat (the first frame with 3D coordinates, faces and edges).
+  // A folded-only file: lay its faces flat (the first frame with coordinates and faces).
   bool unfolded = false;
   for (int k = 0; k < frames && flat < 0; ++k) {
     json f;
     if (!resolve_frame(file, k, f, problem)) continue;
-    if (!f.contains("vertices_coords") || !f.contains("edges_vertices") || !f.contains("faces_vertices")) continue;
+    if (!f.contains("vertices_coords") || !f.contains("faces_vertices")) continue;  // edges may come from the faces
     std::vector<Vec3> c;
     bool planar = false;
     if (!coords_of(k, f, c, planar)) return L;

@@ -181,6 +181,8 @@ const std::vector<Row>& rows() {
       // Faces make the border plain where the edges do not give it.
       {"fold_border_from_faces", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"); }, ".fold", 0, "border_from_faces"},
       {"fold_border_vertex_with_one_border_edge", [] { return replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["B","B","B","U","V"])"); }, ".fold", 0, "border_from_faces"},
+      // A strip folded flat in half, given as its folded form's faces alone.
+      {"fold_folded_only_faces_without_edges", [] { return std::string(R"({"frame_classes": ["foldedForm"], "vertices_coords": [[0,0],[1,0],[0,0],[0,1],[1,1],[0,1]], "faces_vertices": [[0,1,4,5],[1,2,3,4]]})"); }, ".fold", 0, "edges_from_faces"},
       {"fold_faces_without_edges", [] { return std::string(R"({"vertices_coords": [[0,0],[1,0],[1,1],[0,1],[0.5,0.5]], "faces_vertices": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]]})"); }, ".fold", 0, "edges_from_faces"},
   };
   return r;

@@ -86,6 +86,20 @@ std::vector<Vec3> corner_normals(const FoldMesh& M, double bend_degrees, std::ve
   return out;
 }
 
+std::vector<std::array<int, 3>> triangle_edges(const FoldMesh& M) {
+  std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
+  for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
+  auto eid = [&](int u, int v) {
+    if (u > v) std::swap(u, v);
+    auto it = edge_of.find((long long)u << 32 | v);
+    return it == edge_of.end() ? -1 : it->second;
+  };
+  std::vector<std::array<int, 3>> out(M.triangles.size());
+  for (size_t t = 0; t < M.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) out[t][k] = eid(M.triangles[t][(k + 1) % 3], M.triangles[t][(k + 2) % 3]);
+  return out;
+}
+
 // Rebuilds the sheet and line buffers from the shown mesh (only when a new mesh arrived). In the 3D
 // view the mesh's edge lines (creases, boundary, the level's new folds, error colours, wireframe) are
 // drawn by the sheet shader itself, from three edge colours per triangle: no separate line geometry,
@@ -151,13 +165,7 @@ void upload_mesh(App& a) {
       if (bent) push_line(curved2, pu, pv, vec4(0.97f, 0.97f, 0.97f, 1));
     }
   }
-  std::unordered_map<long long, int> edge_of;  // edge lookup by vertex pair
-  for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
-  auto eid = [&](int u, int v) {
-    if (u > v) std::swap(u, v);
-    auto it = edge_of.find((long long)u << 32 | v);
-    return it == edge_of.end() ? -1 : it->second;
-  };
+  const std::vector<std::array<int, 3>> sides = triangle_edges(M);
   Eigen::AlignedBox2d box;
   for (const Vec2& p : M.pattern) box.extend(p);
   a.uv_offset = vec2(float(box.min().x()), float(box.min().y()));
@@ -170,12 +178,10 @@ void upload_mesh(App& a) {
   s3.reserve(M.triangles.size() * 3 * 23);
   for (const Tri& t : M.triangles) {
     // Edge k is the one opposite corner k; the triangle's error colour is the worst of its edges.
-    int te[3];
+    const std::array<int, 3>& te = sides[&t - M.triangles.data()];
     double err = 0;
-    for (int k = 0; k < 3; ++k) {
-      te[k] = eid(t[(k + 1) % 3], t[(k + 2) % 3]);
+    for (int k = 0; k < 3; ++k)
       if (te[k] >= 0) err = std::max(err, M.edge_rel_error[te[k]]);
-    }
     vec3 c = colormap(float(err / std::max(1e-9f, a.error_max)));
     const int ti = int(&t - M.triangles.data());
     for (int corner = 0; corner < 3; ++corner) {

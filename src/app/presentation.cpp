@@ -92,13 +92,7 @@ void upload_presentation(App& a) {
     crease[e] = (M.edge_class[e] == EdgeClass::Mountain || M.edge_class[e] == EdgeClass::Valley) &&
                 (M.edge_assignment[e] == 'M' || M.edge_assignment[e] == 'V' ||
                  std::abs(M.edge_dihedral[e]) >= kSmoothDegrees * M_PI / 180);
-  std::unordered_map<long long, int> edge_of;
-  for (size_t e = 0; e < M.edges.size(); ++e) edge_of[(long long)M.edges[e][0] << 32 | M.edges[e][1]] = int(e);
-  auto eid = [&](int u, int v) {
-    if (u > v) std::swap(u, v);
-    auto it = edge_of.find((long long)u << 32 | v);
-    return it == edge_of.end() ? -1 : it->second;
-  };
+  const std::vector<std::array<int, 3>> sides = triangle_edges(M);
   Eigen::AlignedBox3d box;
   for (const Vec3& p : M.position) box.extend(p);
   const double diag = std::max(box.diagonal().norm(), 1e-12);
@@ -132,8 +126,7 @@ void upload_presentation(App& a) {
     const Tri& T = M.triangles[t];
     std::array<Vec3, 3> x{M.position[T[0]], M.position[T[1]], M.position[T[2]]};
     const Vec3 up = layers && t < layers->size() && (*layers)[t] > 0 ? Vec3(face[t] * (lift * (*layers)[t])) : Vec3::Zero();
-    int te[3];
-    for (int k = 0; k < 3; ++k) te[k] = eid(T[(k + 1) % 3], T[(k + 2) % 3]);
+    const std::array<int, 3>& te = sides[t];
     pieces.clear();
     refine(x, kPieceEdge * diag, pieces);
     for (const Piece& p : pieces) {

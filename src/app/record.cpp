@@ -48,6 +48,18 @@ void frame_clip(App& a, const std::vector<Vec3>& pts, float aspect) {
   a.cam3.distance = distance;
 }
 
+// Back to no clip, keeping what the last one said (field by field: assigning a whole fresh Recording
+// makes gcc 12 warn of its strings as maybe uninitialized).
+void reset(Recording& R) {
+  R.active = false;
+  R.spec = ClipSpec{};
+  R.writer = io::ClipWriter();
+  R.frames = R.frame_index = R.width = R.height = 0;
+  R.sweep.reset();
+  R.frame = FoldMesh{};
+  R.showing = false;
+}
+
 }  // namespace
 
 int clip_frame_count(const ClipSpec& s) {
@@ -88,7 +100,7 @@ std::string start_recording(App& a, const ClipSpec& spec, int width, int height)
     return "[not_a_crease_pattern] a fold sweep needs a crease pattern (a flat sheet with creases)";
   if (!spec.time_range && !spec.fold_sweep && !spec.turntable)
     return "[nothing_to_record] a clip needs a time range, a fold sweep or a turntable";
-  R = Recording{};
+  reset(R);
   R.spec = spec;
   R.spec.duration = clip_duration(spec, a.scene);
   R.frames = clip_frame_count(R.spec);
@@ -104,14 +116,14 @@ std::string start_recording(App& a, const ClipSpec& spec, int width, int height)
     R.sweep = sweep_fold_amount(a.scene, a.options, sweep);
     if (!R.sweep->ok) {
       std::string why = R.sweep->errors.empty() ? "the fold sweep failed" : R.sweep->errors[0].text;
-      R = Recording{};
+      reset(R);
       return why;
     }
   }
   if (spec.time_range) {
     timeline_show(a, spec.from);
     if (!a.timeline.showing) {
-      R = Recording{};
+      reset(R);
       return "[bad_keyframes] " + a.timeline.error;
     }
   }
@@ -122,7 +134,7 @@ std::string start_recording(App& a, const ClipSpec& spec, int width, int height)
   R.start_camera.distance = a.cam3.distance;
   if (std::string e = R.writer.open(spec.path, spec.format, R.width, R.height, spec.fps); !e.empty()) {
     a.cam3 = R.start_camera;
-    R = Recording{};
+    reset(R);
     return e;
   }
   R.active = true;

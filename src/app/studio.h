@@ -299,6 +299,8 @@ void push_line(std::vector<float>& v, const glm::vec3& p, const glm::vec3& q, co
 void upload_mesh(App& a);
 // Per mesh edge: drawn as a crease (the scene's creases, and folds that turn by the bend angle or more).
 std::vector<char> drawn_creases(const App& a, const FoldMesh& M);
+// Per triangle: its edge opposite each corner (-1 where the mesh has none).
+std::vector<std::array<int, 3>> triangle_edges(const FoldMesh& M);
 // Per triangle corner (3t + k): the normal shaded smooth across bends; also the unit face normals.
 std::vector<Vec3> corner_normals(const FoldMesh& M, double bend_degrees, std::vector<Vec3>* face_normals = nullptr);
 void upload_points(App& a);

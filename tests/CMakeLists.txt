@@ -63,6 +63,12 @@ if(PAPERFOLD_BUILD_BENCH)
   target_link_libraries(polish_table PRIVATE paperfold_testing)
   add_executable(crease_table bench/crease_table.cpp)
   target_link_libraries(crease_table PRIVATE paperfold_testing paperfold_io)
+  # The benchmark programs are built on request (`cmake --build --preset default --target benchmarks`):
+  # no test runs them, and CI's build is shorter without them. The baselines' tests stay in the suite.
+  set(PF_BENCHMARKS fold_bench drag_battery crease_slider fold_files compare_methods quality_table curved_truths
+    curved_where polish_table crease_table)
+  set_target_properties(${PF_BENCHMARKS} PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_custom_target(benchmarks DEPENDS ${PF_BENCHMARKS})
 endif()
 
 if(PAPERFOLD_BUILD_STUDIO)

@@ -151,8 +151,10 @@ void upload_presentation(App& a) {
     }
   }
   // With the occlusion off there is nothing to bake (its slider turning it on marks the sheet dirty).
-  const std::vector<double> open = P.occlusion > 0 ? ambient_visibility(M.position, M.triangles, points, normals)
-                                                   : std::vector<double>(points.size(), 1.0);
+  // Nor during a drag: its drafts come every frame, and the release's full fold is baked.
+  const bool bake = P.occlusion > 0 && !a.drafting;
+  const std::vector<double> open = bake ? ambient_visibility(M.position, M.triangles, points, normals)
+                                        : std::vector<double>(points.size(), 1.0);
   std::vector<float> v;
   v.reserve(corners.size() * 25);
   for (size_t i = 0; i < corners.size(); ++i) {
@@ -177,6 +179,7 @@ void upload_presentation(App& a) {
   // which the clear has already put there (a software renderer pays for every pixel it shades).
   const vec2 lo = P.shadow_min, hi = P.shadow_max;
   G.ground.upload({lo.x, lo.y, hi.x, lo.y, hi.x, hi.y, lo.x, lo.y, hi.x, hi.y, lo.x, hi.y});
+  P.shadow_dirty = true;
   P.bake_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -191,7 +194,12 @@ void draw_presentation(App& a, const mat4& vp, const vec3& eye, int px, int py, 
   // Seen from below the ground, the ground would hide the sheet: it and its shadow are left out.
   const bool above = eye.z > P.ground_z;
   const bool shadow = !transparent && above && P.shadow > 0 && G.sheet.count() > 0;
-  if (shadow && G.shadow_map.create(kShadowMapSize, kShadowMapSize) && G.shadow_blur.create(kShadowMapSize, kShadowMapSize)) {
+  // The map depends on the sheet alone: drawn again only when it changed, at half the size while a
+  // drag's drafts come every frame.
+  const int size = a.drafting ? kShadowMapSize / 2 : kShadowMapSize;
+  if (shadow && (P.shadow_dirty || G.shadow_map.width() != size) && G.shadow_map.create(size, size) &&
+      G.shadow_blur.create(size, size)) {
+    P.shadow_dirty = false;
     // The sheet from straight above, darkest where it is lowest, then blurred twice each way.
     glDisable(GL_DEPTH_TEST);
     G.shadow_map.bind();
@@ -216,7 +224,7 @@ void draw_presentation(App& a, const mat4& vp, const vec3& eye, int px, int py, 
     // The blur's taps 2.5 texels of the longer side apart, the same ground distance both ways (the
     // map's square may be a rectangle); three passes each way make it smooth (sigma ~1.7 % of it).
     const vec2 extent = P.shadow_max - P.shadow_min;
-    const float spread = 2.5f / kShadowMapSize * std::max(extent.x, extent.y);
+    const float spread = 2.5f / kShadowMapSize * std::max(extent.x, extent.y);  // the same on the ground at either size
     for (int pass = 0; pass < 3; ++pass) {
       G.shadow_blur.bind();
       glBindTexture(GL_TEXTURE_2D, G.shadow_map.texture());

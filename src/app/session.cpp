@@ -36,6 +36,7 @@ std::string save_path_for(const std::string& opened) {
 // sheets; releasing the drag asks for the full fold.
 std::uint64_t request_fold(App& a, bool draft) {
   FoldOptions o = a.options;
+  a.drafting = draft;
   if (draft && a.draft_while_dragging) {
     o = straight_folds_only(o);
     o.check_self_intersections = false;

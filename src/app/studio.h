@@ -128,6 +128,7 @@ struct Presentation {
   };
   std::unique_ptr<Gpu> gpu;
   bool dirty = true;
+  bool shadow_dirty = true;  // the shadow map is drawn again (the sheet changed)
   float ground_z = 0, shadow_reach = 1;
   glm::vec2 shadow_min{0.0f}, shadow_max{1.0f};  // the shadow map's square on the ground
   int refined_triangles = 0, occlusion_points = 0;
@@ -186,6 +187,7 @@ struct App {
   float uv_scale = 1;
   bool export_textured = false;
   bool draft_while_dragging = true;  // straight folds only during a drag, the full fold on release
+  bool drafting = false;  // the last fold asked for is a drag's draft (the presentation bakes no occlusion until the release)
   FoldOptions options;
   FoldWorker worker;
   FoldResult result;           // last good result (full depth)

@@ -272,12 +272,7 @@ void draw_presentation(App& a, const mat4& vp, const vec3& eye, int px, int py, 
   glUniform3f(glGetUniformLocation(pp, "u_back"), P.back.r, P.back.g, P.back.b);
   glUniform1f(glGetUniformLocation(pp, "u_occlusion"), P.occlusion);
   glUniform1f(glGetUniformLocation(pp, "u_line_width"), 1.2f * scale);
-  glUniform1i(glGetUniformLocation(pp, "u_use_image"), a.image.get() ? 1 : 0);
-  glUniform1i(glGetUniformLocation(pp, "u_image"), 0);
-  glUniform2f(glGetUniformLocation(pp, "u_uv_offset"), a.uv_offset.x, a.uv_offset.y);
-  glUniform1f(glGetUniformLocation(pp, "u_uv_scale"), a.uv_scale);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, a.image.get());
+  bind_sheet_image(a, pp);
   G.sheet.draw(GL_TRIANGLES);
   if (markers) draw_markers(a, false, vp, ph, scale);
   glDisable(GL_DEPTH_TEST);

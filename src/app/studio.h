@@ -280,7 +280,8 @@ void show_message(App& a, const Message& m);  // frames the point or edge a mess
 bool set_camera(App& a, const std::string& name);
 void draw_view(App& a, bool flat, const glm::mat4& vp, const glm::vec3& eye, int px, int py, int pw, int ph, float scale = 1,
                bool markers = true);
-void draw_markers(App& a, bool flat, const glm::mat4& vp, int ph, float scale);  // contour points and anchors
+void draw_markers(App& a, bool flat, const glm::mat4& vp, int ph, float scale);
+void bind_sheet_image(const App& a, GLuint program);  // u_use_image, u_image, u_uv_offset, u_uv_scale  // contour points and anchors
 void layout_views(App& a);
 void draw_views(App& a, int scale = 1, const std::function<void(int)>& after_view = {});
 glm::vec2 project(const glm::mat4& vp, const Rect& r, const glm::vec3& p);

@@ -143,6 +143,17 @@ bool set_camera(App& a, const std::string& name) {
   return true;
 }
 
+// The sheet's image (if one is loaded) on texture unit 0, mapped through the pattern as in a textured
+// OBJ export: the uniforms the working and the presentation sheet shaders share.
+void bind_sheet_image(const App& a, GLuint program) {
+  glUniform1i(glGetUniformLocation(program, "u_use_image"), a.image.get() ? 1 : 0);
+  glUniform1i(glGetUniformLocation(program, "u_image"), 0);
+  glUniform2f(glGetUniformLocation(program, "u_uv_offset"), a.uv_offset.x, a.uv_offset.y);
+  glUniform1f(glGetUniformLocation(program, "u_uv_scale"), a.uv_scale);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, a.image.get());
+}
+
 // `scale`: pixels per window pixel (screenshots at 2x and 4x keep lines and points their look).
 void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int py, int pw, int ph, float scale, bool markers) {
   if (!flat && a.presentation.enabled) {
@@ -170,12 +181,7 @@ void draw_view(App& a, bool flat, const mat4& vp, const vec3& eye, int px, int p
   glUniform1i(glGetUniformLocation(sp, "u_flat"), flat ? 1 : 0);
   glUniform1f(glGetUniformLocation(sp, "u_line_width"), kLineWidth * scale);
   glUniform1f(glGetUniformLocation(sp, "u_grid_strength"), a.show_grid ? 0.35f : 0.0f);
-  glUniform1i(glGetUniformLocation(sp, "u_use_image"), a.image.get() ? 1 : 0);
-  glUniform1i(glGetUniformLocation(sp, "u_image"), 0);
-  glUniform2f(glGetUniformLocation(sp, "u_uv_offset"), a.uv_offset.x, a.uv_offset.y);
-  glUniform1f(glGetUniformLocation(sp, "u_uv_scale"), a.uv_scale);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, a.image.get());
+  bind_sheet_image(a, sp);
   (flat ? a.sheet2d : a.sheet3d).draw(GL_TRIANGLES);
   GLuint lp = a.shaders.line.get();
   glUseProgram(lp);

@@ -178,15 +178,25 @@ int main(int argc, char** argv) {
        << (r[2].ok ? num(r[2].ms / r[0].ms, "%.0f×") : "–") << " |\n";
   }
 
-  // 2. Scaling on the cylinder.
-  md << "\n## Scaling: the cylinder from 128 to 4,096 contour points\n\n"
-     << "A method that took over " << int(kBudgetSeconds) << " s at one size is not run at the next.\n\n"
-     << "| points | paperfold ms | hole filling ms | spring sheet ms | paperfold distance max | spring sheet distance max |\n|---|---|---|---|---|---|\n";
+  // 2. Scaling on the cylinder, and paperfold alone on a non-convex and a curved sheet of the same size.
+  md << "\n## Scaling: from 128 to 50,000 contour points\n\n"
+     << "The three methods on the cylinder; beside them paperfold alone on the star rolled on a cylinder (non-convex) "
+        "and on the curved fold, with the contour point limit raised (`max_points = 200000`). A method that took over "
+     << int(kBudgetSeconds) << " s at one size is not run at the next.\n\n"
+     << "| points | paperfold ms | hole filling ms | spring sheet ms | paperfold distance max | spring sheet distance max "
+        "| star-cylinder ms | ÷ cylinder | curved fold ms |\n|---|---|---|---|---|---|---|---|---|\n";
   std::ofstream scale_dat(out / "scaling.dat");
-  scale_dat << "# points paperfold_ms hole_filling_ms spring_sheet_ms (nan: not run)\n";
+  scale_dat << "# points paperfold_ms hole_filling_ms spring_sheet_ms star_cylinder_ms curved_fold_ms (nan: not run)\n";
   bool skip[3] = {false, false, false};
-  for (int n : {128, 256, 512, 1024, 2048, 4096}) {
+  const auto alone = [](const std::string& name, int n) {
+    ExampleScene ex = make_example(name, n);
+    FoldOptions o = ex.scene.settings;
+    o.max_points = 200000;
+    return timed([&] { return paperfold_sheet(ex.scene, o); });
+  };
+  for (int n : {128, 256, 512, 1024, 2048, 4096, 8192, 16384, 50000}) {
     ExampleScene ex = make_example("cylinder", n);
+    ex.scene.settings.max_points = 200000;
     const SheetMesh truth = baselines::truth_mesh(ex.scene, ex.truth);
     auto runs = run_all(ex, truth, skip);
     scale_dat << ex.scene.pattern.size();
@@ -197,9 +207,12 @@ int main(int argc, char** argv) {
       md << " | " << (ran ? num(runs[k].ms) : "–");
       if (!skip[k] && runs[k].ms > 1000 * kBudgetSeconds) skip[k] = true;
     }
-    md << " | " << pct(runs[0].m.distance_max, 4) << " | " << (runs[2].ok ? pct(runs[2].m.distance_max, 3) : "–") << " |\n";
-    scale_dat << "\n";
-    std::fprintf(stderr, "compare_methods: cylinder %d done\n", n);
+    md << " | " << pct(runs[0].m.distance_max, 4) << " | " << (runs[2].ok ? pct(runs[2].m.distance_max, 3) : "–");
+    const Run star = alone("star-cylinder", n), curved = alone("curved-fold", n);
+    scale_dat << " " << (star.ok ? num(star.ms, "%.3f") : "nan") << " " << (curved.ok ? num(curved.ms, "%.3f") : "nan") << "\n";
+    md << " | " << (star.ok ? num(star.ms) : "–") << " | " << (star.ok ? num(star.ms / runs[0].ms, "%.2f×") : "–")
+       << " | " << (curved.ok ? num(curved.ms) : "–") << " |\n";
+    std::fprintf(stderr, "compare_methods: %d points done\n", n);
   }
   scale_dat.close();
   md << "\n![time against contour points](scaling.png)\n\n";
@@ -238,10 +251,12 @@ int main(int argc, char** argv) {
   std::ofstream gp(out / "plots.gp");
   gp << "set terminal pngcairo size 900,540 font 'sans,11'\n"
      << "set output 'scaling.png'\nset logscale xy\nset xlabel 'contour points'\nset ylabel 'median time (ms)'\n"
-     << "set key top left\nset grid\nset title 'Time against contour points (cylinder)'\n"
-     << "plot 'scaling.dat' using 1:2 with linespoints lw 2 title 'paperfold', "
-        "'' using 1:3 with linespoints lw 2 title 'hole filling (CGAL)', "
-        "'' using 1:4 with linespoints lw 2 title 'spring sheet'\n"
+     << "set key top left\nset grid\nset title 'Time against contour points'\n"
+     << "plot 'scaling.dat' using 1:2 with linespoints lw 2 title 'paperfold, cylinder', "
+        "'' using 1:3 with linespoints lw 2 title 'hole filling (CGAL), cylinder', "
+        "'' using 1:4 with linespoints lw 2 title 'spring sheet, cylinder', "
+        "'' using 1:5 with linespoints lw 2 dt 2 title 'paperfold, star-cylinder (non-convex)', "
+        "'' using 1:6 with linespoints lw 2 dt 3 title 'paperfold, curved fold'\n"
      << "unset logscale\nset output 'distance.png'\nset logscale y\nset style data histograms\n"
      << "set style histogram clustered gap 1\nset style fill solid 0.8 border -1\nset boxwidth 0.9\n"
      << "set xlabel ''\nset ylabel 'two-sided max distance (% of diagonal)'\nset xtics rotate by -20\n"

@@ -249,7 +249,7 @@ def test_drag_is_the_cli_drag(tmp_path):
 
 
 def test_the_gil_is_released_while_folding():
-    scene = paperfold.example("star-cylinder", 2000)
+    scene = paperfold.example("curved-fold", 2000)
     span = {}
 
     def work():

@@ -24,6 +24,11 @@ namespace {
 
 constexpr double kSliver = 0.05;     // smallest side area / chord length² for an inexact split
 constexpr double kClearance = 0.003;  // least distance / chord length from a chord to a concave corner
+constexpr int kShaving = 8;          // a chord with fewer than 1/8 of the region's points on a side shaves it
+constexpr int kIndexedRegion = 64;    // non-convex regions this large index their edges (core/sheet/polygon.h)
+constexpr int kFullSearch = 1024;     // larger regions search their vertex chords sparsely first
+constexpr int kRefusers = 2;          // edges remembered per vertex for refusing its chords
+constexpr int kRefuserReach = 3;      // ... each tried with this many neighbours on either side
 
 using ChordEnd = BorderEnd;  // one end of a chord on the region's boundary
 
@@ -94,6 +99,8 @@ class Builder {
   std::vector<Vec3> P3_;
   std::vector<double> prefix_;  // prefix_[k] = Σ_{q<k} cross(P2[q], P2[q+1]) (cyclic, prefix_[m] closes)
   bool convex_ = true;          // the region is convex: a chord is inside when both sides have area
+  std::optional<BorderIndex> index_;  // a large non-convex region's edges, for the inside tests
+  mutable std::vector<int> refused_by_;  // per boundary vertex: the edges that refused its last chords
   std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try none again)
 
   void load(const Region& R) {
@@ -107,6 +114,9 @@ class Builder {
     prefix_.assign(m + 1, 0.0);
     for (int q = 0; q < m; ++q) prefix_[q + 1] = prefix_[q] + cross2(P2_[q], P2_[(q + 1) % m]);
     convex_ = is_convex_polygon(P2_, tol_);
+    index_.reset();
+    if (!convex_ && m >= kIndexedRegion) index_.emplace(P2_);
+    refused_by_.assign(size_t(m) * kRefusers, -1);
   }
 
   // Σ cross over boundary edges from vertex i to vertex k walking forward.
@@ -138,10 +148,45 @@ class Builder {
   // A chord is a candidate only when its segment runs inside the region, touching the border only at
   // its ends. In a convex region that is: both sides have area.
   bool inside_chord(const ChordEnd& a, const ChordEnd& b, double area2) const {
-    if (!convex_) return segment_inside(P2_, end2(a), end2(b), tol_, kClearance);
+    if (!convex_) {
+      const Vec2 A = end2(a), B = end2(b);
+      if (!opens_inward(a, B - A) || !opens_inward(b, A - B)) return false;
+      if (!index_) return segment_inside(P2_, A, B, tol_, kClearance);
+      // The edge that refused the last chord from either end often refuses this one: one test.
+      for (const ChordEnd* e : {&a, &b})
+        for (int slot = 0; slot < kRefusers; ++slot) {
+          const int k = refused_by_[size_t(e->edge) * kRefusers + slot];
+          if (k >= 0 && index_->refuses(k, kRefuserReach, A, B, tol_, kClearance)) return false;
+        }
+      int k = -1;
+      if (index_->segment_inside(A, B, tol_, kClearance, &k)) return true;
+      if (k >= 0)
+        for (const ChordEnd* e : {&a, &b}) {  // newest first
+          int* slots = &refused_by_[size_t(e->edge) * kRefusers];
+          std::copy_backward(slots, slots + kRefusers - 1, slots + kRefusers);
+          slots[0] = k;
+        }
+      return false;
+    }
     double s1 = side_area2(a, b), s2 = side_area2(b, a);
     double eps = 1e-9 * area2;
     return s1 > eps && s2 > eps;
+  }
+  // Whether direction d from end e starts into the region: inside the corner's interior angle at a
+  // vertex, left of the edge inside one. A cheap test that only refuses what segment_inside would
+  // (a hair of slack keeps the borderline cases for it), so it changes no result.
+  bool opens_inward(const ChordEnd& e, const Vec2& d) const {
+    const int m = int(P2_.size());
+    if (e.t != 0) {
+      const Vec2 w = P2_[(e.edge + 1) % m] - P2_[e.edge];
+      return cross2(w, d) > -1e-9 * w.norm() * d.norm();
+    }
+    const Vec2 w = P2_[(e.edge + 1) % m] - P2_[e.edge], back = P2_[(e.edge + m - 1) % m] - P2_[e.edge];
+    const double turn = cross2(w, back), slack = 1e-9 * d.norm();
+    const double from_w = cross2(w, d) / w.norm(), to_back = cross2(d, back) / back.norm();
+    if (std::abs(turn) <= 1e-12 * w.norm() * back.norm()) return w.dot(back) > 0 || from_w > -slack;  // straight on
+    if (turn > 0) return from_w > -slack && to_back > -slack;  // a convex corner: the wedge from w to back
+    return from_w > -slack || to_back > -slack;                 // a concave one: all but the wedge from back to w
   }
   int side_count(const ChordEnd& a, const ChordEnd& b) const {  // points strictly between a and b
     const int m = int(P2_.size());
@@ -155,24 +200,38 @@ class Builder {
 
   // Best straight chord within tolerance between two vertices (most balanced, then most exact; ties go
   // to the first pair (i, j) in lexicographic order). Balances are tried from the largest down, so a
-  // region with an exact chord near its middle is searched in O(m), not O(m²).
+  // region with an exact chord near its middle is searched in O(m), not O(m²). A region of more than
+  // kFullSearch points is first searched among every s-th vertex (s the least stride that leaves at
+  // most kFullSearch), then around the chord found; in full only when that finds none that
+  // balanced (every vertex then pays for each balance below the best one on the sparse search).
   std::optional<Chord> vertex_chord(double area2) const {
     const int m = int(P2_.size());
+    if (m <= kFullSearch) return vertex_chord_among(1, area2);
+    const int stride = (m + kFullSearch - 1) / kFullSearch;
+    const std::optional<Chord> sparse = vertex_chord_among(stride, area2);
+    if (!sparse || sparse->balance < m / kShaving) return vertex_chord_among(1, area2);
+    return around(*sparse, stride, area2);
+  }
+
+  // vertex_chord's search over the vertices 0, stride, 2 stride, ...
+  std::optional<Chord> vertex_chord_among(int stride, double area2) const {
+    const int m = int(P2_.size()), M = (m + stride - 1) / stride;
     const double eps = 1e-12 * spacing_;
     // A filter on squared lengths (no square roots for the rejected pairs), a hair wider than the test.
     const double lo2 = std::pow(std::max(0.0, 1 - opt_.length_tolerance), 2) * (1 - 1e-9);
     const double hi2 = std::pow(1 + opt_.length_tolerance, 2) * (1 + 1e-9);
-    for (int bal = (m - 2) / 2; bal >= 0; --bal) {
-      // The pairs with this balance: j - i = bal + 1 or m - bal - 1.
-      const int g1 = bal + 1, g2 = m - bal - 1;
+    for (int bal = (M - 2) / 2; bal >= 0; --bal) {
+      // The pairs with this balance: w - u = bal + 1 or M - bal - 1 (vertices i = u stride, j = w stride).
+      const int g1 = bal + 1, g2 = M - bal - 1;
       std::optional<Chord> best;
       const int gaps[2] = {g1, g2};
       const int ngaps = g1 == g2 ? 1 : 2;
-      for (int i = 0; i < m; ++i) {
+      for (int u = 0; u < M; ++u) {
         for (int q = 0; q < ngaps; ++q) {
-          const int g = gaps[q], j = i + g;
-          if (g < 2 || j >= m) continue;
-          if (i == 0 && j == m - 1) continue;
+          const int g = gaps[q], w = u + g;
+          if (g < 2 || w >= M) continue;
+          if (u == 0 && w == M - 1) continue;
+          const int i = u * stride, j = w * stride;
           const double d2sq = (P2_[i] - P2_[j]).squaredNorm();
           if (d2sq <= eps * eps) continue;
           const double d3sq = (P3_[i] - P3_[j]).squaredNorm();
@@ -183,7 +242,7 @@ class Builder {
           if (best && std::abs(e) >= std::abs(best->rel_error)) continue;
           ChordEnd a{i, 0}, b{j, 0};
           if (!inside_chord(a, b, area2)) continue;
-          best = Chord{a, b, e, bal};
+          best = Chord{a, b, e, stride == 1 ? bal : balance(a, b)};
         }
       }
       if (best) return best;
@@ -191,10 +250,34 @@ class Builder {
     return std::nullopt;
   }
 
+  // The best vertex chord (most balanced, then most exact) with ends within stride - 1 of c's.
+  std::optional<Chord> around(const Chord& c, int stride, double area2) const {
+    const int m = int(P2_.size());
+    Chord best = c;
+    for (int di = 1 - stride; di < stride; ++di) {
+      for (int dj = 1 - stride; dj < stride; ++dj) {
+        int i = (c.a.edge + di + m) % m, j = (c.b.edge + dj + m) % m;
+        if (i > j) std::swap(i, j);
+        if (j - i < 2 || (i == 0 && j == m - 1)) continue;
+        const ChordEnd a{i, 0}, b{j, 0};
+        const int bal = balance(a, b);
+        if (bal < best.balance) continue;
+        const double d2 = (P2_[i] - P2_[j]).norm();
+        if (d2 <= 1e-12 * spacing_) continue;
+        const double e = ((P3_[i] - P3_[j]).norm() - d2) / d2;
+        if (std::abs(e) > opt_.length_tolerance) continue;
+        if (bal == best.balance && std::abs(e) >= std::abs(best.rel_error)) continue;
+        if (!inside_chord(a, b, area2)) continue;
+        best = Chord{a, b, e, bal};
+      }
+    }
+    return best;
+  }
+
   // Chords from a vertex to a point inside a contour edge (the paper's t along Γ). For a vertex i and
   // an edge k→k+1, g(t) = |Γ(t) - Γ_i|² - |Γ̄(t) - Γ̄_i|² is a quadratic in t whose roots are exactly the
   // chord ends that keep their pattern length; without a root, its extremum is the nearest miss.
-  std::optional<Chord> edge_chord(const Region& R, double area2) const {
+  std::optional<Chord> edge_chord(const Region& R, double area2, int min_balance) const {
     const int m = int(P2_.size());
     std::optional<Chord> best;
     const double tiny = 1e-12 * spacing_;
@@ -207,7 +290,7 @@ class Builder {
       for (int i = 0; i < m; ++i) {
         if (i == k || i == k1) continue;
         int bal_guess = std::min((k - i + m) % m, (i - k1 + m) % m);
-        if (best && bal_guess < best->balance) continue;
+        if (bal_guess < min_balance || (best && bal_guess < best->balance)) continue;
         const Vec2 a2 = P2_[k] - P2_[i];
         const Vec3 a3 = P3_[k] - P3_[i];
         const double qb = 2 * (a3.dot(e3) - a2.dot(e2));
@@ -239,6 +322,7 @@ class Builder {
           ChordEnd a{i, 0};
           if (!inside_chord(a, b, area2)) continue;
           int bal = balance(a, b);
+          if (bal < min_balance) continue;
           if (best && (bal < best->balance || (bal == best->balance && std::abs(e) >= std::abs(best->rel_error))))
             continue;
           best = Chord{a, b, e, bal};
@@ -366,7 +450,12 @@ class Builder {
     if (int(T_.splits.size()) >= opt_.max_splits) { R0.stop = StopReason::SplitBudget; budget_hit_ = true; return; }
     const double area2 = prefix_[m];
     std::optional<Chord> chord = vertex_chord(area2);
-    if (!chord && opt_.edge_search) chord = edge_chord(R0, area2);
+    // A vertex chord that only shaves off a corner leaves the rest as large as the region: the
+    // search along the edges may find a balanced one (a ruling ends inside an edge, not at a vertex).
+    if (opt_.edge_search && (!chord || chord->balance < m / kShaving)) {
+      std::optional<Chord> along = edge_chord(R0, area2, chord ? chord->balance + 1 : 0);
+      if (along && (!chord || along->balance > chord->balance)) chord = along;
+    }
     if (chord) {  // a straight fold that keeps its pattern length
       apply_split(r, *chord, SplitKind::Straight, {}, {}, 0, 0, Vec3::Zero(), Vec3::Zero());
       return;

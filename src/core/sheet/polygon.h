@@ -1,6 +1,7 @@
 // Simple polygons of the pattern plane, convex or not: which segments lie inside, and distances
 // measured inside the sheet (the shortest path that stays on the paper). Pure geometry, no CGAL.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "core/sheet/types.h"
@@ -20,7 +21,7 @@ int point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p, double tol);
 // Whether the segment a-b runs through the polygon's interior, touching the border only at its two
 // ends (which are border points). A segment along an edge, through a border vertex or out of the
 // sheet is not inside. `tol` is a length (relative tolerances multiply the pattern's size). With
-// `clearance` > 0, a border vertex over the segment's middle (beyond `clearance` of its length from
+// `clearance` > 0, a concave corner over the segment's middle (beyond `clearance` of its length from
 // either end) must also be at least `clearance` × its length away from it: a fold grazing a concave
 // corner would leave a nearly flat triangle, whose 3D shape its edge lengths barely fix.
 bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol, double clearance = 0);
@@ -28,6 +29,30 @@ bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b,
 // Whether the segment a-b stays on the closed sheet (interior or border): the test of a straight
 // piece of a shortest path, which may run along edges and through reflex corners.
 bool segment_on_sheet(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol);
+
+// The same answers as point_in_polygon and segment_inside, from an R-tree over the polygon's edges
+// (Boost.Geometry's, packed once): each query visits the edges near it, not all n. The recursion asks
+// them of one large region thousands of times, so a non-convex sheet folds as fast as a convex one.
+class BorderIndex {
+ public:
+  explicit BorderIndex(const std::vector<Vec2>& poly);
+  ~BorderIndex();
+  BorderIndex(BorderIndex&&) noexcept;
+  BorderIndex& operator=(BorderIndex&&) noexcept;
+  int point_in_polygon(const Vec2& p, double tol) const;
+  // With `refused_by`: the edge that refused the segment (it crosses or touches it, or its first
+  // vertex is a concave corner too near), else -1. A nearby segment is often refused by the same
+  // edge or one of its neighbours, which refuses() tests alone: the edges within `reach` of `edge`
+  // along the border (true: one of them refuses a-b; false tells nothing).
+  bool segment_inside(const Vec2& a, const Vec2& b, double tol, double clearance = 0, int* refused_by = nullptr) const;
+  bool refuses(int edge, int reach, const Vec2& a, const Vec2& b, double tol, double clearance = 0) const;
+
+ private:
+  std::vector<Vec2> poly_;
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+  friend struct IndexedEdges;
+};
 
 // Distances on the sheet between points of a simple polygon (on its border or inside): the length
 // of the shortest path inside the polygon, which bends only at reflex corners. Equal to the straight

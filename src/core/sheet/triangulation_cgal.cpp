@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <optional>
 #include <unordered_map>
 
 #include "core/sheet/geometry.h"
@@ -79,7 +80,7 @@ std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon) {
   CDT cdt;
   std::vector<CDT::Vertex_handle> h(n);
   for (size_t i = 0; i < n; ++i) {
-    h[i] = cdt.insert(K::Point_2(polygon[i].x(), polygon[i].y()));
+    h[i] = cdt.insert(K::Point_2(polygon[i].x(), polygon[i].y()), i > 0 ? h[i - 1]->face() : CDT::Face_handle());
     h[i]->info().id = int(i);
   }
   for (size_t i = 0; i < n; ++i)
@@ -109,7 +110,7 @@ std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, cons
   for (size_t i = 0; i < points.size(); ++i) pts.push_back({K::Point_2(points[i].x(), points[i].y()), VInfo{int(i)}});
   std::vector<CDT::Vertex_handle> h(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    h[i] = cdt.insert(pts[i].first);
+    h[i] = cdt.insert(pts[i].first, i > 0 ? h[i - 1]->face() : CDT::Face_handle());
     if (h[i]->info().id >= 0 && h[i]->info().id != int(i)) return {};  // two points at one place
     h[i]->info().id = int(i);
   }
@@ -129,17 +130,95 @@ std::vector<Tri> constrained_triangulation(const std::vector<Vec2>& points, cons
   return out;
 }
 
+namespace {
+
+// Each polygon in a triangulation of its own: its faces are those of the joint one (a constrained
+// Delaunay triangulation does not see past its constraints), but no constraint crosses the edges
+// that points beyond it would make, so the cost grows with the points, not with the sheet's
+// extent. Empty when the polygons are not a clean subdivision (two points at one place, or
+// borders that cross, where CGAL would add a point): the joint triangulation handles those.
+std::optional<PlanarMesh> triangulate_each(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons) {
+  PlanarMesh M;
+  std::vector<int> vertex_of(points.size(), -1);
+  for (size_t r = 0; r < polygons.size(); ++r) {
+    const auto& poly = polygons[r];
+    CDT cdt;
+    std::unordered_map<int, CDT::Vertex_handle> handle;
+    CDT::Face_handle hint;
+    for (int id : poly) {
+      if (handle.count(id)) continue;
+      auto v = cdt.insert(K::Point_2(points[id].x(), points[id].y()), hint);
+      if (v->info().id >= 0) return std::nullopt;  // two points at one place
+      v->info().id = id;
+      handle[id] = v;
+      hint = v->face();
+    }
+    try {
+      for (size_t i = 0; i < poly.size(); ++i)
+        if (poly[i] != poly[(i + 1) % poly.size()]) cdt.insert_constraint(handle[poly[i]], handle[poly[(i + 1) % poly.size()]]);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (cdt.number_of_vertices() != handle.size()) return std::nullopt;  // a point added where borders cross
+    // Outside: the faces reachable from the infinite ones without crossing the border.
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().region = -1;
+    std::vector<CDT::Face_handle> stack;
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+      if (cdt.is_infinite(f)) f->info().region = -3, stack.push_back(f);
+    while (!stack.empty()) {
+      auto g = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        auto h = g->neighbor(k);
+        if (g->is_constrained(k) || h->info().region != -1) continue;
+        h->info().region = -3;
+        stack.push_back(h);
+      }
+    }
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info().region == -3) continue;
+      Tri t;
+      for (int k = 0; k < 3; ++k) {
+        const int id = f->vertex(k)->info().id;
+        if (vertex_of[id] < 0) {
+          vertex_of[id] = int(M.pattern.size());
+          M.pattern.push_back(points[id]);
+          M.source_point.push_back(id);
+          M.on_segment.push_back({-1, -1});
+          M.segment_t.push_back(0);
+          M.region_of_vertex.push_back(int(r));
+        }
+        t[k] = vertex_of[id];
+      }
+      M.triangles.push_back(t);
+      M.triangle_region.push_back(int(r));
+    }
+  }
+  return M;
+}
+
+}  // namespace
+
 PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& polygons,
                                const std::vector<char>& refine, double shape_bound, double max_edge) {
+  bool refining = false;
+  for (char f : refine) refining |= f != 0;
+  if (shape_bound <= 0 || !refining)
+    if (std::optional<PlanarMesh> each = triangulate_each(points, polygons)) return *std::move(each);
   PlanarMesh M;
+
   CDT cdt;
   std::unordered_map<int, CDT::Vertex_handle> handle;
+  // Each point's search starts at the one inserted before (its neighbour along a border), so
+  // locating it is a short walk rather than one across the whole sheet.
+  CDT::Face_handle hint;  // each point's search starts at the one before it (its neighbour on a border)
   for (const auto& poly : polygons) {
     for (int id : poly) {
       if (handle.count(id)) continue;
-      auto v = cdt.insert(K::Point_2(points[id].x(), points[id].y()));
+      auto v = cdt.insert(K::Point_2(points[id].x(), points[id].y()), hint);
       v->info().id = id;
       handle[id] = v;
+      hint = v->face();
     }
   }
   std::map<std::pair<int, int>, bool> inserted;

@@ -20,7 +20,7 @@ function(pf_core_room name)
   target_link_libraries(paperfold_${name} PUBLIC pf_eigen ${R_DEPENDS} PRIVATE ${R_PRIVATE})
   target_compile_features(paperfold_${name} PUBLIC cxx_std_20)
 endfunction()
-pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/scene.cpp
+pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/holes.cpp core/sheet/scene.cpp
   core/sheet/triangulation_cgal.cpp PRIVATE pf_cgal)
 pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp core/mesh/occlusion_cgal.cpp
   DEPENDS paperfold_core_sheet PRIVATE pf_cgal)
@@ -36,7 +36,7 @@ pf_core_room(core_polish SOURCES core/polish/polish.cpp DEPENDS paperfold_core_c
 pf_core_room(core_fold SOURCES core/fold.cpp DEPENDS paperfold_core_polish paperfold_core_checks paperfold_core_method
   paperfold_core_mesh)
 pf_core_room(core_animation SOURCES core/animation/animation.cpp core/animation/fold_sweep.cpp DEPENDS paperfold_core_fold)
-pf_core_room(core_examples SOURCES core/examples/examples.cpp DEPENDS paperfold_core_sheet)
+pf_core_room(core_examples SOURCES core/examples/examples.cpp core/examples/holed_examples.cpp DEPENDS paperfold_core_sheet)
 set(PF_CORE_ROOMS paperfold_core_sheet paperfold_core_mesh paperfold_core_tree paperfold_core_creases paperfold_core_method
   paperfold_core_checks paperfold_core_polish paperfold_core_fold paperfold_core_animation paperfold_core_examples
   PARENT_SCOPE)

@@ -95,7 +95,8 @@ bool read_point(const json& j, int dim, double* out) {
 
 namespace {
 
-// "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...] and
+// "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...],
+// "holes": [{"pattern": [[x, y], ...], "contour": [[x, y, z], ...]}, ...],
 // "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...] and
 // "keyframes": [{"time": seconds, "contour": [[x, y, z], ...]}, ...]; the index is named in messages.
 bool read_creases_anchors_keyframes(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
@@ -126,6 +127,27 @@ bool read_creases_anchors_keyframes(const json& j, const std::string& source, Sc
         crease.angle = K["angle"].get<double>();
       }
       s.creases.push_back(std::move(crease));
+    }
+  }
+  if (j.contains("holes")) {
+    if (!j["holes"].is_array()) return bad("\"holes\" must be an array of {\"pattern\", \"contour\"}", -1);
+    for (size_t h = 0; h < j["holes"].size(); ++h) {
+      const json& H = j["holes"][h];
+      const std::string at = "holes[" + std::to_string(h) + "]";
+      if (!H.is_object() || !H.contains("pattern") || !H["pattern"].is_array() || !H.contains("contour") || !H["contour"].is_array())
+        return bad(at + " must be {\"pattern\": [[x, y], ...], \"contour\": [[x, y, z], ...]}", -1);
+      Hole hole;
+      for (size_t k = 0; k < H["pattern"].size(); ++k) {
+        double v[2];
+        if (!read_point(H["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", -1);
+        hole.pattern.emplace_back(v[0], v[1]);
+      }
+      for (size_t k = 0; k < H["contour"].size(); ++k) {
+        double x[3];
+        if (!read_point(H["contour"][k], 3, x)) return bad(at + ".contour[" + std::to_string(k) + "] must be [x, y, z] numbers", -1);
+        hole.contour.emplace_back(x[0], x[1], x[2]);
+      }
+      s.holes.push_back(std::move(hole));
     }
   }
   if (j.contains("anchors")) {
@@ -299,6 +321,19 @@ std::string scene_to_json(const Scene& s) {
       out << "], \"assignment\": \"" << K.assignment << "\"";
       if (!std::isnan(K.angle)) out << ", \"angle\": " << K.angle;
       out << "}" << (c + 1 < s.creases.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  if (!s.holes.empty()) {
+    out << "  \"holes\": [\n";
+    for (size_t h = 0; h < s.holes.size(); ++h) {
+      const Hole& H = s.holes[h];
+      out << "    {\"pattern\": [";
+      for (size_t k = 0; k < H.pattern.size(); ++k) out << (k ? ", [" : "[") << H.pattern[k].x() << ", " << H.pattern[k].y() << "]";
+      out << "],\n     \"contour\": [";
+      for (size_t k = 0; k < H.contour.size(); ++k)
+        out << (k ? ", [" : "[") << H.contour[k].x() << ", " << H.contour[k].y() << ", " << H.contour[k].z() << "]";
+      out << "]}" << (h + 1 < s.holes.size() ? ",\n" : "\n");
     }
     out << "  ],\n";
   }

@@ -1,5 +1,5 @@
-// Mesh invariants after every level of every example scene: a manifold disk, consistently oriented,
-// Euler characteristic 1, no degenerate triangles, every fold polyline present as mesh edges.
+// Mesh invariants after every level of every example scene: a manifold disk (with the scene's
+// holes), consistently oriented, no degenerate triangles, every fold polyline present as mesh edges.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -22,7 +22,7 @@ TEST_P(EveryScene, EveryLevelIsAWellFormedFoldAlignedDisk) {
   ASSERT_TRUE(R.ok) << R.errors[0].text;
   for (int level = 0; level <= R.depth; ++level) {
     FoldMesh M = level == R.depth ? R.mesh : mesh_at_level(R.tree, level, o);
-    EXPECT_EQ(test_support::mesh_invariant_problem(M), "") << GetParam() << " level " << level;
+    EXPECT_EQ(test_support::mesh_invariant_problem(M, int(ex.scene.holes.size())), "") << GetParam() << " level " << level;
     EXPECT_EQ(test_support::fold_edges_problem(R.tree, M, level), "") << GetParam() << " level " << level;
     for (size_t i = 0; i < ex.scene.contour.size(); ++i) ASSERT_EQ(M.position[i], ex.scene.contour[i]);
   }
@@ -41,7 +41,7 @@ TEST_P(EveryScene, UnrefinedMeshesAreWellFormedToo) {
   o.mesh_shape_bound = 0;
   FoldResult R = fold(ex.scene, o);
   ASSERT_TRUE(R.ok);
-  EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh), "");
+  EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh, int(ex.scene.holes.size())), "");
   EXPECT_EQ(test_support::fold_edges_problem(R.tree, R.mesh, -1), "");
 }
 
@@ -53,10 +53,18 @@ TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
   FoldResult R = fold(ex.scene, o);
   ASSERT_TRUE(R.ok);
   const auto& T = R.tree;
-  const double area = std::abs(signed_area(ex.scene.pattern));
+  double area = std::abs(signed_area(ex.scene.pattern));
+  for (const Hole& h : ex.scene.holes) area -= std::abs(signed_area(h.pattern));
   Eigen::AlignedBox2d box;
   for (const Vec2& p : ex.scene.pattern) box.extend(p);
   const double tol = 1e-7 * box.diagonal().norm();
+  // On the sheet: inside the outline and outside every hole.
+  const auto on_sheet = [&](const Vec2& p) {
+    if (point_in_polygon(ex.scene.pattern, p, 0.0) <= 0) return false;
+    for (const Hole& h : ex.scene.holes)
+      if (point_in_polygon(h.pattern, p, 0.0) >= 0) return false;
+    return true;
+  };
   for (size_t k = 0; k < T.splits.size(); ++k) {
     const Split& S = T.splits[k];
     std::vector<Vec2> region;
@@ -64,6 +72,9 @@ TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
     const Vec2 a = T.pattern[S.polyline.front()], b = T.pattern[S.polyline.back()];
     EXPECT_TRUE(segment_inside(region, a, b, tol)) << GetParam() << ": split " << k << " leaves its region";
     EXPECT_TRUE(segment_inside(ex.scene.pattern, a, b, tol)) << GetParam() << ": split " << k << " leaves the sheet";
+    for (const Hole& h : ex.scene.holes)
+      EXPECT_FALSE(segment_meets_border(h.pattern, a, b, tol)) << GetParam() << ": split " << k << " crosses a hole";
+    EXPECT_TRUE(on_sheet(0.5 * (a + b))) << GetParam() << ": split " << k << " runs through a hole";
   }
   for (int level = 0; level <= R.depth; ++level) {
     FoldMesh M = mesh_at_level(T, level, o);
@@ -71,7 +82,7 @@ TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
     for (const Tri& t : M.triangles) {
       covered += 0.5 * cross2(M.pattern[t[1]] - M.pattern[t[0]], M.pattern[t[2]] - M.pattern[t[0]]);
       const Vec2 c = (M.pattern[t[0]] + M.pattern[t[1]] + M.pattern[t[2]]) / 3.0;
-      ASSERT_GT(point_in_polygon(ex.scene.pattern, c, 0.0), 0) << GetParam() << " level " << level;
+      ASSERT_TRUE(on_sheet(c)) << GetParam() << " level " << level;
     }
     EXPECT_NEAR(covered, area, 1e-9 * area) << GetParam() << " level " << level;
   }

@@ -90,7 +90,7 @@ TruthDistance truth_distance(const FoldMesh& M, const std::function<Vec3(const V
   return D;
 }
 
-std::string mesh_invariant_problem(const FoldMesh& M) {
+std::string mesh_invariant_problem(const FoldMesh& M, int holes) {
   const int V = int(M.position.size());
   std::map<std::pair<int, int>, int> directed;
   double total = 0;
@@ -120,20 +120,30 @@ std::string mesh_invariant_problem(const FoldMesh& M) {
     ++boundary_edges;
   }
   if (boundary_edges == 0) return "the mesh has no boundary";
-  int start = next.begin()->first, cur = start, steps = 0;
-  do {
-    auto it = next.find(cur);
-    if (it == next.end()) return "the boundary is not closed at vertex " + std::to_string(cur);
-    cur = it->second;
-    ++steps;
-  } while (cur != start && steps <= boundary_edges);
-  if (steps != boundary_edges) return "the boundary has more than one loop";
+  // Walk every loop: each boundary edge in exactly one.
+  std::set<int> walked;
+  int loops = 0;
+  for (const auto& [first, unused] : next) {
+    if (walked.count(first)) continue;
+    int cur = first, steps = 0;
+    do {
+      auto it = next.find(cur);
+      if (it == next.end()) return "the boundary is not closed at vertex " + std::to_string(cur);
+      walked.insert(cur);
+      cur = it->second;
+      ++steps;
+    } while (cur != first && steps <= boundary_edges);
+    if (cur != first) return "the boundary is not closed at vertex " + std::to_string(first);
+    ++loops;
+  }
+  if (loops != 1 + holes)
+    return "the boundary has " + std::to_string(loops) + " loops, not " + std::to_string(1 + holes);
   std::set<int> used;
   for (const Tri& t : M.triangles) used.insert(t.begin(), t.end());
   if (int(used.size()) != V) return "some vertices are in no triangle";
   const int E = int(M.edges.size());
   const int chi = V - E + int(M.triangles.size());
-  if (chi != 1) return "Euler characteristic is " + std::to_string(chi) + ", not 1";
+  if (chi != 1 - holes) return "Euler characteristic is " + std::to_string(chi) + ", not " + std::to_string(1 - holes);
   return {};
 }
 

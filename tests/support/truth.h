@@ -26,9 +26,10 @@ TruthDistance truth_distance(const FoldMesh& mesh, const std::function<Vec3(cons
 double form_distance(const FoldMesh& mesh, const std::vector<Vec2>& flat, const std::vector<Vec3>& folded,
                      const std::vector<std::vector<int>>& faces);
 
-// Empty when the mesh is a consistently oriented manifold disk with Euler characteristic 1 and no
-// degenerate triangles; otherwise the first problem found.
-std::string mesh_invariant_problem(const FoldMesh& mesh);
+// Empty when the mesh is a consistently oriented manifold disk with `holes` holes (a boundary of
+// 1 + holes loops, Euler characteristic 1 - holes) and no degenerate triangles; otherwise the first
+// problem found.
+std::string mesh_invariant_problem(const FoldMesh& mesh, int holes = 0);
 
 // Empty when every fold polyline of splits with level <= `level` (all if < 0) is made of mesh edges.
 std::string fold_edges_problem(const SubdivisionTree& tree, const FoldMesh& mesh, int level);

@@ -17,12 +17,17 @@ struct ExampleScene {
 };
 
 // Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base,
-// the non-convex l-bracket, star, letter-u and star-cylinder, and creased-accordion (prescribed
-// creases and anchors).
+// the non-convex l-bracket, star, letter-u and star-cylinder, creased-accordion (prescribed
+// creases and anchors), and the sheets with holes of holed_example_names().
 std::vector<std::string> example_names();
 // n = approximate number of contour points (crease ends and corners are always included).
 // Throws std::invalid_argument for an unknown name.
 ExampleScene make_example(const std::string& name, int n = 48);
+
+// Sheets with holes (core/examples/holed_examples.cpp): frame-fold (a frame folded along a line
+// across its hole), holed-cylinder (three holes), holed-cone (a star-shaped hole) and ten-holes.
+std::vector<std::string> holed_example_names();
+ExampleScene make_holed_example(const std::string& name, int n = 48);
 
 // Keyframed exact isometries, for animation: the scene (its contour is keyframe 0) and each key's truth.
 // Names: opening-fold (the oblique fold opening from flat to 150°), rolling-cylinder (a sheet rolled

@@ -13,6 +13,7 @@
 #include "core/method/curved_crease.h"
 #include "core/method/curved_fold.h"
 #include "core/sheet/geometry.h"
+#include "core/sheet/holes.h"
 #include "core/sheet/polygon.h"
 #include "core/creases/prescribed.h"
 #include "core/method/sharp_crease.h"
@@ -42,19 +43,28 @@ class Builder {
  public:
   Builder(const Scene& scene, const FoldOptions& o) : scene_(scene), opt_(o) {
     const int n = int(scene.pattern.size());
-    T_.pattern = scene.pattern;
-    T_.position = scene.contour;
-    T_.point_split.assign(n, -1);
+    T_.pattern = all_pattern_points(scene);
+    T_.position = all_contour_points(scene);
+    T_.point_split.assign(T_.pattern.size(), -1);
     T_.contour_points = n;
     Region root;
-    root.boundary.resize(n);
-    for (int i = 0; i < n; ++i) root.boundary[i] = i;
-    if (signed_area(scene.pattern) < 0) std::reverse(root.boundary.begin(), root.boundary.end());
-    root.on_contour.assign(n, 1);
+    if (scene.holes.empty()) {
+      root.boundary.resize(n);
+      for (int i = 0; i < n; ++i) root.boundary[i] = i;
+      if (signed_area(scene.pattern) < 0) std::reverse(root.boundary.begin(), root.boundary.end());
+      root.on_contour.assign(n, 1);
+    } else {  // one loop, each hole joined to it by a bridge (core/sheet/holes.h)
+      std::vector<int> sizes;
+      for (const Hole& h : scene.holes) sizes.push_back(int(h.pattern.size()));
+      JoinedBorder J = join_holes(T_.pattern, T_.position, n, sizes, o.length_tolerance);
+      root.boundary = std::move(J.loop);
+      root.on_contour = std::move(J.on_contour);
+      T_.hole_bridges = std::move(J.bridges);
+    }
     T_.regions.push_back(std::move(root));
     double perimeter = 0;
     for (int i = 0; i < n; ++i) perimeter += (scene.pattern[i] - scene.pattern[(i + 1) % n]).norm();
-    spacing_ = perimeter / n;
+    spacing_ = perimeter / n;  // the outline's: holes are often sampled as finely
     Eigen::AlignedBox2d box;
     for (const Vec2& p : scene.pattern) box.extend(p);
     tol_ = 1e-7 * box.diagonal().norm();

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace paperfold {
@@ -75,5 +76,23 @@ void mean_value_weights(const std::vector<Vec2>& poly, const Vec2& p, std::vecto
   }
   for (auto& x : w) x /= sum;
 }
+
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
+  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) { return cross2(q - p, r - p); };
+  double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
+  auto sgn = [eps](double v) { return v > eps ? 1 : (v < -eps ? -1 : 0); };
+  int s1 = sgn(d1), s2 = sgn(d2), s3 = sgn(d3), s4 = sgn(d4);
+  if (s1 * s2 < 0 && s3 * s4 < 0) return true;
+  auto on_seg = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on [p,q] given collinear
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  if (s1 == 0 && on_seg(c, d, a)) return true;
+  if (s2 == 0 && on_seg(c, d, b)) return true;
+  if (s3 == 0 && on_seg(a, b, c)) return true;
+  if (s4 == 0 && on_seg(a, b, d)) return true;
+  return false;
+}
+
 
 }  // namespace paperfold

@@ -27,6 +27,9 @@ std::string point_text(const Vec2& p);
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// Whether segments [a, b] and [c, d] cross or touch (orientations within eps count as zero).
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps);
+
 // One key per undirected edge {a, b} (for hash maps of mesh edges).
 inline long long edge_key(int a, int b) {
   if (a > b) std::swap(a, b);

@@ -196,6 +196,15 @@ bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b,
   return inside_segment(poly, clearance > 0 ? orientation(poly) : 1.0, AllEdges{poly}, a, b, tol, clearance);
 }
 
+bool segment_meets_border(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol) {
+  const double L = (b - a).norm();
+  if (L <= tol) return false;
+  std::vector<double> at;
+  bool proper = false;
+  border_hits(poly, AllEdges{poly}, a, (b - a) / L, L, tol, at, proper, true);
+  return !at.empty();
+}
+
 bool segment_on_sheet(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol) {
   const double L = (b - a).norm();
   if (L <= tol) return true;

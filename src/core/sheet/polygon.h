@@ -26,6 +26,10 @@ int point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p, double tol);
 // corner would leave a nearly flat triangle, whose 3D shape its edge lengths barely fix.
 bool segment_inside(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol, double clearance = 0);
 
+// Whether the segment a-b touches or crosses the polygon's border anywhere but at its two ends (a
+// border vertex on it, or an edge across it).
+bool segment_meets_border(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol);
+
 // Whether the segment a-b stays on the closed sheet (interior or border): the test of a straight
 // piece of a shortest path, which may run along edges and through reflex corners.
 bool segment_on_sheet(const std::vector<Vec2>& poly, const Vec2& a, const Vec2& b, double tol);

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "core/sheet/geometry.h"
+#include "core/sheet/holes.h"
 #include "core/sheet/polygon.h"
 
 namespace paperfold {
@@ -18,24 +20,6 @@ Message error(std::string code, std::string text, int index = -1) {
 }
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Proper or touching intersection of segments [a,b] and [c,d].
-bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
-  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) { return cross(q - p, r - p); };
-  double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
-  auto sgn = [eps](double v) { return v > eps ? 1 : (v < -eps ? -1 : 0); };
-  int s1 = sgn(d1), s2 = sgn(d2), s3 = sgn(d3), s4 = sgn(d4);
-  if (s1 * s2 < 0 && s3 * s4 < 0) return true;
-  auto on_seg = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on [p,q] given collinear
-    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
-           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
-  };
-  if (s1 == 0 && on_seg(c, d, a)) return true;
-  if (s2 == 0 && on_seg(c, d, b)) return true;
-  if (s3 == 0 && on_seg(a, b, c)) return true;
-  if (s4 == 0 && on_seg(a, b, d)) return true;
-  return false;
-}
 
 }  // namespace
 
@@ -56,9 +40,14 @@ bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>&
                     [](const Keyframe& x, const Keyframe& y) { return x.time == y.time && x.contour == y.contour; });
 }
 
+bool same_holes(const std::vector<Hole>& a, const std::vector<Hole>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const Hole& x, const Hole& y) { return x.pattern == y.pattern && x.contour == y.contour; });
+}
+
 bool same_geometry(const Scene& a, const Scene& b) {
-  return a.pattern == b.pattern && a.contour == b.contour && same_creases(a.creases, b.creases) &&
-         same_anchors(a.anchors, b.anchors);
+  return a.pattern == b.pattern && a.contour == b.contour && same_holes(a.holes, b.holes) &&
+         same_creases(a.creases, b.creases) && same_anchors(a.anchors, b.anchors);
 }
 
 double signed_area(const std::vector<Vec2>& p) {
@@ -267,27 +256,36 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
         }
     }
   }
-  // Stretch warning: an isometric sheet cannot have a contour edge longer than its pattern edge. One
-  // message for all of them, the worst first (its index is the one the studio shows).
-  std::vector<std::pair<double, int>> stretched;
+  // Holes, then the stretch warning: an isometric sheet cannot have a contour edge longer than its
+  // pattern edge. One message for all of them, the worst first (its index is the one the studio shows).
+  std::vector<std::pair<double, std::string>> hole_stretched;
+  validate_holes(scene, diag, options.stretch_tolerance, v, hole_stretched);
+  if (!v.ok()) return v;
+  struct Stretched {
+    double ratio;
+    std::string edge;  // "i-j", or "holes[k] edge i-j"
+    int index;         // the outline's edge, or -1
+  };
+  std::vector<Stretched> stretched;
   for (int i = 0; i < n; ++i) {
     int j = (i + 1) % n;
     double l2 = (P[i] - P[j]).norm();
     double l3 = (C[i] - C[j]).norm();
     double r = (l3 - l2) / l2;
-    if (r > options.stretch_tolerance) stretched.emplace_back(r, i);
+    if (r > options.stretch_tolerance) stretched.push_back({r, std::to_string(i) + "-" + std::to_string(j), i});
   }
+  for (const auto& [r, edge] : hole_stretched) stretched.push_back({r, edge, -1});
   if (!stretched.empty()) {
-    std::sort(stretched.begin(), stretched.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::stable_sort(stretched.begin(), stretched.end(), [](const auto& a, const auto& b) { return a.ratio > b.ratio; });
     std::ostringstream s;
     s.precision(3);
-    auto edge = [&](int i) { return std::to_string(i) + "-" + std::to_string((i + 1) % n); };
-    s << "contour edge " << edge(stretched[0].second) << " is " << 100 * stretched[0].first << "% longer than its pattern edge";
+    s << (stretched[0].index >= 0 ? "contour edge " : "") << stretched[0].edge << " is " << 100 * stretched[0].ratio
+      << "% longer than its pattern edge";
     const size_t shown = std::min<size_t>(stretched.size(), 4);
-    for (size_t k = 1; k < shown; ++k) s << (k == 1 ? ", " : ", ") << edge(stretched[k].second) << " " << 100 * stretched[k].first << "%";
+    for (size_t k = 1; k < shown; ++k) s << ", " << stretched[k].edge << " " << 100 * stretched[k].ratio << "%";
     if (stretched.size() > shown) s << " and " << stretched.size() - shown << " more";
     s << (stretched.size() == 1 ? "; no isometric sheet has it" : "; no isometric sheet has them");
-    v.warnings.push_back({Message::Severity::Warning, "stretched_edge", s.str(), stretched[0].second});
+    v.warnings.push_back({Message::Severity::Warning, "stretched_edge", s.str(), stretched[0].index});
   }
   return v;
 }

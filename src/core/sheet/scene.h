@@ -1,5 +1,6 @@
-// Scene: the input of the method (paper §3.1): a simple pattern polygon Γ̄ (convex or not, no holes)
-// and the 3D placement Γ of its contour; point i of `pattern` corresponds to point i of `contour`.
+// Scene: the input of the method (paper §3.1): a simple pattern polygon Γ̄ (convex or not), the 3D
+// placement Γ of its contour (point i of `pattern` corresponds to point i of `contour`), and holes:
+// inner loops of the sheet, each with its own 3D placement.
 #pragma once
 #include <limits>
 #include <string>
@@ -25,6 +26,13 @@ struct Anchor {
   Vec3 position = Vec3::Zero();
 };
 
+// A hole in the sheet: an inner loop of its border, with the 3D placement of every point (a
+// contour of its own). Either orientation.
+struct Hole {
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> contour;
+};
+
 // A pose of the contour at a time (seconds): an animated scene's keyframe.
 struct Keyframe {
   double time = 0;
@@ -34,6 +42,7 @@ struct Scene {
   std::string name;
   std::vector<Vec2> pattern;
   std::vector<Vec3> contour;
+  std::vector<Hole> holes;      // optional: inner loops, inside the outline and apart from each other
   std::vector<Crease> creases;  // optional: splits taken first (paper §5)
   std::vector<Anchor> anchors;  // optional: interior points the sheet passes through
   std::vector<Keyframe> keyframes;  // optional: 2 or more, increasing times (`contour` is the pose edited)
@@ -51,15 +60,18 @@ struct Validation {
 // pattern points, zero-area (collinear) pattern, self-intersecting pattern (the two edges named),
 // creases or anchors outside the sheet, with too few points or an unknown assignment (index named),
 // keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
-// and point named).
-// Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance.
+// and point named); holes validated as the outline is, and refused when they leave the sheet, cross
+// or hold one another (the hole named), or come with creases, anchors or keyframes (not folded yet).
+// Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance,
+// holes' edges included.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
 
 // Equality of a scene's parts (a crease's missing angle, NaN, equals another missing one).
 bool same_creases(const std::vector<Crease>& a, const std::vector<Crease>& b);
 bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b);
 bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>& b);
-// What a fold reads of a scene besides its settings: pattern, contour, creases and anchors.
+bool same_holes(const std::vector<Hole>& a, const std::vector<Hole>& b);
+// What a fold reads of a scene besides its settings: pattern, contour, holes, creases and anchors.
 bool same_geometry(const Scene& a, const Scene& b);
 
 // Signed area of the pattern polygon (positive when counter-clockwise).

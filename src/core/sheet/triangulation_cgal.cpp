@@ -160,20 +160,36 @@ std::optional<PlanarMesh> triangulate_each(const std::vector<Vec2>& points, cons
       return std::nullopt;
     }
     if (cdt.number_of_vertices() != handle.size()) return std::nullopt;  // a point added where borders cross
-    // Outside: the faces reachable from the infinite ones without crossing the border.
+    // Outside: the faces reachable from the infinite ones without crossing the border, and the
+    // pieces the border closes off whose centroid lies outside (a hole joined to the loop by a
+    // bridge is closed off, and outside by the loop's parity).
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().region = -1;
     std::vector<CDT::Face_handle> stack;
+    const auto spread = [&](int value) {
+      while (!stack.empty()) {
+        auto g = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k) {
+          auto h = g->neighbor(k);
+          if (g->is_constrained(k) || h->info().region != -1) continue;
+          h->info().region = value;
+          stack.push_back(h);
+        }
+      }
+    };
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
       if (cdt.is_infinite(f)) f->info().region = -3, stack.push_back(f);
-    while (!stack.empty()) {
-      auto g = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        auto h = g->neighbor(k);
-        if (g->is_constrained(k) || h->info().region != -1) continue;
-        h->info().region = -3;
-        stack.push_back(h);
-      }
+    spread(-3);
+    std::vector<Vec2> poly2;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info().region != -1) continue;
+      if (poly2.empty())
+        for (int id : poly) poly2.push_back(points[id]);
+      Vec2 c = Vec2::Zero();
+      for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
+      f->info().region = point_in_polygon(poly2, c / 3.0, 0.0) > 0 ? int(r) : -3;
+      stack.push_back(f);
+      spread(f->info().region);
     }
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if (f->info().region == -3) continue;
@@ -238,6 +254,9 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       boxes[r].extend(points[id]);
     }
   }
+  Eigen::AlignedBox2d all;
+  for (const auto& b : boxes) all.extend(b);
+  const double extent = all.isEmpty() ? 0.0 : all.diagonal().norm();
   // Spreads `value` from the faces on `stack` to unlabelled finite faces not across a constraint.
   auto flood = [&](std::vector<CDT::Face_handle>& stack, int value) {
     while (!stack.empty()) {
@@ -268,11 +287,14 @@ PlanarMesh triangulate_regions(const std::vector<Vec2>& points, const std::vecto
       int region = -1;
       for (size_t r = 0; r < polygons.size() && region < 0; ++r)
         if (boxes[r].contains(c) && point_in_polygon(poly2[r], c, 0.0) > 0) region = int(r);
+      // A pocket that rounding leaves is within a hair of its region; a hole is farther from all.
       double best = std::numeric_limits<double>::infinity();
+      int nearest = -1;
       for (size_t r = 0; r < polygons.size() && region < 0; ++r) {
         double d = outside_polygon(poly2[r], c);
-        if (d < best) { best = d; region = int(r); }
+        if (d < best) { best = d; nearest = int(r); }
       }
+      if (region < 0) region = best <= 1e-6 * extent ? nearest : -2;
       f->info().region = region;
       stack.push_back(f);
       flood(stack, region);

@@ -3,6 +3,7 @@
 // (core/method) grows it, prescribed creases (core/creases) take their splits first, and the mesh,
 // the checks and the polish read it.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "core/sheet/types.h"
@@ -56,8 +57,9 @@ struct PrescribedEdge {
 };
 
 struct SubdivisionTree {
-  // Per point (parallel arrays): the first `contour_points` are the scene's points in input order;
-  // later ones are chord ends on contour edges and curved-fold samples.
+  // Per point (parallel arrays): the first `contour_points` are the scene's outline points in input
+  // order, then its holes' points (hole by hole); later ones are chord ends on contour edges and
+  // curved-fold samples.
   std::vector<Vec2> pattern;
   std::vector<Vec3> position;
   std::vector<int> point_split;  // split that created the point, -1 for scene points
@@ -68,6 +70,9 @@ struct SubdivisionTree {
   std::vector<Message> messages; // budget or depth limits that were hit; prescribed creases not used
   std::vector<PrescribedEdge> prescribed;  // the crease graph's edges that became folds
   std::vector<int> anchor_point;           // per scene anchor: its tree point (-1 if not placed)
+  // Per scene hole: the bridge joining it to the root's loop (a point of the loop, a point of the
+  // hole). The root's boundary walks each bridge there and back (core/sheet/holes.h).
+  std::vector<std::array<int, 2>> hole_bridges;
 };
 
 // One end of a fold on a region's boundary: vertex `edge` (t == 0) or the point at share t along

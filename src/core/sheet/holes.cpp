@@ -1,0 +1,216 @@
+#include "core/sheet/holes.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
+
+namespace paperfold {
+namespace {
+
+Message hole_error(std::string code, std::string text, int index = -1) {
+  return {Message::Severity::Error, std::move(code), std::move(text), index};
+}
+
+std::string edge_text(int i, int n) { return std::to_string(i) + "-" + std::to_string((i + 1) % n); }
+
+// The first pair of edges of loops a and b (the same loop when `same`) that meet, neighbours in one
+// loop aside; {-1, -1} when none do.
+std::array<int, 2> first_meeting(const std::vector<Vec2>& a, const std::vector<Vec2>& b, bool same) {
+  const int na = int(a.size()), nb = int(b.size());
+  for (int i = 0; i < na; ++i) {
+    const Vec2 &p = a[i], &q = a[(i + 1) % na];
+    const Eigen::AlignedBox2d box = Eigen::AlignedBox2d(p.cwiseMin(q), p.cwiseMax(q));
+    for (int j = same ? i + 1 : 0; j < nb; ++j) {
+      if (same && (j == i + 1 || (i == 0 && j == na - 1))) continue;
+      const Vec2 &r = b[j], &s = b[(j + 1) % nb];
+      if (!box.intersects(Eigen::AlignedBox2d(r.cwiseMin(s), r.cwiseMax(s)))) continue;
+      if (segments_intersect(p, q, r, s, 0.0)) return {i, j};
+    }
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
+std::vector<Vec2> all_pattern_points(const Scene& scene) {
+  std::vector<Vec2> out = scene.pattern;
+  for (const Hole& h : scene.holes) out.insert(out.end(), h.pattern.begin(), h.pattern.end());
+  return out;
+}
+
+std::vector<Vec3> all_contour_points(const Scene& scene) {
+  std::vector<Vec3> out = scene.contour;
+  for (const Hole& h : scene.holes) out.insert(out.end(), h.contour.begin(), h.contour.end());
+  return out;
+}
+
+void validate_holes(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
+                    std::vector<std::pair<double, std::string>>& stretched) {
+  if (scene.holes.empty()) return;
+  if (!scene.creases.empty() || !scene.anchors.empty() || !scene.keyframes.empty()) {
+    v.errors.push_back(hole_error("holes_unsupported", "a sheet with holes is folded from its borders alone: creases, "
+                                                  "anchors and keyframes on it are not folded yet"));
+    return;
+  }
+  const double on_tol = 1e-6 * diag;
+  for (size_t k = 0; k < scene.holes.size(); ++k) {
+    const Hole& H = scene.holes[k];
+    const std::string at = "holes[" + std::to_string(k) + "]";
+    const int n = int(H.pattern.size());
+    if (n < 3) {
+      v.errors.push_back(hole_error("bad_hole", at + " has " + std::to_string(n) + " points; a hole needs 3 or more"));
+      return;
+    }
+    if (H.contour.size() != H.pattern.size()) {
+      v.errors.push_back(hole_error("count_mismatch", at + ": the pattern has " + std::to_string(n) +
+                                                     " points but the contour has " + std::to_string(H.contour.size())));
+      return;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!H.pattern[i].allFinite() || !H.contour[i].allFinite() || H.pattern[i].cwiseAbs().maxCoeff() > 1e9 ||
+          H.contour[i].cwiseAbs().maxCoeff() > 1e9) {
+        v.errors.push_back(hole_error("non_finite", at + " point " + std::to_string(i) + " is not finite (or beyond 1e9)", i));
+        return;
+      }
+      if ((H.pattern[i] - H.pattern[(i + 1) % n]).norm() <= 1e-12 * diag) {
+        v.errors.push_back(hole_error("repeated_point", at + ": points " + std::to_string(i) + " and " +
+                                                       std::to_string((i + 1) % n) + " are the same point", i));
+        return;
+      }
+    }
+    if (std::abs(signed_area(H.pattern)) <= 1e-12 * diag * diag) {
+      v.errors.push_back(hole_error("zero_area", at + " has zero area"));
+      return;
+    }
+    if (const auto m = first_meeting(H.pattern, H.pattern, true); m[0] >= 0) {
+      v.errors.push_back(hole_error("self_intersecting", at + " intersects itself: edge " + edge_text(m[0], n) +
+                                                        " crosses edge " + edge_text(m[1], n), m[0]));
+      return;
+    }
+    for (int i = 0; i < n; ++i)
+      if (point_in_polygon(scene.pattern, H.pattern[i], on_tol) <= 0) {
+        v.errors.push_back(hole_error("hole_outside", at + " point " + std::to_string(i) + " at " +
+                                                     point_text(H.pattern[i]) + " is not inside the sheet", i));
+        return;
+      }
+    if (const auto m = first_meeting(H.pattern, scene.pattern, false); m[0] >= 0) {
+      v.errors.push_back(hole_error("hole_outside", at + " edge " + edge_text(m[0], n) + " leaves the sheet across contour edge " +
+                                                   edge_text(m[1], int(scene.pattern.size())), m[0]));
+      return;
+    }
+    for (size_t l = 0; l < k; ++l) {
+      const Hole& G = scene.holes[l];
+      const std::string other = "holes[" + std::to_string(l) + "]";
+      if (const auto m = first_meeting(G.pattern, H.pattern, false); m[0] >= 0) {
+        v.errors.push_back(hole_error("holes_cross", other + " and " + at + " cross: edge " + edge_text(m[0], int(G.pattern.size())) +
+                                                    " meets edge " + edge_text(m[1], n)));
+        return;
+      }
+      if (point_in_polygon(G.pattern, H.pattern[0], 0.0) > 0 || point_in_polygon(H.pattern, G.pattern[0], 0.0) > 0) {
+        v.errors.push_back(hole_error("holes_cross", "one of " + other + " and " + at + " lies inside the other"));
+        return;
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      const double l2 = (H.pattern[i] - H.pattern[(i + 1) % n]).norm(), l3 = (H.contour[i] - H.contour[(i + 1) % n]).norm();
+      if ((l3 - l2) / l2 > stretch_tolerance) stretched.emplace_back((l3 - l2) / l2, at + " edge " + edge_text(i, n));
+    }
+  }
+}
+
+JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int outline_points,
+                        const std::vector<int>& hole_points, double length_tolerance) {
+  JoinedBorder J;
+  std::vector<Vec2> outline(pattern.begin(), pattern.begin() + outline_points);
+  for (int i = 0; i < outline_points; ++i) J.loop.push_back(i);
+  if (signed_area(outline) < 0) std::reverse(J.loop.begin(), J.loop.end());
+  J.on_contour.assign(J.loop.size(), 1);
+  // The holes' loops in pattern points, clockwise, and their first ids.
+  std::vector<std::vector<int>> holes;
+  for (int k = 0, first = outline_points; k < int(hole_points.size()); first += hole_points[k], ++k) {
+    std::vector<int> ids(hole_points[k]);
+    for (int i = 0; i < hole_points[k]; ++i) ids[i] = first + i;
+    std::vector<Vec2> p;
+    for (int id : ids) p.push_back(pattern[id]);
+    if (signed_area(p) > 0) std::reverse(ids.begin(), ids.end());
+    holes.push_back(std::move(ids));
+  }
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : pattern) box.extend(p);
+  const double tol = 1e-9 * box.diagonal().norm();
+  const auto points_of = [&](const std::vector<int>& ids) {
+    std::vector<Vec2> p;
+    p.reserve(ids.size());
+    for (int id : ids) p.push_back(pattern[id]);
+    return p;
+  };
+  for (size_t k = 0; k < holes.size(); ++k) {
+    const std::vector<int>& H = holes[k];
+    const std::vector<Vec2> loop2 = points_of(J.loop);
+    std::vector<std::vector<Vec2>> others;  // the holes not joined yet, this one included
+    for (size_t l = k; l < holes.size(); ++l) others.push_back(points_of(holes[l]));
+    // Candidates by (keeps its length ? 0 : 1, length), shortest first.
+    struct Candidate {
+      int rank;
+      double length;
+      int at, v;  // loop index, hole index
+      bool operator>(const Candidate& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
+    };
+    std::vector<Candidate> all;
+    all.reserve(J.loop.size() * H.size());
+    for (int a = 0; a < int(J.loop.size()); ++a)
+      for (int b = 0; b < int(H.size()); ++b) {
+        const double l2 = (pattern[J.loop[a]] - pattern[H[b]]).norm(), l3 = (position[J.loop[a]] - position[H[b]]).norm();
+        if (l2 <= tol) continue;
+        all.push_back({std::abs(l3 - l2) <= length_tolerance * l2 ? 0 : 1, l2, a, b});
+      }
+    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue(std::greater<>{}, std::move(all));
+    int at = -1, v = -1;
+    const int m = int(J.loop.size());
+    while (!queue.empty() && at < 0) {
+      const Candidate c = queue.top();
+      queue.pop();
+      const Vec2 &A = pattern[J.loop[c.at]], &B = pattern[H[c.v]];
+      // It starts into the sheet at this copy of its loop point (a point bridged before is on the
+      // loop twice, each copy with its own share of the corner).
+      const Vec2 w = loop2[(c.at + 1) % m] - A, back = loop2[(c.at + m - 1) % m] - A, d = B - A;
+      const double turn = cross2(w, back);
+      const bool into = turn > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
+      if (!into) continue;
+      bool clear = !segment_meets_border(loop2, A, B, tol);
+      for (size_t o = 0; clear && o < others.size(); ++o) clear = !segment_meets_border(others[o], A, B, tol);
+      const Vec2 mid = 0.5 * (A + B);
+      clear = clear && point_in_polygon(loop2, mid, tol) > 0;
+      for (size_t o = 0; clear && o < others.size(); ++o) clear = point_in_polygon(others[o], mid, tol) < 0;
+      if (clear) at = c.at, v = c.v;
+    }
+    if (at < 0) continue;  // validation keeps this from happening; the hole is then left out
+    // Splice: ..., loop[at], H[v], H[v + 1], ..., H[v - 1], H[v], loop[at], loop[at + 1], ...
+    std::vector<int> spliced(J.loop.begin(), J.loop.begin() + at + 1);
+    std::vector<char> flags(J.on_contour.begin(), J.on_contour.begin() + at);
+    flags.push_back(0);  // loop[at] -> H[v]: the bridge
+    const int h = int(H.size());
+    for (int i = 0; i <= h; ++i) {
+      spliced.push_back(H[(v + i) % h]);
+      flags.push_back(i < h ? 1 : 0);  // around the hole, then H[v] -> loop[at] back over the bridge
+    }
+    spliced.push_back(J.loop[at]);
+    flags.push_back(J.on_contour[at]);
+    spliced.insert(spliced.end(), J.loop.begin() + at + 1, J.loop.end());
+    flags.insert(flags.end(), J.on_contour.begin() + at + 1, J.on_contour.end());
+    const double l2 = (pattern[J.loop[at]] - pattern[H[v]]).norm();
+    J.bridges.push_back({J.loop[at], H[v]});
+    J.bridge_error.push_back(((position[J.loop[at]] - position[H[v]]).norm() - l2) / l2);
+    J.loop = std::move(spliced);
+    J.on_contour = std::move(flags);
+  }
+  return J;
+}
+
+}  // namespace paperfold

@@ -24,7 +24,9 @@ static void fold_example(benchmark::State& st, const char* name) {
     R = fold(ex.scene, o);
     benchmark::DoNotOptimize(R.mesh.triangles.data());
   }
-  st.counters["points"] = double(ex.scene.pattern.size());
+  double points = double(ex.scene.pattern.size());
+  for (const Hole& h : ex.scene.holes) points += double(h.pattern.size());
+  st.counters["points"] = points;  // the holes' border points included
   st.counters["triangles"] = R.stats.triangles;
   st.counters["splits"] = double(R.tree.splits.size());
   st.counters["bent"] = R.curved_folds + R.kinked_folds;
@@ -36,6 +38,9 @@ static void BM_FoldCurved(benchmark::State& st) { fold_example(st, "curved-fold"
 static void BM_FoldStar(benchmark::State& st) { fold_example(st, "star"); }
 static void BM_FoldStarCylinder(benchmark::State& st) { fold_example(st, "star-cylinder"); }
 static void BM_FoldLetterU(benchmark::State& st) { fold_example(st, "letter-u"); }
+// Ten holes in a rolled plate: 1,000 border points, 400 of them around the holes.
+static void BM_FoldTenHoles(benchmark::State& st) { fold_example(st, "ten-holes"); }
+BENCHMARK(BM_FoldTenHoles)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldStraight)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldStar)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldStarCylinder)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);

@@ -115,6 +115,11 @@ EditCommand diff_command(const std::string& label, const Scene& before, const Sc
     c.keyframes_before = before.keyframes;
     c.keyframes_after = after.keyframes;
   }
+  if (!same_holes(before.holes, after.holes)) {
+    c.holes = true;
+    c.holes_before = before.holes;
+    c.holes_after = after.holes;
+  }
   if (!same_anchors(before.anchors, after.anchors)) {
     c.anchors = true;
     c.anchors_before = before.anchors;
@@ -152,6 +157,7 @@ bool History::undo(Scene& s) {
   if (!can_undo()) return false;
   const EditCommand& c = commands_[--cursor_];
   if (c.anchors) s.anchors = c.anchors_before;
+  if (c.holes) s.holes = c.holes_before;
   if (c.creases) s.creases = c.creases_before;
   if (c.keyframes) s.keyframes = c.keyframes_before;
   if (c.whole) {
@@ -170,6 +176,7 @@ bool History::redo(Scene& s) {
   if (!can_redo()) return false;
   const EditCommand& c = commands_[cursor_++];
   if (c.anchors) s.anchors = c.anchors_after;
+  if (c.holes) s.holes = c.holes_after;
   if (c.creases) s.creases = c.creases_after;
   if (c.keyframes) s.keyframes = c.keyframes_after;
   if (c.whole) {

@@ -70,6 +70,10 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
       add_hinge(ka, kb);
     }
   }
+  // A hole's points are points of the sheet as anchors are: each turns with the piece that holds it.
+  scene_anchors_ = int(start_.anchors.size());
+  for (const Hole& h : start_.holes)
+    for (size_t k = 0; k < h.pattern.size(); ++k) start_.anchors.push_back({h.pattern[k], h.contour[k]});
   rebuild();
 }
 
@@ -419,8 +423,11 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   F.scene.name = start_.name;
   F.scene.settings = start_.settings;
   F.scene.creases = start_.creases;  // the pattern's creases stay; the anchors turn with their pieces
-  F.scene.anchors = start_.anchors;
-  for (size_t k = 0; k < anchors.size(); ++k) F.scene.anchors[k].position = anchors[k];
+  F.scene.anchors.assign(start_.anchors.begin(), start_.anchors.begin() + scene_anchors_);
+  for (int k = 0; k < scene_anchors_; ++k) F.scene.anchors[k].position = anchors[k];
+  F.scene.holes = start_.holes;
+  for (size_t h = 0, k = size_t(scene_anchors_); h < F.scene.holes.size(); ++h)
+    for (Vec3& x : F.scene.holes[h].contour) x = anchors[k++];
   F.index_of_start.assign(n, -1);
   for (size_t p = 0; p < border_.size(); ++p) {
     if (!keep[p]) continue;

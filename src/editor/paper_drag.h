@@ -9,7 +9,8 @@
 // family of straight lines of the sheet, chosen from the drag's first direction); a rigid move of the
 // whole sheet is the last resort when nothing is pinned. The points where turned hinges meet the border
 // join the contour (pattern and 3D), between their neighbours. The scene's prescribed creases are
-// hinges like its straight folds, and its anchors turn with the piece that holds them.
+// hinges like its straight folds, and its anchors and its holes' points turn with the piece that
+// holds them.
 #pragma once
 #include <set>
 #include <vector>
@@ -96,7 +97,8 @@ class PaperDrag {
   std::vector<int> order_;                  // hinges, outermost first
   std::vector<std::vector<int>> chain_;     // per border position: its hinges, outermost first
   std::vector<int> motion_points_;           // start points weighed by the least-motion term
-  std::vector<int> anchor_hinge_;            // per scene anchor: the hinge it turns with (-1: root piece)
+  std::vector<int> anchor_hinge_;            // per anchor: the hinge it turns with (-1: root piece)
+  int scene_anchors_ = 0;                    // start_.anchors are the scene's, then its holes' points
   int root_ = 0;                            // border position in the piece that stays (or moves rigidly)
   int rigid_dofs_ = 0;                      // 6: free sheet, 3: one pin (rotation about it), 0
   Vec3 rigid_center_ = Vec3::Zero();

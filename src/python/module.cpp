@@ -219,7 +219,7 @@ PYBIND11_MODULE(paperfold, m) {
   m.attr("EDGE_CLASSES") = py::make_tuple("boundary", "mountain", "valley", "flat");
   m.attr("OPTIONS") = options_dict(FoldOptions{});
 
-  py::class_<Scene>(m, "Scene", "A pattern (n, 2), its contour (n, 3), creases, anchors and fold settings.")
+  py::class_<Scene>(m, "Scene", "A pattern (n, 2), its contour (n, 3), holes, creases, anchors and fold settings.")
       .def(py::init([](const py::object& pattern, const py::object& contour, const std::string& name, const py::kwargs& settings) {
              Scene s = scene_from(pattern, contour);
              s.name = name;
@@ -234,6 +234,20 @@ PYBIND11_MODULE(paperfold, m) {
                     [](Scene& s, const py::object& v) { s.contour = points3(v, "contour"); })
       .def_property("settings", [](const Scene& s) { return options_dict(s.settings); },
                     [](Scene& s, const py::dict& d) { s.settings = options_from(FoldOptions{}, py::kwargs(d)); })
+      .def_property("holes", [](const Scene& s) {
+             py::list out;
+             for (const auto& h : s.holes) out.append(py::make_tuple(array_of(h.pattern), array_of(h.contour)));
+             return out;
+           },
+           [](Scene& s, const py::iterable& holes) {
+             std::vector<Hole> out;
+             for (const auto& h : holes) {
+               const auto pair = h.cast<py::tuple>();
+               if (pair.size() != 2) raise_error("bad_hole", "a hole is (pattern (k, 2), contour (k, 3))");
+               out.push_back({points2(pair[0], "hole pattern"), points3(pair[1], "hole contour")});
+             }
+             s.holes = std::move(out);
+           }, "[(pattern (k, 2), contour (k, 3)), ...]: inner loops of the sheet")
       .def_property_readonly("creases", &creases_of, "[{'pattern': (k, 2), 'assignment': 'M'|'V'|'F'|'U', 'angle': degrees or nan}]")
       .def_property_readonly("anchors", &anchors_of, "[{'pattern': (u, v), 'position': (x, y, z)}]")
       .def_property("keyframes", [](const Scene& s) {
@@ -255,7 +269,8 @@ PYBIND11_MODULE(paperfold, m) {
            }, py::arg("path"), "Writes the scene as .json.")
       .def("__repr__", [](const Scene& s) {
         return "<paperfold.Scene '" + s.name + "': " + std::to_string(s.pattern.size()) + " points, " +
-               std::to_string(s.creases.size()) + " creases, " + std::to_string(s.anchors.size()) + " anchors>";
+               std::to_string(s.holes.size()) + " holes, " + std::to_string(s.creases.size()) + " creases, " +
+               std::to_string(s.anchors.size()) + " anchors>";
       });
 
   py::class_<Fold>(m, "Fold", "A folded sheet: the full mesh, or one level of the recursion.")

@@ -263,3 +263,29 @@ TEST(DragGesture, AnAnchorDragsLikeAPointAndUndoesAsOneCommand) {
   ASSERT_TRUE(p.move_to(Vec2(0.5, 0.7)));
   EXPECT_TRUE((p.scene().anchors[0].pattern - Vec2(0.5, 0.7)).norm() < 1e-12);
 }
+
+TEST(PaperDrag, AHoleTurnsWithItsPieceAndUndoesWithTheDrag) {
+  const Scene scene = make_example("holed-cylinder", 96).scene;
+  const FoldResult base = fold(scene, scene.settings);
+  ASSERT_TRUE(base.ok);
+  DragGesture g = DragGesture::press_sheet(scene, &base.tree, {0}, 0, {}, DragMode::Paper);
+  for (int k = 1; k <= 10; ++k) g.move_by(Vec3(0.1, 0, 0.4) * (k / 10.0));
+  const Scene& s = g.scene();
+  ASSERT_EQ(s.holes.size(), scene.holes.size());
+  double moved = 0;
+  for (size_t h = 0; h < s.holes.size(); ++h) {
+    ASSERT_EQ(s.holes[h].pattern, scene.holes[h].pattern);
+    for (size_t i = 0; i < s.holes[h].contour.size(); ++i)
+      moved = std::max(moved, (s.holes[h].contour[i] - scene.holes[h].contour[i]).norm());
+  }
+  EXPECT_GT(moved, 0.01) << "some hole turned with its piece";
+  const FoldResult after = fold(s, s.settings);
+  ASSERT_TRUE(after.ok) << after.errors[0].text;
+  EXPECT_LT(after.stats.max_rel_edge_error, 0.01) << "the dragged sheet with its holes is still paper";
+  History history;
+  history.push(g.release("drag"));
+  Scene back = s;
+  ASSERT_TRUE(history.undo(back));
+  EXPECT_TRUE(same_holes(back.holes, scene.holes));
+  EXPECT_EQ(back.contour, scene.contour);
+}

@@ -334,3 +334,22 @@ def test_a_crease_pattern_folds_by_its_fold_amount_as_the_cli_does(tmp_path):
     with pytest.raises(paperfold.Error) as e:
         paperfold.fold_scene(scene, fold_amount=1.5)
     assert e.value.code == "bad_option"
+
+
+def test_holes_are_read_folded_saved_and_set_as_the_cli_does(tmp_path):
+    scene = paperfold.example("frame-fold", 64)
+    assert len(scene.holes) == 1
+    pattern, contour = scene.holes[0]
+    assert pattern.shape[1] == 2 and contour.shape == (len(pattern), 3)
+    path = str(tmp_path / "frame.json")
+    scene.save(path)
+    again = paperfold.load(path)
+    np.testing.assert_array_equal(again.holes[0][0], pattern)
+    same_values(paperfold.fold_scene(again).report, cli_report(path))
+    # A hole set from arrays; one off the sheet is refused with the CLI's code.
+    square = paperfold.Scene([[0, 0], [1, 0], [1, 1], [0, 1]], [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    square.holes = [([[0.3, 0.3], [0.7, 0.3], [0.5, 0.7]], [[0.3, 0.3, 0], [0.7, 0.3, 0], [0.5, 0.7, 0]])]
+    assert paperfold.fold_scene(square).report["triangles"] == 4 + 3
+    square.holes = [([[0.3, 0.3], [1.7, 0.3], [0.5, 0.7]], [[0.3, 0.3, 0], [1.7, 0.3, 0], [0.5, 0.7, 0]])]
+    with pytest.raises(paperfold.Error, match=r"\[hole_outside\]"):
+        paperfold.fold_scene(square)

@@ -13,6 +13,8 @@
 namespace paperfold {
 namespace {
 
+constexpr int kNearLoopPoints = 256;  // a hole's bridge starts at one of the loop's points nearest it
+
 Message hole_error(std::string code, std::string text, int index = -1) {
   return {Message::Severity::Error, std::move(code), std::move(text), index};
 }
@@ -59,6 +61,8 @@ void validate_holes(const Scene& scene, double diag, double stretch_tolerance, V
     return;
   }
   const double on_tol = 1e-6 * diag;
+  const BorderIndex outline(scene.pattern);
+  std::vector<Eigen::AlignedBox2d> boxes;
   for (size_t k = 0; k < scene.holes.size(); ++k) {
     const Hole& H = scene.holes[k];
     const std::string at = "holes[" + std::to_string(k) + "]";
@@ -94,17 +98,20 @@ void validate_holes(const Scene& scene, double diag, double stretch_tolerance, V
       return;
     }
     for (int i = 0; i < n; ++i)
-      if (point_in_polygon(scene.pattern, H.pattern[i], on_tol) <= 0) {
+      if (outline.point_in_polygon(H.pattern[i], on_tol) <= 0) {
         v.errors.push_back(hole_error("hole_outside", at + " point " + std::to_string(i) + " at " +
                                                      point_text(H.pattern[i]) + " is not inside the sheet", i));
         return;
       }
-    if (const auto m = first_meeting(H.pattern, scene.pattern, false); m[0] >= 0) {
-      v.errors.push_back(hole_error("hole_outside", at + " edge " + edge_text(m[0], n) + " leaves the sheet across contour edge " +
-                                                   edge_text(m[1], int(scene.pattern.size())), m[0]));
-      return;
-    }
+    for (int i = 0; i < n; ++i)
+      if (outline.meets_border(H.pattern[i], H.pattern[(i + 1) % n], 0.0)) {
+        v.errors.push_back(hole_error("hole_outside", at + " edge " + edge_text(i, n) + " leaves the sheet", i));
+        return;
+      }
+    boxes.emplace_back();
+    for (const Vec2& p : H.pattern) boxes.back().extend(p);
     for (size_t l = 0; l < k; ++l) {
+      if (!boxes[l].intersects(boxes[k])) continue;  // apart: they can neither cross nor nest
       const Hole& G = scene.holes[l];
       const std::string other = "holes[" + std::to_string(l) + "]";
       if (const auto m = first_meeting(G.pattern, H.pattern, false); m[0] >= 0) {
@@ -153,6 +160,7 @@ JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3
   for (size_t k = 0; k < holes.size(); ++k) {
     const std::vector<int>& H = holes[k];
     const std::vector<Vec2> loop2 = points_of(J.loop);
+    const BorderIndex loop_index(loop2);
     std::vector<std::vector<Vec2>> others;  // the holes not joined yet, this one included
     for (size_t l = k; l < holes.size(); ++l) others.push_back(points_of(holes[l]));
     // Candidates by (keeps its length ? 0 : 1, length), shortest first.
@@ -162,9 +170,20 @@ JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3
       int at, v;  // loop index, hole index
       bool operator>(const Candidate& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
     };
+    // Among the loop points nearest the hole only (a bridge is short), so that joining costs
+    // O(loop + hole) per hole, not their product.
+    Eigen::AlignedBox2d hole_box;
+    for (int id : H) hole_box.extend(pattern[id]);
+    std::vector<std::pair<double, int>> near;
+    near.reserve(J.loop.size());
+    for (int a = 0; a < int(J.loop.size()); ++a) near.emplace_back(hole_box.squaredExteriorDistance(pattern[J.loop[a]]), a);
+    if (near.size() > size_t(kNearLoopPoints)) {
+      std::nth_element(near.begin(), near.begin() + kNearLoopPoints, near.end());
+      near.resize(kNearLoopPoints);
+    }
     std::vector<Candidate> all;
-    all.reserve(J.loop.size() * H.size());
-    for (int a = 0; a < int(J.loop.size()); ++a)
+    all.reserve(near.size() * H.size());
+    for (const auto& [unused, a] : near)
       for (int b = 0; b < int(H.size()); ++b) {
         const double l2 = (pattern[J.loop[a]] - pattern[H[b]]).norm(), l3 = (position[J.loop[a]] - position[H[b]]).norm();
         if (l2 <= tol) continue;
@@ -183,10 +202,10 @@ JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3
       const double turn = cross2(w, back);
       const bool into = turn > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
       if (!into) continue;
-      bool clear = !segment_meets_border(loop2, A, B, tol);
+      bool clear = !loop_index.meets_border(A, B, tol);
       for (size_t o = 0; clear && o < others.size(); ++o) clear = !segment_meets_border(others[o], A, B, tol);
       const Vec2 mid = 0.5 * (A + B);
-      clear = clear && point_in_polygon(loop2, mid, tol) > 0;
+      clear = clear && loop_index.point_in_polygon(mid, tol) > 0;
       for (size_t o = 0; clear && o < others.size(); ++o) clear = point_in_polygon(others[o], mid, tol) < 0;
       if (clear) at = c.at, v = c.v;
     }

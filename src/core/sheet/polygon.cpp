@@ -321,6 +321,10 @@ bool BorderIndex::segment_inside(const Vec2& a, const Vec2& b, double tol, doubl
   return inside_segment(poly_, tree_->orientation, IndexedEdges{*tree_}, a, b, tol, clearance, refused_by);
 }
 
+bool BorderIndex::meets_border(const Vec2& a, const Vec2& b, double tol) const {
+  return (b - a).norm() > tol && refusing_edge(poly_, tree_->orientation, IndexedEdges{*tree_}, a, b, tol, 0.0) >= 0;
+}
+
 bool BorderIndex::refuses(int edge, int reach, const Vec2& a, const Vec2& b, double tol, double clearance) const {
   const EdgeRun run{edge, reach, int(poly_.size())};
   return (b - a).norm() > tol && refusing_edge(poly_, tree_->orientation, run, a, b, tol, clearance) >= 0;

@@ -50,6 +50,8 @@ class BorderIndex {
   // along the border (true: one of them refuses a-b; false tells nothing).
   bool segment_inside(const Vec2& a, const Vec2& b, double tol, double clearance = 0, int* refused_by = nullptr) const;
   bool refuses(int edge, int reach, const Vec2& a, const Vec2& b, double tol, double clearance = 0) const;
+  // segment_meets_border, by the index.
+  bool meets_border(const Vec2& a, const Vec2& b, double tol) const;
 
  private:
   std::vector<Vec2> poly_;

@@ -5,8 +5,8 @@ set xlabel 'contour points'
 set ylabel 'median time (ms)'
 set key top left
 set grid
-set title 'Time against contour points (cylinder)'
-plot 'scaling.dat' using 1:2 with linespoints lw 2 title 'paperfold', '' using 1:3 with linespoints lw 2 title 'hole filling (CGAL)', '' using 1:4 with linespoints lw 2 title 'spring sheet'
+set title 'Time against contour points'
+plot 'scaling.dat' using 1:2 with linespoints lw 2 title 'paperfold, cylinder', '' using 1:3 with linespoints lw 2 title 'hole filling (CGAL), cylinder', '' using 1:4 with linespoints lw 2 title 'spring sheet, cylinder', '' using 1:5 with linespoints lw 2 dt 2 title 'paperfold, star-cylinder (non-convex)', '' using 1:6 with linespoints lw 2 dt 3 title 'paperfold, curved fold'
 unset logscale
 set output 'distance.png'
 set logscale y

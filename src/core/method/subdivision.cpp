@@ -27,7 +27,7 @@ constexpr double kSliver = 0.05;     // smallest side area / chord length² for 
 constexpr double kClearance = 0.003;  // least distance / chord length from a chord to a concave corner
 constexpr int kShaving = 8;          // a chord with fewer than 1/8 of the region's points on a side shaves it
 constexpr int kIndexedRegion = 64;    // non-convex regions this large index their edges (core/sheet/polygon.h)
-constexpr int kFullSearch = 1024;     // larger regions search their vertex chords sparsely first
+constexpr int kFullSearch = 256;     // larger regions search their vertex chords sparsely first
 constexpr int kRefusers = 2;          // edges remembered per vertex for refusing its chords
 constexpr int kRefuserReach = 3;      // ... each tried with this many neighbours on either side
 

@@ -131,103 +131,123 @@ void validate_holes(const Scene& scene, double diag, double stretch_tolerance, V
   }
 }
 
+namespace {
+
+std::vector<Vec2> points_of(const std::vector<Vec2>& pattern, const std::vector<int>& ids) {
+  std::vector<Vec2> p;
+  p.reserve(ids.size());
+  for (int id : ids) p.push_back(pattern[id]);
+  return p;
+}
+
+// The bridge from the loop to hole H (a loop index and a hole index): among pairs that run inside
+// the sheet, one that keeps its 3D length within length_tolerance if any, the shortest first.
+// `others` are the holes not joined yet, H included. The loop points nearest the hole are tried
+// first (a bridge is short), so that joining costs O(loop + hole), then all of them. {-1, -1} when
+// holes not joined yet block every bridge.
+std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position,
+                               const std::vector<int>& loop, const std::vector<int>& H,
+                               const std::vector<std::vector<Vec2>>& others, double length_tolerance, double tol) {
+  const std::vector<Vec2> loop2 = points_of(pattern, loop);
+  const BorderIndex index(loop2);
+  const int m = int(loop.size());
+  Eigen::AlignedBox2d hole_box;
+  for (int id : H) hole_box.extend(pattern[id]);
+  std::vector<std::pair<double, int>> near;
+  near.reserve(loop.size());
+  for (int a = 0; a < m; ++a) near.emplace_back(hole_box.squaredExteriorDistance(pattern[loop[a]]), a);
+  const size_t first = std::min(near.size(), size_t(kNearLoopPoints));
+  std::nth_element(near.begin(), near.begin() + first, near.end());
+  struct Candidate {
+    int rank;  // 0: keeps its length
+    double length;
+    int at, v;
+    bool operator>(const Candidate& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
+  };
+  for (const size_t reach : {first, near.size()}) {
+    std::vector<Candidate> all;
+    all.reserve(reach * H.size());
+    for (size_t q = 0; q < reach; ++q)
+      for (int b = 0, a = near[q].second; b < int(H.size()); ++b) {
+        const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm(), l3 = (position[loop[a]] - position[H[b]]).norm();
+        if (l2 > tol) all.push_back({std::abs(l3 - l2) <= length_tolerance * l2 ? 0 : 1, l2, a, b});
+      }
+    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue(std::greater<>{}, std::move(all));
+    while (!queue.empty()) {
+      const Candidate c = queue.top();
+      queue.pop();
+      const Vec2 &A = loop2[c.at], &B = pattern[H[c.v]];
+      // It starts into the sheet at this copy of its loop point (a point bridged before is on the
+      // loop twice, each copy with its own share of the corner).
+      const Vec2 w = loop2[(c.at + 1) % m] - A, back = loop2[(c.at + m - 1) % m] - A, d = B - A;
+      const bool into = cross2(w, back) > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
+      if (!into || index.meets_border(A, B, tol)) continue;
+      const Vec2 mid = 0.5 * (A + B);
+      bool clear = index.point_in_polygon(mid, tol) > 0;
+      for (size_t o = 0; clear && o < others.size(); ++o)
+        clear = !segment_meets_border(others[o], A, B, tol) && point_in_polygon(others[o], mid, tol) < 0;
+      if (clear) return {c.at, c.v};
+    }
+    if (reach == near.size()) break;
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
 JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int outline_points,
                         const std::vector<int>& hole_points, double length_tolerance) {
   JoinedBorder J;
-  std::vector<Vec2> outline(pattern.begin(), pattern.begin() + outline_points);
   for (int i = 0; i < outline_points; ++i) J.loop.push_back(i);
-  if (signed_area(outline) < 0) std::reverse(J.loop.begin(), J.loop.end());
+  if (signed_area(points_of(pattern, J.loop)) < 0) std::reverse(J.loop.begin(), J.loop.end());
   J.on_contour.assign(J.loop.size(), 1);
-  // The holes' loops in pattern points, clockwise, and their first ids.
+  // The holes' loops, clockwise.
   std::vector<std::vector<int>> holes;
   for (int k = 0, first = outline_points; k < int(hole_points.size()); first += hole_points[k], ++k) {
     std::vector<int> ids(hole_points[k]);
     for (int i = 0; i < hole_points[k]; ++i) ids[i] = first + i;
-    std::vector<Vec2> p;
-    for (int id : ids) p.push_back(pattern[id]);
-    if (signed_area(p) > 0) std::reverse(ids.begin(), ids.end());
+    if (signed_area(points_of(pattern, ids)) > 0) std::reverse(ids.begin(), ids.end());
     holes.push_back(std::move(ids));
   }
   Eigen::AlignedBox2d box;
   for (const Vec2& p : pattern) box.extend(p);
   const double tol = 1e-9 * box.diagonal().norm();
-  const auto points_of = [&](const std::vector<int>& ids) {
-    std::vector<Vec2> p;
-    p.reserve(ids.size());
-    for (int id : ids) p.push_back(pattern[id]);
-    return p;
-  };
-  for (size_t k = 0; k < holes.size(); ++k) {
-    const std::vector<int>& H = holes[k];
-    const std::vector<Vec2> loop2 = points_of(J.loop);
-    const BorderIndex loop_index(loop2);
-    std::vector<std::vector<Vec2>> others;  // the holes not joined yet, this one included
-    for (size_t l = k; l < holes.size(); ++l) others.push_back(points_of(holes[l]));
-    // Candidates by (keeps its length ? 0 : 1, length), shortest first.
-    struct Candidate {
-      int rank;
-      double length;
-      int at, v;  // loop index, hole index
-      bool operator>(const Candidate& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
-    };
-    // Among the loop points nearest the hole only (a bridge is short), so that joining costs
-    // O(loop + hole) per hole, not their product.
-    Eigen::AlignedBox2d hole_box;
-    for (int id : H) hole_box.extend(pattern[id]);
-    std::vector<std::pair<double, int>> near;
-    near.reserve(J.loop.size());
-    for (int a = 0; a < int(J.loop.size()); ++a) near.emplace_back(hole_box.squaredExteriorDistance(pattern[J.loop[a]]), a);
-    if (near.size() > size_t(kNearLoopPoints)) {
-      std::nth_element(near.begin(), near.begin() + kNearLoopPoints, near.end());
-      near.resize(kNearLoopPoints);
-    }
-    std::vector<Candidate> all;
-    all.reserve(near.size() * H.size());
-    for (const auto& [unused, a] : near)
-      for (int b = 0; b < int(H.size()); ++b) {
-        const double l2 = (pattern[J.loop[a]] - pattern[H[b]]).norm(), l3 = (position[J.loop[a]] - position[H[b]]).norm();
-        if (l2 <= tol) continue;
-        all.push_back({std::abs(l3 - l2) <= length_tolerance * l2 ? 0 : 1, l2, a, b});
+  J.bridges.assign(holes.size(), {-1, -1});
+  J.bridge_error.assign(holes.size(), 0);
+  // A hole whose every bridge is blocked by holes not joined yet waits for a later pass, when they
+  // are part of the loop.
+  std::vector<char> joined(holes.size(), 0);
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (size_t k = 0; k < holes.size(); ++k) {
+      if (joined[k]) continue;
+      const std::vector<int>& H = holes[k];
+      std::vector<std::vector<Vec2>> others;
+      for (size_t l = 0; l < holes.size(); ++l)
+        if (!joined[l]) others.push_back(points_of(pattern, holes[l]));
+      const auto [at, v] = find_bridge(pattern, position, J.loop, H, others, length_tolerance, tol);
+      if (at < 0) continue;
+      // Splice: ..., loop[at], H[v], H[v + 1], ..., H[v - 1], H[v], loop[at], loop[at + 1], ...
+      std::vector<int> loop(J.loop.begin(), J.loop.begin() + at + 1);
+      std::vector<char> flags(J.on_contour.begin(), J.on_contour.begin() + at);
+      flags.push_back(0);  // loop[at] -> H[v]: the bridge
+      const int h = int(H.size());
+      for (int i = 0; i <= h; ++i) {
+        loop.push_back(H[(v + i) % h]);
+        flags.push_back(i < h ? 1 : 0);  // around the hole, then H[v] -> loop[at] back over the bridge
       }
-    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue(std::greater<>{}, std::move(all));
-    int at = -1, v = -1;
-    const int m = int(J.loop.size());
-    while (!queue.empty() && at < 0) {
-      const Candidate c = queue.top();
-      queue.pop();
-      const Vec2 &A = pattern[J.loop[c.at]], &B = pattern[H[c.v]];
-      // It starts into the sheet at this copy of its loop point (a point bridged before is on the
-      // loop twice, each copy with its own share of the corner).
-      const Vec2 w = loop2[(c.at + 1) % m] - A, back = loop2[(c.at + m - 1) % m] - A, d = B - A;
-      const double turn = cross2(w, back);
-      const bool into = turn > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
-      if (!into) continue;
-      bool clear = !loop_index.meets_border(A, B, tol);
-      for (size_t o = 0; clear && o < others.size(); ++o) clear = !segment_meets_border(others[o], A, B, tol);
-      const Vec2 mid = 0.5 * (A + B);
-      clear = clear && loop_index.point_in_polygon(mid, tol) > 0;
-      for (size_t o = 0; clear && o < others.size(); ++o) clear = point_in_polygon(others[o], mid, tol) < 0;
-      if (clear) at = c.at, v = c.v;
+      loop.push_back(J.loop[at]);
+      flags.push_back(J.on_contour[at]);
+      loop.insert(loop.end(), J.loop.begin() + at + 1, J.loop.end());
+      flags.insert(flags.end(), J.on_contour.begin() + at + 1, J.on_contour.end());
+      const double l2 = (pattern[J.loop[at]] - pattern[H[v]]).norm();
+      J.bridges[k] = {J.loop[at], H[v]};
+      J.bridge_error[k] = ((position[J.loop[at]] - position[H[v]]).norm() - l2) / l2;
+      J.loop = std::move(loop);
+      J.on_contour = std::move(flags);
+      joined[k] = 1;
+      progress = true;
     }
-    if (at < 0) continue;  // validation keeps this from happening; the hole is then left out
-    // Splice: ..., loop[at], H[v], H[v + 1], ..., H[v - 1], H[v], loop[at], loop[at + 1], ...
-    std::vector<int> spliced(J.loop.begin(), J.loop.begin() + at + 1);
-    std::vector<char> flags(J.on_contour.begin(), J.on_contour.begin() + at);
-    flags.push_back(0);  // loop[at] -> H[v]: the bridge
-    const int h = int(H.size());
-    for (int i = 0; i <= h; ++i) {
-      spliced.push_back(H[(v + i) % h]);
-      flags.push_back(i < h ? 1 : 0);  // around the hole, then H[v] -> loop[at] back over the bridge
-    }
-    spliced.push_back(J.loop[at]);
-    flags.push_back(J.on_contour[at]);
-    spliced.insert(spliced.end(), J.loop.begin() + at + 1, J.loop.end());
-    flags.insert(flags.end(), J.on_contour.begin() + at + 1, J.on_contour.end());
-    const double l2 = (pattern[J.loop[at]] - pattern[H[v]]).norm();
-    J.bridges.push_back({J.loop[at], H[v]});
-    J.bridge_error.push_back(((position[J.loop[at]] - position[H[v]]).norm() - l2) / l2);
-    J.loop = std::move(spliced);
-    J.on_contour = std::move(flags);
   }
   return J;
 }

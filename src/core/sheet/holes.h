@@ -26,7 +26,7 @@ void validate_holes(const Scene& scene, double diag, double stretch_tolerance, V
 struct JoinedBorder {
   std::vector<int> loop;
   std::vector<char> on_contour;
-  std::vector<std::array<int, 2>> bridges;  // per hole: (point on the loop so far, point of the hole)
+  std::vector<std::array<int, 2>> bridges;  // per hole: (point on the loop so far, point of the hole); -1s if none
   std::vector<double> bridge_error;         // per hole: the bridge's (|3D| - |2D|) / |2D|
 };
 JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int outline_points,

@@ -66,8 +66,11 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
                                                    " points; at least 3 are needed"));
     return v;
   }
-  if (n > options.max_points) {
-    v.errors.push_back(error("too_many_points", "the pattern has " + std::to_string(n) + " points; at most " +
+  size_t total = P.size();  // the holes' points count as the outline's do
+  for (const Hole& h : scene.holes) total += h.pattern.size();
+  if (total > size_t(options.max_points)) {
+    v.errors.push_back(error("too_many_points", (scene.holes.empty() ? "the pattern has " : "the outline and holes have ") +
+                                                    std::to_string(total) + " points; at most " +
                                                     std::to_string(options.max_points) +
                                                     " are accepted (option max_points)"));
     return v;

@@ -166,3 +166,14 @@ TEST(Holes, TheExamplesWithHolesFoldNearTheirTruths) {
     EXPECT_LT(worst_distance(R.mesh, ex.truth), 3e-3) << name;
   }
 }
+
+TEST(Holes, TheirPointsCountTowardsMaxPoints) {
+  FoldOptions o;
+  o.max_points = 10;
+  const Scene s = with_holes(kUnit, {circle({0.5, 0.5}, 0.2, 8)}, kFlat);
+  const Validation v = validate_scene(s, o);
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.errors[0].code, "too_many_points");
+  o.max_points = 12;
+  EXPECT_TRUE(validate_scene(s, o).ok());
+}

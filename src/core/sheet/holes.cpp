@@ -143,8 +143,8 @@ std::vector<Vec2> points_of(const std::vector<Vec2>& pattern, const std::vector<
 // The bridge from the loop to hole H (a loop index and a hole index): among pairs that run inside
 // the sheet, one that keeps its 3D length within length_tolerance if any, the shortest first.
 // `others` are the holes not joined yet, H included. The loop points nearest the hole are tried
-// first (a bridge is short), so that joining costs O(loop + hole), then all of them. {-1, -1} when
-// holes not joined yet block every bridge.
+// first (a bridge is usually short); then each hole point against the whole loop for one that
+// keeps its length; then the shortest of all. {-1, -1} when holes not joined yet block every bridge.
 std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position,
                                const std::vector<int>& loop, const std::vector<int>& H,
                                const std::vector<std::vector<Vec2>>& others, double length_tolerance, double tol) {
@@ -164,32 +164,64 @@ std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vect
     int at, v;
     bool operator>(const Candidate& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
   };
-  for (const size_t reach : {first, near.size()}) {
+  const auto clear = [&](int at, int v) {
+    const Vec2 &A = loop2[at], &B = pattern[H[v]];
+    // It starts into the sheet at this copy of its loop point (a point bridged before is on the
+    // loop twice, each copy with its own share of the corner).
+    const Vec2 w = loop2[(at + 1) % m] - A, back = loop2[(at + m - 1) % m] - A, d = B - A;
+    const bool into = cross2(w, back) > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
+    if (!into || index.meets_border(A, B, tol)) return false;
+    const Vec2 mid = 0.5 * (A + B);
+    if (index.point_in_polygon(mid, tol) <= 0) return false;
+    for (const auto& o : others)
+      if (segment_meets_border(o, A, B, tol) || point_in_polygon(o, mid, tol) >= 0) return false;
+    return true;
+  };
+  const auto keeps_length = [&](int a, int b, double l2) {
+    return std::abs((position[loop[a]] - position[H[b]]).norm() - l2) <= length_tolerance * l2;
+  };
+  // 1. Among the nearest loop points: the shortest that keeps its length, else the shortest.
+  std::array<int, 2> fallback{-1, -1};
+  {
     std::vector<Candidate> all;
-    all.reserve(reach * H.size());
-    for (size_t q = 0; q < reach; ++q)
+    all.reserve(first * H.size());
+    for (size_t q = 0; q < first; ++q)
       for (int b = 0, a = near[q].second; b < int(H.size()); ++b) {
-        const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm(), l3 = (position[loop[a]] - position[H[b]]).norm();
-        if (l2 > tol) all.push_back({std::abs(l3 - l2) <= length_tolerance * l2 ? 0 : 1, l2, a, b});
+        const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
+        if (l2 > tol) all.push_back({keeps_length(a, b, l2) ? 0 : 1, l2, a, b});
       }
     std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue(std::greater<>{}, std::move(all));
-    while (!queue.empty()) {
-      const Candidate c = queue.top();
-      queue.pop();
-      const Vec2 &A = loop2[c.at], &B = pattern[H[c.v]];
-      // It starts into the sheet at this copy of its loop point (a point bridged before is on the
-      // loop twice, each copy with its own share of the corner).
-      const Vec2 w = loop2[(c.at + 1) % m] - A, back = loop2[(c.at + m - 1) % m] - A, d = B - A;
-      const bool into = cross2(w, back) > 0 ? cross2(w, d) > 0 && cross2(d, back) > 0 : cross2(w, d) > 0 || cross2(d, back) > 0;
-      if (!into || index.meets_border(A, B, tol)) continue;
-      const Vec2 mid = 0.5 * (A + B);
-      bool clear = index.point_in_polygon(mid, tol) > 0;
-      for (size_t o = 0; clear && o < others.size(); ++o)
-        clear = !segment_meets_border(others[o], A, B, tol) && point_in_polygon(others[o], mid, tol) < 0;
-      if (clear) return {c.at, c.v};
+    for (; !queue.empty(); queue.pop()) {
+      const Candidate& c = queue.top();
+      if (!clear(c.at, c.v)) continue;
+      if (c.rank == 0) return {c.at, c.v};
+      fallback = {c.at, c.v};
+      break;
     }
-    if (reach == near.size()) break;
   }
+  // 2. From each hole point in turn, the shortest bridge to any loop point that keeps its length
+  // (a ruling through the hole often ends far along the outline).
+  for (int b = 0; b < int(H.size()); ++b) {
+    std::vector<std::pair<double, int>> exact;
+    for (int a = 0; a < m; ++a) {
+      const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
+      if (l2 > tol && keeps_length(a, b, l2)) exact.emplace_back(l2, a);
+    }
+    std::sort(exact.begin(), exact.end());
+    for (const auto& [unused, a] : exact)
+      if (clear(a, b)) return {a, b};
+  }
+  if (fallback[0] >= 0) return fallback;
+  // 3. The shortest of all.
+  std::vector<Candidate> all;
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < int(H.size()); ++b) {
+      const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
+      if (l2 > tol) all.push_back({0, l2, a, b});
+    }
+  std::sort(all.begin(), all.end(), [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
+  for (const Candidate& c : all)
+    if (clear(c.at, c.v)) return {c.at, c.v};
   return {-1, -1};
 }
 

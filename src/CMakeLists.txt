@@ -1,7 +1,7 @@
 # Folder = target = dependency direction: core <- io <- editor <- render <- app; cli uses core + io.
 #
 # The core in rooms, each its own target, each linking only the rooms below it:
-#   core/sheet    the sheet's data and plane geometry (types, options, polygon, scene, CGAL triangulation)
+#   core/sheet    the sheet's data and plane geometry (types, options, polygon, holes, scene, CGAL triangulation)
 #   core/mesh     the fold mesh, its edges, statistics and ambient occlusion (CGAL)        <- sheet
 #   core/tree     the subdivision tree: regions and splits                                 <- sheet
 #   core/creases  crease patterns: prescribed creases, the crease arrangement and its solver    <- tree, mesh, sheet

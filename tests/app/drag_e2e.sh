@@ -16,15 +16,18 @@ cp "$scene" "$work/scene.json"
 start_studio "$bin" "$work" "$work/scene.json"
 x=$((X + px)); y=$((Y + py))
 step() { xdotool "$@"; sleep 0.15; }
+# Waits (up to 20 s: a sanitizer build beside other tests is slow) until F12 has saved screenshot N.
+wait_shots() { for _ in $(seq 200); do [ "$(shots)" -ge $((before + $1)) ] && break; sleep 0.1; done; }
 step mousemove 900 600
 step key F12
+wait_shots 1
 step mousemove "$x" "$y"
 step mousedown 1
 for k in 1 2 3 4 5 6 7 8 9 10; do step mousemove "$x" $((y - 8 * k)); done
 step mouseup 1
 sleep 1
 step key F12
-for _ in $(seq 50); do [ "$(shots)" -ge $((before + 2)) ] && break; sleep 0.1; done
+wait_shots 2
 step key ctrl+q
 sleep 1
 kill -0 "$pid" 2>/dev/null && touch "$work/asked"

@@ -1,55 +1,98 @@
-// The curved-fold fidelity table: the curved-fold ground truths (cylinders mirrored across a plane, whose
-// creases are curved in the pattern; curved-fold-steep and curved-fold-wide were held out of the
-// tuning), folded by the default, with creases curved in the pattern, and with the polish. Distances
-// are two-sided and sampled (CGAL AABB tree, as in the published comparison), / the truth's diagonal.
-//   build/tests/curved_truths [points...]   (default: 34 48 64 96 128 194 256 386)
+// The curved-fold fidelity table: every curved-fold ground truth (the examples' mirrored cylinders and
+// tests/support/curved_truths: cones, generalised cylinders, a helix's tangent developable, two
+// creases, tight bends), folded by the default and with the polish. Distances are two-sided and
+// sampled (CGAL AABB tree, as in the published comparison), / the truth's diagonal. "crossings" are
+// pairs of triangles passing through each other, the fold's against the truth's fine mesh.
+//   build/tests/curved_truths [--held-out|--tuning] [--variant default|polish] [name...] [points...]
+//   (default: every truth, both variants, 64 and 256 points)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "baselines/baselines.h"
+#include "core/checks/self_intersection.h"
 #include "core/examples/examples.h"
 #include "core/fold.h"
+#include "support/curved_truths.h"
 
 using namespace paperfold;
 
+namespace {
+
+struct Entry {
+  std::string name, kind;
+  bool held_out;
+  std::function<ExampleScene(int)> make;
+};
+
+int truth_crossings(const ExampleScene& ex) {
+  const baselines::SheetMesh t = baselines::truth_mesh(ex.scene, ex.truth, 0.02);
+  FoldMesh m;
+  m.position = t.position;
+  m.pattern = t.pattern;
+  m.triangles = t.triangles;
+  return find_self_intersections(m).pairs;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<int> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
-  if (sizes.empty()) sizes = {34, 48, 64, 96, 128, 194, 256, 386};
-  struct Variant {
-    const char* label;
-    void (*set)(FoldOptions&);
-  };
-  const Variant variants[] = {{"default", [](FoldOptions&) {}},
-                              {"curved creases", [](FoldOptions& o) { o.curved_creases = true; }},
-                              {"polish", [](FoldOptions& o) { o.polish = true; }}};
-  std::printf("| scene | variant | n | surface max (two-sided) | surface mean | area err | rms edge err | ms |\n|---|---|---|---|---|---|---|---|\n");
-  for (const char* name : {"curved-fold", "curved-fold-steep", "curved-fold-wide", "curved-fold-tilted"}) {
-    std::vector<double> worst(3, 0), worst_area(3, 0);
+  std::vector<std::string> names, variants;
+  int only = -1;  // 0 tuning, 1 held out
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--held-out")) only = 1;
+    else if (!std::strcmp(argv[i], "--tuning")) only = 0;
+    else if (!std::strcmp(argv[i], "--variant") && i + 1 < argc) variants.push_back(argv[++i]);
+    else if (std::isdigit(argv[i][0])) sizes.push_back(std::atoi(argv[i]));
+    else names.push_back(argv[i]);
+  }
+  if (sizes.empty()) sizes = {64, 256};
+  if (variants.empty()) variants = {"default", "polish"};
+  std::vector<Entry> entries;
+  for (const char* n : {"curved-fold", "curved-fold-tilted"})
+    entries.push_back({n, "cylinder (example)", false, [n](int k) { return make_example(n, k); }});
+  for (const char* n : {"curved-fold-steep", "curved-fold-wide"})
+    entries.push_back({n, "cylinder (example)", true, [n](int k) { return make_example(n, k); }});
+  for (const testing::CurvedTruth& t : testing::curved_truths())
+    entries.push_back({t.name, t.kind, t.held_out, [t](int k) { return testing::curved_truth_scene(t, k); }});
+
+  std::printf("| scene | kind | set | variant | n | surface max (two-sided) | area err | crossings (truth) | max edge err | ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  double worst[2][2] = {{0, 0}, {0, 0}};  // [set][variant 0 default, 1 polish]
+  for (const Entry& e : entries) {
+    if (only >= 0 && int(e.held_out) != only) continue;
+    if (!names.empty() && std::find(names.begin(), names.end(), e.name) == names.end()) continue;
     for (int n : sizes) {
-      const ExampleScene ex = make_example(name, n);
+      const ExampleScene ex = e.make(n);
       const baselines::SheetMesh truth = baselines::truth_mesh(ex.scene, ex.truth);
+      const int truth_x = truth_crossings(ex);
       double area = 0;
-      for (size_t i = 0; i < ex.scene.pattern.size(); ++i)
-        area += 0.5 * (ex.scene.pattern[i].x() * ex.scene.pattern[(i + 1) % ex.scene.pattern.size()].y() -
-                       ex.scene.pattern[(i + 1) % ex.scene.pattern.size()].x() * ex.scene.pattern[i].y());
-      for (int v = 0; v < 3; ++v) {
+      const auto& P = ex.scene.pattern;
+      for (size_t i = 0; i < P.size(); ++i) area += 0.5 * (P[i].x() * P[(i + 1) % P.size()].y() - P[(i + 1) % P.size()].x() * P[i].y());
+      for (const std::string& v : variants) {
         FoldOptions o;
-        variants[v].set(o);
+        if (v == "polish") o.polish = true;
         const FoldResult R = fold(ex.scene, o);
-        if (!R.ok) continue;
-        const baselines::Measures m = baselines::measure({R.mesh.position, R.mesh.pattern, R.mesh.triangles}, truth, area, ex.truth);
-        worst[v] = std::max(worst[v], m.distance_max);
-        worst_area[v] = std::max(worst_area[v], std::abs(m.area_ratio - 1));
-        std::printf("| %s | %s | %zu | %.3f%% | %.3f%% | %+.3f%% | %.3g | %.2f |\n", name, variants[v].label, ex.scene.pattern.size(),
-                    100 * m.distance_max, 100 * m.distance_mean, 100 * (m.area_ratio - 1), R.stats.rms_edge_error, R.time_ms);
+        if (!R.ok) {
+          std::printf("| %s | %s | %s | %s | %zu | failed: %s | | | | |\n", e.name.c_str(), e.kind.c_str(), e.held_out ? "held out" : "tuning",
+                      v.c_str(), P.size(), R.errors.empty() ? "" : R.errors[0].text.c_str());
+          continue;
+        }
+        const baselines::Measures m =
+            baselines::measure({R.mesh.position, R.mesh.pattern, R.mesh.triangles}, truth, area, ex.truth);
+        worst[e.held_out][v == "polish"] = std::max(worst[e.held_out][v == "polish"], m.distance_max);
+        std::printf("| %s | %s | %s | %s | %zu | %.3f%% | %+.3f%% | %d (%d) | %.3f%% | %.2f |\n", e.name.c_str(), e.kind.c_str(),
+                    e.held_out ? "held out" : "tuning", v.c_str(), P.size(), 100 * m.distance_max, 100 * (m.area_ratio - 1),
+                    R.self_intersections, truth_x, 100 * R.stats.max_rel_edge_error, R.time_ms);
+        std::fflush(stdout);
       }
     }
-    for (int v = 0; v < 3; ++v)
-      std::printf("| %s | %s | worst | %.3f%% | | %.3f%% | | |\n", name, variants[v].label, 100 * worst[v], 100 * worst_area[v]);
   }
+  std::printf("\nworst surface max: tuning %.3f%% (polish %.3f%%), held out %.3f%% (polish %.3f%%)\n", 100 * worst[0][0],
+              100 * worst[0][1], 100 * worst[1][0], 100 * worst[1][1]);
 }

@@ -2,6 +2,8 @@
 // distance |mesh(p) - g(p)| / diagonal at sample points of every triangle (barycentric grid), and the
 // worst triangle's region, its pattern centroid and the kinds of the folds on its edges.
 //   build/tests/curved_where [scene] [points...] [option=value...]
+// A scene is an example or one of tests/support/curved_truths (cone-far, catenary, ...). With
+// PF_SPLITS=1 in the environment every split of the tree is printed too.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include "core/examples/examples.h"
 #include "core/fold.h"
 #include "core/sheet/options.h"
+#include "support/curved_truths.h"
 
 using namespace paperfold;
 
@@ -38,7 +41,11 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes = {34, 48, 64, 96, 128, 194, 256, 386};
   for (const std::string& name : names) {
     for (int n : sizes) {
-      const ExampleScene ex = make_example(name, n);
+      ExampleScene ex;
+      bool found = false;
+      for (const testing::CurvedTruth& t : testing::curved_truths())
+        if (t.name == name) ex = testing::curved_truth_scene(t, n), found = true;
+      if (!found) ex = make_example(name, n);
       const FoldResult R = fold(ex.scene, o);
       Eigen::AlignedBox3d box;
       for (const Vec3& p : R.mesh.position) box.extend(p);
@@ -63,6 +70,12 @@ int main(int argc, char** argv) {
       int counts[6] = {0, 0, 0, 0, 0, 0};
       for (const Split& s : R.tree.splits) counts[int(s.kind)]++;
       std::printf(" %d straight, %d curved, %d kinked, %d curved-crease\n", counts[0], counts[1], counts[2], counts[5]);
+      if (std::getenv("PF_SPLITS"))
+        for (const Split& sp : R.tree.splits)
+          std::printf("   split %s level %d (%.3f,%.3f)-(%.3f,%.3f) chord err %.2e E %.3g -> %.3g\n", to_string(sp.kind), sp.level,
+                      R.tree.pattern[sp.polyline.front()].x(), R.tree.pattern[sp.polyline.front()].y(),
+                      R.tree.pattern[sp.polyline.back()].x(), R.tree.pattern[sp.polyline.back()].y(), sp.chord_error, sp.error_before,
+                      sp.error_after);
       if (wt >= 0) {
         const Region& G = R.tree.regions[R.mesh.triangle_region[wt]];
         std::printf("   region level %d stop %s, %zu points:", G.level, to_string(G.stop), G.boundary.size());

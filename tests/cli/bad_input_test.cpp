@@ -162,6 +162,7 @@ const std::vector<Row>& rows() {
       {"sharp_crease_samples_too_few", [] { return square(); }, ".json", 2, "bad_option", "--sharp-crease-samples 1"},
       {"sharp_crease_tries_zero", [] { return square(); }, ".json", 2, "bad_option", "--sharp-crease-tries 0"},
       {"sharp_crease_max_strain_negative", [] { return square(); }, ".json", 2, "bad_option", "--sharp-crease-max-strain -0.1"},
+      {"sharp_crease_kink_angle_out_of_range", [] { return square(); }, ".json", 2, "bad_option", "--sharp-crease-kink-angle 200"},
       {"min_error_leaves_not_a_switch", [] { return square(); }, ".json", 2, "bad_option", "--min-error-leaves=2"},
       {"sharp_creases_in_settings_not_a_bool", [] { return square_with(R"("settings": {"sharp_creases": 1.5})"); }, ".json", 2, "wrong_type"},
       {"polish_in_settings_not_a_bool", [] { return square_with(R"("settings": {"polish": "yes"})"); }, ".json", 2, "wrong_type"},

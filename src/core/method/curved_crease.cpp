@@ -154,25 +154,51 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem, bool least_error_sides) {
-  CreaseFit fit;
-  fit.a = a;
-  fit.b = b;
+  const double inf = std::numeric_limits<double>::infinity();
   const double d2 = (P2[ia] - P2[ib]).norm();
-  double bulge = 0.1 * d2;
+  // One fit of the eight coefficients on the sides' triangulation of `start`'s path, and its rms
+  // strain there (infinite when the path leaves the region).
+  const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P) {
+    if (!region_crease_problem(P2, P3, ia, ib, s, start.alpha, start.beta, spacing, P, least_error ? &start.a : nullptr,
+                               least_error ? &start.b : nullptr))
+      return inf;
+    fit = fit_curved_crease(P, start, 0.0, max_iterations);
+    return crease_rms_strain(P, fit);
+  };
+  // The starts: the straight path with the given 3D cubic, and paths bulging to either side of the
+  // chord with a straight 3D start. A crease far from its chord (a cone's, cut by an oblique plane,
+  // sags a sixth of its chord) is out of reach of the straight start: the sides' triangulation of
+  // a straight path pairs points that the true crease keeps apart, and the fit stays near the
+  // chord. From a bulge to either side it finds the crease, on the sides' Delaunay triangulations,
+  // which do not depend on a 3D path that is still wrong.
+  CreaseFit best;
+  double best_rms = inf;
   CreaseProblem P;
-  const Vec3* a3 = least_error_sides ? &fit.a : nullptr;
-  const Vec3* b3 = least_error_sides ? &fit.b : nullptr;
-  for (int round = 0; round < 2; ++round) {
-    if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
-      return std::numeric_limits<double>::infinity();
-    fit = fit_curved_crease(P, fit, bulge, max_iterations);
-    bulge *= 0.25;
+  for (double bulge : {0.0, 0.1, -0.1}) {
+    CreaseFit start;
+    start.alpha = bulge * d2;
+    if (bulge == 0.0) start.a = a, start.b = b;
+    CreaseFit fit;
+    double rms = fit_on(start, false, fit, P);
+    if (!std::isfinite(rms)) continue;
+    // Again on the triangulation of the path found.
+    CreaseFit again;
+    const double rms2 = fit_on(fit, false, again, P);
+    if (rms2 < rms) fit = again, rms = rms2;
+    if (rms < best_rms) best_rms = rms, best = fit;
   }
-  if (!region_crease_problem(P2, P3, ia, ib, s, fit.alpha, fit.beta, spacing, P, a3, b3))
-    return std::numeric_limits<double>::infinity();
+  if (!std::isfinite(best_rms)) return inf;
+  if (least_error_sides) {  // the sides as their leaves will be triangulated, on the path found
+    CreaseFit fit;
+    const double rms = fit_on(best, true, fit, P);
+    if (rms < best_rms) best = fit;
+  }
+  if (!region_crease_problem(P2, P3, ia, ib, s, best.alpha, best.beta, spacing, P, least_error_sides ? &best.a : nullptr,
+                             least_error_sides ? &best.b : nullptr))
+    return inf;
   Eigen::VectorXd x(8);
-  x << fit.alpha, fit.beta, fit.a, fit.b;
-  out = fit;
+  x << best.alpha, best.beta, best.a, best.b;
+  out = best;
   out.error = edge_error(P, x) + P.fixed_error;
   if (final_problem) *final_problem = std::move(P);
   return out.error;

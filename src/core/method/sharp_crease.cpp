@@ -7,14 +7,59 @@
 #include <numbers>
 
 #include "core/method/min_error_triangulation.h"
+#include "core/sheet/polygon.h"
+#include "core/sheet/triangulation.h"
 
 namespace paperfold {
 
+namespace {
+
+// How many pairs of kinks are fitted, the likeliest first.
+constexpr size_t kKinkPairs = 3;
+
+// The border's turn at vertex i in space against the pattern's: an isometry keeps the angle between
+// two curves on one piece of sheet, so a vertex whose angle changes by much more than its
+// neighbours' is where a crease meets the border.
+double kink_deficit(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int i) {
+  const int m = int(P2.size()), h = (i + m - 1) % m, k = (i + 1) % m;
+  const Vec2 u2 = P2[h] - P2[i], v2 = P2[k] - P2[i];
+  const Vec3 u3 = P3[h] - P3[i], v3 = P3[k] - P3[i];
+  const double a2 = std::atan2(std::abs(u2.x() * v2.y() - u2.y() * v2.x()), u2.dot(v2));
+  const double a3 = std::atan2(u3.cross(v3).norm(), u3.dot(v3));
+  return std::abs(a2 - a3);
+}
+
+}  // namespace
+
+std::vector<int> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees) {
+  const int m = int(P2.size());
+  std::vector<int> out;
+  if (m < 6) return out;
+  std::vector<double> d(m);
+  for (int i = 0; i < m; ++i) d[i] = kink_deficit(P2, P3, i);
+  const double bar = min_degrees * std::numbers::pi / 180;
+  for (int i = 0; i < m; ++i) {
+    if (d[i] < bar) continue;
+    // A smooth bend turns every vertex alike; a crease end stands out from its four neighbours.
+    double near[4] = {d[(i + m - 2) % m], d[(i + m - 1) % m], d[(i + 1) % m], d[(i + 2) % m]};
+    std::sort(near, near + 4);
+    if (d[i] >= 3 * 0.5 * (near[1] + near[2])) out.push_back(i);
+  }
+  return out;
+}
+
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& o,
-                                             const CubicProblemOf& cubic_problem) {
+                                             const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<char>& may_end) {
   const int m = int(P2.size());
-  const std::vector<Tri> tris = min_error_triangulation(P2, P3);
+  std::vector<Tri> tris = min_error_triangulation(P2, P3);
+  if (tris.empty()) {  // too many points for the least-error triangulation: the kinks on Delaunay's
+    std::vector<EdgeIds> loop;
+    for (int i = 0; i < m; ++i) loop.push_back({i, (i + 1) % m});
+    for (const Tri& t : constrained_triangulation(P2, loop))
+      if (point_in_polygon(P2, (P2[t[0]] + P2[t[1]] + P2[t[2]]) / 3.0, 0.0) > 0) tris.push_back(t);
+    kinks_only = true;
+  }
   if (tris.empty()) return std::nullopt;
   std::map<std::pair<int, int>, std::vector<int>> beside;
   for (size_t t = 0; t < tris.size(); ++t)
@@ -44,15 +89,33 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     if (std::min(j - i - 1, m - (j - i) - 1) < 2) continue;
     folds.push_back({angle * d2, i, j});
   }
-  if (folds.empty()) return std::nullopt;
-  const double rms0 = std::sqrt(sum2 / count);
-  // A crease explains strain of the order of a curved crease's sag; a region strained far more has
-  // a contour no isometric sheet fits, and a crease fit there costs time and mends nothing.
-  if (!(rms0 > o.length_tolerance) || rms0 > o.sharp_crease_max_strain) return std::nullopt;
+  const double rms0 = count ? std::sqrt(sum2 / count) : 0;
+  if (!(rms0 > o.length_tolerance)) return std::nullopt;
+  // The sharpest diagonals, then the pairs of the border's kinks, the likeliest first. A region
+  // strained far more than a curved crease's sag explains has a contour no isometric sheet fits,
+  // and a fit along a diagonal there costs time and mends nothing; the kinks may still be creases.
   std::sort(folds.begin(), folds.end(), [](const Fold& x, const Fold& y) {
     return x.score != y.score ? x.score > y.score : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
   });
+  if (kinks_only || rms0 > o.sharp_crease_max_strain) folds.clear();
   if (int(folds.size()) > o.sharp_crease_tries) folds.resize(o.sharp_crease_tries);
+  std::vector<Fold> pairs;
+  const std::vector<int> kinks = border_kinks(P2, P3, o.sharp_crease_kink_angle);
+  for (size_t x = 0; x < kinks.size(); ++x)
+    for (size_t y = x + 1; y < kinks.size(); ++y) {
+      const int i = kinks[x], j = kinks[y];
+      if (!may_end[i] || !may_end[j]) continue;
+      if (std::min(j - i - 1, m - (j - i) - 1) < 2) continue;
+      // Creases do not cross: each side of one holds an even number of the others' ends.
+      if (std::count_if(kinks.begin(), kinks.end(), [&](int k) { return k > i && k < j; }) % 2) continue;
+      if (point_in_polygon(P2, 0.5 * (P2[i] + P2[j]), 1e-3 * spacing) <= 0) continue;
+      pairs.push_back({kink_deficit(P2, P3, i) + kink_deficit(P2, P3, j), i, j});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Fold& x, const Fold& y) { return x.score > y.score; });
+  if (pairs.size() > kKinkPairs) pairs.resize(kKinkPairs);
+  for (const Fold& p : pairs)
+    if (std::none_of(folds.begin(), folds.end(), [&](const Fold& f) { return f.i == p.i && f.j == p.j; })) folds.push_back(p);
+  if (folds.empty()) return std::nullopt;
   // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins.
   std::optional<SharpCrease> best;
   double bar = (1 - o.sharp_crease_gain) * rms0;

@@ -32,8 +32,17 @@ using CubicProblemOf = std::function<CubicProblem(int ia, int ib, const std::vec
 // The region is the polygon (pattern P2 counter-clockwise, 3D P3); `spacing` its contour spacing,
 // `normal` its best-fit plane's normal. Empty when the step does not apply or no crease gains enough
 // (options: sharp_crease_angle, _gain, _tries, _samples, _max_strain; length_tolerance).
+// The crease candidates are the sharpest folds and the pairs of the border's kinks (border_kinks).
+// With `kinks_only` (the sides of a crease just fitted), only the kinks. A kink may end a crease
+// where `may_end` is set (the scene's contour points: a fold's end inside the sheet is no crease end).
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& options,
-                                             const CubicProblemOf& cubic_problem);
+                                             const CubicProblemOf& cubic_problem, bool kinks_only,
+                                             const std::vector<char>& may_end);
+
+// The polygon's vertices where its angle in space differs from its pattern angle by at least
+// `min_degrees` and by three times its neighbours' (the median of the two vertices on each side):
+// there a crease meets the border, as a contour of a folded sheet holds its creases' ends.
+std::vector<int> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees);
 
 }  // namespace paperfold

@@ -502,19 +502,23 @@ class Builder {
   }
 
   // The sharp-crease step (core/sharp_crease): a crease curved in the pattern along the sharpest fold
-  // of the region's least-error triangulation. The sides of a sharp crease try none again.
+  // of the region's least-error triangulation, or between two kinks of its border. The sides of a
+  // sharp crease try only the kinks.
   bool sharp_crease(int r, const RigidFit& fit) {
     if (!opt_.sharp_creases) return false;
     const Region& R = T_.regions[r];
+    bool kinks_only = false;  // a side of a sharp crease looks only for another crease's ends
     if (R.parent >= 0) {
       const size_t ps = size_t(T_.regions[R.parent].split);
-      if (ps < sharp_split_.size() && sharp_split_[ps]) return false;
+      kinks_only = ps < sharp_split_.size() && sharp_split_[ps];
     }
     if (int(T_.splits.size()) >= opt_.max_splits) return false;
     const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
       return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
     };
-    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of);
+    std::vector<char> scene_point(R.boundary.size());
+    for (size_t i = 0; i < R.boundary.size(); ++i) scene_point[i] = R.boundary[i] < T_.contour_points;
+    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, scene_point);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};

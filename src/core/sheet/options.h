@@ -37,7 +37,8 @@ struct FoldOptions {
   double sharp_crease_gain = 0.35;
   int sharp_crease_tries = 1;      // the sharpest folds fitted per region (the lowest rms strain wins)
   int sharp_crease_samples = 10;   // most interior points on the crease
-  double sharp_crease_max_strain = 0.02;  // regions with a higher rms strain are not tried
+  double sharp_crease_max_strain = 0.02;  // regions with a higher rms strain try the kinks' pairs only
+  double sharp_crease_kink_angle = 12.0;  // degrees: a border vertex's least angle change to be a crease's end
   // Triangulate the pieces that are not flat by least edge error (their 3D edges closest to their
   // pattern lengths, so along the sheet's rulings and creases) rather than Delaunay in the pattern.
   bool min_error_leaves = true;

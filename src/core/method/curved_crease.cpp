@@ -84,21 +84,11 @@ CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, doub
   return best;
 }
 
-bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3) {
+bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing) {
   const int m = int(P2.size());
-  const int N = int(s.size()) + 1;
-  P = CreaseProblem{};
-  P.q0 = P2[ia];
-  P.q1 = P2[ib];
-  P.p0 = P3[ia];
-  P.p1 = P3[ib];
-  P.s = s;
-  P.fixed2 = P2;
-  P.fixed3 = P3;
-  std::vector<Vec2> path{P.q0};
-  for (double t : s) path.push_back(crease_pattern_point(P.q0, P.q1, alpha, beta, t));
-  path.push_back(P.q1);
+  std::vector<Vec2> path{P2[ia]};
+  path.insert(path.end(), inner.begin(), inner.end());
+  path.push_back(P2[ib]);
   const double tol = 1e-9 * spacing;
   for (size_t k = 1; k + 1 < path.size(); ++k)
     if (point_in_polygon(P2, path[k], 1e-3 * spacing) <= 0) return false;
@@ -114,6 +104,27 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
         return false;
     }
   }
+  return true;
+}
+
+bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
+                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3) {
+  const int m = int(P2.size());
+  const int N = int(s.size()) + 1;
+  P = CreaseProblem{};
+  P.q0 = P2[ia];
+  P.q1 = P2[ib];
+  P.p0 = P3[ia];
+  P.p1 = P3[ib];
+  P.s = s;
+  P.fixed2 = P2;
+  P.fixed3 = P3;
+  std::vector<Vec2> inner;
+  for (double t : s) inner.push_back(crease_pattern_point(P.q0, P.q1, alpha, beta, t));
+  if (!crease_path_inside(P2, ia, ib, inner, spacing)) return false;
+  std::vector<Vec2> path{P.q0};
+  path.insert(path.end(), inner.begin(), inner.end());
+  path.push_back(P.q1);
   // Side polygons in local ids: border point i >= 0, sample k as -(k + 1) (path[k + 1]).
   std::vector<int> sideA, sideB;
   for (int i = ia;; i = (i + 1) % m) { sideA.push_back(i); if (i == ib) break; }
@@ -202,6 +213,88 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   out.error = edge_error(P, x) + P.fixed_error;
   if (final_problem) *final_problem = std::move(P);
   return out.error;
+}
+
+namespace {
+
+// x = (w_k, X_k) per interior point: its offset along the chord's normal, and its 3D position.
+struct PointsFunctor : Eigen::DenseFunctor<double> {
+  const CreaseProblem& P;
+  std::vector<double> w0;  // the cubic's offsets and points: the bends the pull keeps
+  std::vector<Vec3> x0;
+  double weight;
+  Vec2 n;
+  PointsFunctor(const CreaseProblem& p, std::vector<double> w, std::vector<Vec3> x, double wt)
+      : Eigen::DenseFunctor<double>(4 * int(p.s.size()), int(p.edges.size()) + 4 * int(p.s.size())), P(p), w0(std::move(w)),
+        x0(std::move(x)), weight(wt) {
+    const Vec2 d = P.q1 - P.q0;
+    n = Vec2(-d.y(), d.x()) / d.norm();
+  }
+  Vec2 point2(const Eigen::VectorXd& x, int k) const { return P.q0 + P.s[k] * (P.q1 - P.q0) + x[4 * k] * n; }
+  Vec3 point3(const Eigen::VectorXd& x, int k) const { return x.segment<3>(4 * k + 1); }
+  int operator()(const InputType& x, ValueType& f) const {
+    const int K = int(P.s.size());
+    f.resize(values());
+    for (size_t e = 0; e < P.edges.size(); ++e) {
+      const int u = P.edges[e][0], v = P.edges[e][1];
+      const Vec2 pu = u >= 0 ? P.fixed2[u] : point2(x, -u - 1), pv = v >= 0 ? P.fixed2[v] : point2(x, -v - 1);
+      const Vec3 xu = u >= 0 ? P.fixed3[u] : point3(x, -u - 1), xv = v >= 0 ? P.fixed3[v] : point3(x, -v - 1);
+      f[e] = (xu - xv).norm() - (pu - pv).norm();
+    }
+    // The pull: each point's second difference (with the ends) against the cubic's.
+    int r = int(P.edges.size());
+    auto w_at = [&](int k, bool cubic) { return k < 0 || k >= K ? 0.0 : cubic ? w0[k] : x[4 * k]; };
+    auto x_at = [&](int k, bool cubic) -> Vec3 { return k < 0 ? P.p0 : k >= K ? P.p1 : cubic ? x0[k] : point3(x, k); };
+    for (int k = 0; k < K; ++k) {
+      const double dw = (w_at(k - 1, false) - 2 * w_at(k, false) + w_at(k + 1, false)) -
+                        (w_at(k - 1, true) - 2 * w_at(k, true) + w_at(k + 1, true));
+      const Vec3 dx = (x_at(k - 1, false) - 2 * x_at(k, false) + x_at(k + 1, false)) -
+                      (x_at(k - 1, true) - 2 * x_at(k, true) + x_at(k + 1, true));
+      f[r++] = weight * dw;
+      for (int c = 0; c < 3; ++c) f[r++] = weight * dx[c];
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int max_iterations, std::vector<Vec2>& pattern,
+                            std::vector<Vec3>& position) {
+  const int K = int(P.s.size());
+  std::vector<double> w0(K);
+  std::vector<Vec3> x0(K);
+  Eigen::VectorXd x(4 * K);
+  for (int k = 0; k < K; ++k) {
+    const double t = P.s[k];
+    w0[k] = t * (1 - t) * (fit.alpha + fit.beta * t);
+    x0[k] = cubic_point(P.p0, P.p1, fit.a, fit.b, t);
+    x[4 * k] = w0[k];
+    x.segment<3>(4 * k + 1) = x0[k];
+  }
+  const double weight = 0.1;
+  PointsFunctor F(P, w0, x0, weight);
+  Eigen::NumericalDiff<PointsFunctor> diff(F);
+  Eigen::LevenbergMarquardt<Eigen::NumericalDiff<PointsFunctor>> lm(diff);
+  lm.setMaxfev(max_iterations * (4 * K + 1));
+  lm.minimize(x);
+  pattern.resize(K);
+  position.resize(K);
+  if (!x.allFinite()) return std::numeric_limits<double>::infinity();
+  double sum2 = 0;
+  int count = 0;
+  for (int k = 0; k < K; ++k) pattern[k] = F.point2(x, k), position[k] = F.point3(x, k);
+  for (const EdgeIds& e : P.edges) {
+    const int u = e[0], v = e[1];
+    const Vec2 du = u >= 0 ? P.fixed2[u] : pattern[-u - 1], dv = v >= 0 ? P.fixed2[v] : pattern[-v - 1];
+    const Vec3 xu = u >= 0 ? P.fixed3[u] : position[-u - 1], xv = v >= 0 ? P.fixed3[v] : position[-v - 1];
+    const double rest = (du - dv).norm();
+    if (!(rest > 0)) continue;
+    const double strain = ((xu - xv).norm() - rest) / rest;
+    sum2 += strain * strain;
+    ++count;
+  }
+  return count ? std::sqrt(sum2 / count) : 0.0;
 }
 
 double crease_rms_strain(const CreaseProblem& P, const CreaseFit& fit) {

@@ -35,6 +35,10 @@ Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double b
 // and from it with the pattern bulge α moved by ±bulge; the lowest E wins.
 CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start, double bulge, int max_iterations);
 
+// True when the path from vertex ia through `inner` to vertex ib stays inside the region (pattern P2)
+// and crosses its border nowhere between its ends.
+bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing);
+
 // The problem of a crease curved in the pattern across a region (pattern P2, 3D P3, counter-clockwise)
 // from its vertex ia to its vertex ib, with samples at shares s on the path of bulge (alpha, beta):
 // the edges of both sides' constrained Delaunay triangulations with the samples there, or, given the
@@ -52,6 +56,14 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem = nullptr, bool least_error_sides = false);
+
+// The crease's points, freed from the two cubics: each interior point moves off the chord in the
+// pattern (one unknown) and in space (three), fitted by Levenberg-Marquardt to the problem's edges
+// with a weak pull towards the cubics' bends (second differences), from the cubics' points. A
+// cubic cannot follow a long crease whose bend changes along it (a cylinder cut by an oblique
+// plane); its points can. Returns the rms strain of the refined points (out: pattern and space).
+double refine_crease_points(const CreaseProblem& problem, const CreaseFit& fit, int max_iterations, std::vector<Vec2>& pattern,
+                            std::vector<Vec3>& position);
 
 // The root mean square of the relative edge strains (L - L̄) / L̄ over the problem's edges (those
 // with a sample end).

@@ -140,7 +140,18 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
       c.position.push_back(cubic_point(P3[f.i], P3[f.j], c.fit.a, c.fit.b, t));
       c.pattern.push_back(crease_pattern_point(P2[f.i], P2[f.j], c.fit.alpha, c.fit.beta, t));
     }
+    c.problem = std::move(CP);
     best = std::move(c);
+  }
+  if (best) {  // the winner's points, freed from the cubics, when they fit the sides better
+    std::vector<Vec2> q;
+    std::vector<Vec3> x;
+    const double rms = refine_crease_points(best->problem, best->fit, o.solver_max_iterations, q, x);
+    if (rms < best->rms_strain && crease_path_inside(P2, best->ia, best->ib, q, spacing)) {
+      best->rms_strain = rms;
+      best->pattern = std::move(q);
+      best->position = std::move(x);
+    }
   }
   return best;
 }

@@ -23,6 +23,7 @@ struct SharpCrease {
   double error = 0;             // E over both sides' least-error triangulations
   double rms_strain = 0;        // over the edges it adds
   double rms_strain_before = 0; // over the region's own least-error triangulation
+  CreaseProblem problem;        // its fit's problem (the sides' edges)
 };
 
 // The paper's cubic problem of a fold from vertex ia to vertex ib with samples at shares s (the

@@ -3,8 +3,8 @@
 // creases, tight bends), folded by the default and with the polish. Distances are two-sided and
 // sampled (CGAL AABB tree, as in the published comparison), / the truth's diagonal. "crossings" are
 // pairs of triangles passing through each other, the fold's against the truth's fine mesh.
-//   build/tests/curved_truths [--held-out|--tuning] [--variant default|polish] [name...] [points...]
-//   (default: every truth, both variants, 64 and 256 points)
+//   build/tests/curved_truths [--held-out|--tuning] [--variant default|polish] [name...] [points...] [option=value...]
+//   (default: every truth, both variants, 64 and 256 points; option=value sets a fold option for both)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "core/checks/self_intersection.h"
 #include "core/examples/examples.h"
 #include "core/fold.h"
+#include "core/sheet/options.h"
 #include "support/curved_truths.h"
 
 using namespace paperfold;
@@ -44,8 +45,17 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   std::vector<std::string> names, variants;
   int only = -1;  // 0 tuning, 1 held out
+  FoldOptions base;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--held-out")) only = 1;
+    const char* eq = std::strchr(argv[i], '=');
+    if (eq) {
+      const OptionField* f = find_option_field(std::string(argv[i], size_t(eq - argv[i])));
+      if (!f) { std::fprintf(stderr, "no option %s\n", argv[i]); return 2; }
+      const double v = std::atof(eq + 1);
+      if (f->type == OptionField::Type::Double) *f->as_double(base) = v;
+      else if (f->type == OptionField::Type::Int) *f->as_int(base) = int(v);
+      else *f->as_bool(base) = v != 0;
+    } else if (!std::strcmp(argv[i], "--held-out")) only = 1;
     else if (!std::strcmp(argv[i], "--tuning")) only = 0;
     else if (!std::strcmp(argv[i], "--variant") && i + 1 < argc) variants.push_back(argv[++i]);
     else if (std::isdigit(argv[i][0])) sizes.push_back(std::atoi(argv[i]));
@@ -75,7 +85,7 @@ int main(int argc, char** argv) {
       const auto& P = ex.scene.pattern;
       for (size_t i = 0; i < P.size(); ++i) area += 0.5 * (P[i].x() * P[(i + 1) % P.size()].y() - P[(i + 1) % P.size()].x() * P[i].y());
       for (const std::string& v : variants) {
-        FoldOptions o;
+        FoldOptions o = base;
         if (v == "polish") o.polish = true;
         const FoldResult R = fold(ex.scene, o);
         if (!R.ok) {

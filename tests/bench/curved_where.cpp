@@ -70,6 +70,14 @@ int main(int argc, char** argv) {
       int counts[6] = {0, 0, 0, 0, 0, 0};
       for (const Split& s : R.tree.splits) counts[int(s.kind)]++;
       std::printf(" %d straight, %d curved, %d kinked, %d curved-crease\n", counts[0], counts[1], counts[2], counts[5]);
+      for (const Split& sp : R.tree.splits) {  // how far each crease's points lie from the sheet
+        if (sp.kind != SplitKind::CurvedCrease) continue;
+        double off = 0;
+        for (int id : sp.polyline) off = std::max(off, (R.tree.position[id] - ex.truth(R.tree.pattern[id])).norm() / diag);
+        std::printf("   crease level %d (%.3f,%.3f)-(%.3f,%.3f), %zu points: farthest %.3f%% from the truth\n", sp.level,
+                    R.tree.pattern[sp.polyline.front()].x(), R.tree.pattern[sp.polyline.front()].y(),
+                    R.tree.pattern[sp.polyline.back()].x(), R.tree.pattern[sp.polyline.back()].y(), sp.polyline.size(), 100 * off);
+      }
       if (std::getenv("PF_SPLITS"))
         for (const Split& sp : R.tree.splits)
           std::printf("   split %s level %d (%.3f,%.3f)-(%.3f,%.3f) chord err %.2e E %.3g -> %.3g\n", to_string(sp.kind), sp.level,

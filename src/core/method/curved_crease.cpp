@@ -164,7 +164,7 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
-                         CreaseProblem* final_problem, bool least_error_sides) {
+                         CreaseProblem* final_problem, bool least_error_sides, const std::vector<double>& bulges) {
   const double inf = std::numeric_limits<double>::infinity();
   const double d2 = (P2[ia] - P2[ib]).norm();
   // One fit of the eight coefficients on the sides' triangulation of `start`'s path, and its rms
@@ -185,9 +185,11 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   CreaseFit best;
   double best_rms = inf;
   CreaseProblem P;
-  for (double bulge : {0.0, 0.1, -0.1}) {
+  std::vector<double> starts{0.0};
+  starts.insert(starts.end(), bulges.begin(), bulges.end());
+  for (double bulge : starts) {
     CreaseFit start;
-    start.alpha = bulge * d2;
+    start.alpha = 4 * bulge * d2;  // s (1 - s) α: a sag of bulge × chord at the middle
     if (bulge == 0.0) start.a = a, start.b = b;
     CreaseFit fit;
     double rms = fit_on(start, false, fit, P);
@@ -272,7 +274,7 @@ double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int ma
     x[4 * k] = w0[k];
     x.segment<3>(4 * k + 1) = x0[k];
   }
-  const double weight = 0.1;
+  const double weight = 0.001;
   PointsFunctor F(P, w0, x0, weight);
   Eigen::NumericalDiff<PointsFunctor> diff(F);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<PointsFunctor>> lm(diff);

@@ -52,10 +52,13 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 // (the second on the sides' triangulation of the first round's path). Returns E on the final path's
 // own triangulation, also in out.error (infinite when no admissible path was found).
 // `final_problem`, when given, gets the problem on the final path's triangulation. With
-// `least_error_sides`, the sides are triangulated by least error on the current 3D path.
+// `least_error_sides`, the sides are triangulated by least error on the current 3D path. Besides
+// the straight path, the fit starts from paths sagging by each of `bulges` (shares of the chord,
+// signed along the chord's left normal) with a straight 3D start.
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
-                         CreaseProblem* final_problem = nullptr, bool least_error_sides = false);
+                         CreaseProblem* final_problem = nullptr, bool least_error_sides = false,
+                         const std::vector<double>& bulges = {0.025, -0.025});
 
 // The crease's points, freed from the two cubics: each interior point moves off the chord in the
 // pattern (one unknown) and in space (three), fitted by Levenberg-Marquardt to the problem's edges

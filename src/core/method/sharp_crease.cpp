@@ -31,9 +31,9 @@ double kink_deficit(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, in
 
 }  // namespace
 
-std::vector<int> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees) {
+std::vector<double> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees) {
   const int m = int(P2.size());
-  std::vector<int> out;
+  std::vector<double> out(m, 0.0);
   if (m < 6) return out;
   std::vector<double> d(m);
   for (int i = 0; i < m; ++i) d[i] = kink_deficit(P2, P3, i);
@@ -43,14 +43,14 @@ std::vector<int> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec
     // A smooth bend turns every vertex alike; a crease end stands out from its four neighbours.
     double near[4] = {d[(i + m - 2) % m], d[(i + m - 1) % m], d[(i + 1) % m], d[(i + 2) % m]};
     std::sort(near, near + 4);
-    if (d[i] >= 3 * 0.5 * (near[1] + near[2])) out.push_back(i);
+    if (d[i] >= 3 * 0.5 * (near[1] + near[2])) out[i] = d[i];
   }
   return out;
 }
 
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& o,
-                                             const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<char>& may_end) {
+                                             const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<double>& kink) {
   const int m = int(P2.size());
   std::vector<Tri> tris = min_error_triangulation(P2, P3);
   if (tris.empty()) {  // too many points for the least-error triangulation: the kinks on Delaunay's
@@ -100,16 +100,19 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
   if (kinks_only || rms0 > o.sharp_crease_max_strain) folds.clear();
   if (int(folds.size()) > o.sharp_crease_tries) folds.resize(o.sharp_crease_tries);
   std::vector<Fold> pairs;
-  const std::vector<int> kinks = border_kinks(P2, P3, o.sharp_crease_kink_angle);
+  std::vector<int> kinks;
+  for (int i = 0; i < m; ++i)
+    if (kink[i] > 0) kinks.push_back(i);
   for (size_t x = 0; x < kinks.size(); ++x)
     for (size_t y = x + 1; y < kinks.size(); ++y) {
       const int i = kinks[x], j = kinks[y];
-      if (!may_end[i] || !may_end[j]) continue;
       if (std::min(j - i - 1, m - (j - i) - 1) < 2) continue;
       // Creases do not cross: each side of one holds an even number of the others' ends.
       if (std::count_if(kinks.begin(), kinks.end(), [&](int k) { return k > i && k < j; }) % 2) continue;
-      if (point_in_polygon(P2, 0.5 * (P2[i] + P2[j]), 1e-3 * spacing) <= 0) continue;
-      pairs.push_back({kink_deficit(P2, P3, i) + kink_deficit(P2, P3, j), i, j});
+      // The chord may run along the border: a crease with both ends on one edge (a folded tab)
+      // bulges into the sheet, and the fit finds its path inside.
+      if (point_in_polygon(P2, 0.5 * (P2[i] + P2[j]), 1e-3 * spacing) < 0) continue;
+      pairs.push_back({kink[i] + kink[j], i, j});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Fold& x, const Fold& y) { return x.score > y.score; });
   if (pairs.size() > kKinkPairs) pairs.resize(kKinkPairs);
@@ -130,7 +133,11 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     const CubicFit cf = fit_cubic(P, normal, bulge, o.curve_solver, o.solver_max_iterations);
     SharpCrease c;
     CreaseProblem CP;
-    c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true);
+    // A chord along the border (a crease with both ends on one edge) needs the path to sag far into
+    // the sheet from the start: a folded tab is about as deep as it is wide.
+    const bool along_border = point_in_polygon(P2, 0.5 * (P2[f.i] + P2[f.j]), 1e-3 * spacing) == 0;
+    const std::vector<double> bulges = along_border ? std::vector<double>{0.1, -0.1, 0.4, -0.4} : std::vector<double>{0.025, -0.025};
+    c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true, bulges);
     if (!std::isfinite(c.error)) continue;
     c.rms_strain = crease_rms_strain(CP, c.fit);
     if (!(c.rms_strain < bar)) continue;

@@ -34,16 +34,18 @@ using CubicProblemOf = std::function<CubicProblem(int ia, int ib, const std::vec
 // `normal` its best-fit plane's normal. Empty when the step does not apply or no crease gains enough
 // (options: sharp_crease_angle, _gain, _tries, _samples, _max_strain; length_tolerance).
 // The crease candidates are the sharpest folds and the pairs of the border's kinks (border_kinks).
-// With `kinks_only` (the sides of a crease just fitted), only the kinks. A kink may end a crease
-// where `may_end` is set (the scene's contour points: a fold's end inside the sheet is no crease end).
+// With `kinks_only` (the sides of a crease just fitted), only the kinks. `kink` holds, per vertex,
+// its border_kinks deficit on the sheet's own border (0 where no crease ends): a region's own
+// angles do not show it, as a fold beside a crease end changes the angle there.
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& options,
                                              const CubicProblemOf& cubic_problem, bool kinks_only,
-                                             const std::vector<char>& may_end);
+                                             const std::vector<double>& kink);
 
-// The polygon's vertices where its angle in space differs from its pattern angle by at least
-// `min_degrees` and by three times its neighbours' (the median of the two vertices on each side):
-// there a crease meets the border, as a contour of a folded sheet holds its creases' ends.
-std::vector<int> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees);
+// Per vertex of a closed border, the change of its angle in space against its pattern angle
+// (radians) where it is at least `min_degrees` and three times its neighbours' (the median of the
+// two vertices on each side), else 0: there a crease meets the border, as a contour of a folded
+// sheet holds its creases' ends (an isometry keeps the angle between two curves on one piece).
+std::vector<double> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees);
 
 }  // namespace paperfold

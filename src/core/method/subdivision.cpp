@@ -47,6 +47,7 @@ class Builder {
     T_.position = all_contour_points(scene);
     T_.point_split.assign(T_.pattern.size(), -1);
     T_.contour_points = n;
+    if (o.sharp_creases) kink_ = border_kinks(scene.pattern, scene.contour, o.sharp_crease_kink_angle);
     Region root;
     if (scene.holes.empty()) {
       root.boundary.resize(n);
@@ -111,6 +112,7 @@ class Builder {
   bool convex_ = true;          // the region is convex: a chord is inside when both sides have area
   std::optional<BorderIndex> index_;  // a large non-convex region's edges, for the inside tests
   mutable std::vector<int> refused_by_;  // per boundary vertex: the edges that refused its last chords
+  std::vector<double> kink_;       // per contour point: where a crease meets the outline (border_kinks)
   std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try none again)
 
   void load(const Region& R) {
@@ -516,9 +518,9 @@ class Builder {
     const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
       return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
     };
-    std::vector<char> scene_point(R.boundary.size());
-    for (size_t i = 0; i < R.boundary.size(); ++i) scene_point[i] = R.boundary[i] < T_.contour_points;
-    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, scene_point);
+    std::vector<double> kink(R.boundary.size());
+    for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
+    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};

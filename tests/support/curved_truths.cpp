@@ -157,6 +157,11 @@ std::vector<CurvedTruth> curved_truths() {
     fold_at(t, {0.6, 0.1}, {0.2, -1}, -60);
   }
   fold_at(add(make("cone-tight", "cone", true, sheet, cone({0.3, -2.6}, 0.6, {0, 1}))), {0, 0.1}, {0.15, 1}, 165);
+  // A second held-out batch, made after the method's last change and measured once.
+  fold_at(add(make("catenary-tab", "catenary", true, rect(-1.4, -1.1, 1.4, 1.1), catenary(0.9))), {0.4, 0.5}, {1, 0.15}, 140);
+  fold_at(add(make("cone-shallow", "cone", true, rect(-1.6, -0.9, 1.6, 0.9), cone({1.0, -3.5}, 0.85, {-0.2, 1}))), {-0.2, -0.1},
+          {1, -0.5}, 95);
+  fold_at(add(make("cycloid-steep", "cycloid", true, rect(-1.4, -1.2, 1.4, 1.2), cycloid(0.5))), {0.2, -0.2}, {-0.4, 1}, 125);
   return all;
 }
 

@@ -174,6 +174,9 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
                                least_error ? &start.b : nullptr))
       return inf;
     fit = fit_curved_crease(P, start, 0.0, max_iterations);
+    std::vector<Vec2> inner;
+    for (double t : s) inner.push_back(crease_pattern_point(P2[ia], P2[ib], fit.alpha, fit.beta, t));
+    if (!crease_path_inside(P2, ia, ib, inner, spacing)) return inf;  // the fit left the region
     return crease_rms_strain(P, fit);
   };
   // The starts: the straight path with the given 3D cubic, and paths bulging to either side of the

@@ -262,6 +262,23 @@ struct PointsFunctor : Eigen::DenseFunctor<double> {
   }
 };
 
+// The rms relative strain over the problem's edges with the crease's points at (pattern, position).
+double points_rms_strain(const CreaseProblem& P, const std::vector<Vec2>& pattern, const std::vector<Vec3>& position) {
+  double sum2 = 0;
+  int count = 0;
+  for (const EdgeIds& e : P.edges) {
+    const int u = e[0], v = e[1];
+    const Vec2 du = u >= 0 ? P.fixed2[u] : pattern[-u - 1], dv = v >= 0 ? P.fixed2[v] : pattern[-v - 1];
+    const Vec3 xu = u >= 0 ? P.fixed3[u] : position[-u - 1], xv = v >= 0 ? P.fixed3[v] : position[-v - 1];
+    const double rest = (du - dv).norm();
+    if (!(rest > 0)) continue;
+    const double strain = ((xu - xv).norm() - rest) / rest;
+    sum2 += strain * strain;
+    ++count;
+  }
+  return count ? std::sqrt(sum2 / count) : 0.0;
+}
+
 }  // namespace
 
 double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int max_iterations, std::vector<Vec2>& pattern,
@@ -286,20 +303,8 @@ double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int ma
   pattern.resize(K);
   position.resize(K);
   if (!x.allFinite()) return std::numeric_limits<double>::infinity();
-  double sum2 = 0;
-  int count = 0;
   for (int k = 0; k < K; ++k) pattern[k] = F.point2(x, k), position[k] = F.point3(x, k);
-  for (const EdgeIds& e : P.edges) {
-    const int u = e[0], v = e[1];
-    const Vec2 du = u >= 0 ? P.fixed2[u] : pattern[-u - 1], dv = v >= 0 ? P.fixed2[v] : pattern[-v - 1];
-    const Vec3 xu = u >= 0 ? P.fixed3[u] : position[-u - 1], xv = v >= 0 ? P.fixed3[v] : position[-v - 1];
-    const double rest = (du - dv).norm();
-    if (!(rest > 0)) continue;
-    const double strain = ((xu - xv).norm() - rest) / rest;
-    sum2 += strain * strain;
-    ++count;
-  }
-  return count ? std::sqrt(sum2 / count) : 0.0;
+  return points_rms_strain(P, pattern, position);
 }
 
 double crease_rms_strain(const CreaseProblem& P, const CreaseFit& fit) {
@@ -309,19 +314,7 @@ double crease_rms_strain(const CreaseProblem& P, const CreaseFit& fit) {
     s2[k] = crease_pattern_point(P.q0, P.q1, fit.alpha, fit.beta, P.s[k]);
     s3[k] = cubic_point(P.p0, P.p1, fit.a, fit.b, P.s[k]);
   }
-  double sum2 = 0;
-  int count = 0;
-  for (const EdgeIds& e : P.edges) {
-    const int u = e[0], v = e[1];
-    const Vec2 du = u >= 0 ? P.fixed2[u] : s2[-u - 1], dv = v >= 0 ? P.fixed2[v] : s2[-v - 1];
-    const Vec3 xu = u >= 0 ? P.fixed3[u] : s3[-u - 1], xv = v >= 0 ? P.fixed3[v] : s3[-v - 1];
-    const double rest = (du - dv).norm();
-    if (!(rest > 0)) continue;
-    const double strain = ((xu - xv).norm() - rest) / rest;
-    sum2 += strain * strain;
-    ++count;
-  }
-  return count ? std::sqrt(sum2 / count) : 0.0;
+  return points_rms_strain(P, s2, s3);
 }
 
 }  // namespace paperfold

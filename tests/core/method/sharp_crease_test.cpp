@@ -1,0 +1,71 @@
+// The sharp-crease step on curved folds beyond the cylinder (tests/support/curved_truths): the
+// crease ends read from the outline's kinks, a cone's crease far from its chord, a long crease whose
+// bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet.
+#include <gtest/gtest.h>
+
+#include "core/method/sharp_crease.h"
+#include "support/curved_truths.h"
+#include "support/truth.h"
+
+using namespace paperfold;
+
+namespace {
+
+paperfold::testing::CurvedTruth truth_named(const std::string& name) {
+  for (const paperfold::testing::CurvedTruth& t : paperfold::testing::curved_truths())
+    if (t.name == name) return t;
+  ADD_FAILURE() << "no truth " << name;
+  return {};
+}
+
+// The largest distance from the fold to its truth (/ diagonal) and whether the fold has a sharp crease.
+std::pair<double, bool> fold_against(const std::string& name, int n) {
+  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named(name), n);
+  const FoldResult R = fold(ex.scene, {});
+  EXPECT_TRUE(R.ok);
+  bool crease = false;
+  for (const Split& s : R.tree.splits) crease |= s.kind == SplitKind::CurvedCrease;
+  return {test_support::truth_distance(R.mesh, ex.truth).max, crease};
+}
+
+}  // namespace
+
+TEST(SharpCrease, TheOutlinesKinksAreExactlyTheCreasesEnds) {
+  for (const char* name : {"cone-far", "catenary", "cylinder-tight", "cone-concentric"}) {
+    SCOPED_TRACE(name);
+    const paperfold::testing::CurvedTruth t = truth_named(name);
+    const ExampleScene ex = paperfold::testing::curved_truth_scene(t, 128);
+    const std::vector<double> kink = border_kinks(ex.scene.pattern, ex.scene.contour, 12.0);
+    const auto& P = ex.scene.pattern;
+    for (size_t i = 0; i < P.size(); ++i) {
+      int before = 0, after = 0;  // the branches on the border's two sides of point i
+      paperfold::testing::fold_point(t, 0.5 * (P[(i + P.size() - 1) % P.size()] + P[i]), &before);
+      paperfold::testing::fold_point(t, 0.5 * (P[i] + P[(i + 1) % P.size()]), &after);
+      EXPECT_EQ(kink[i] > 0, before != after) << "point " << i;
+    }
+  }
+}
+
+TEST(SharpCrease, AConesCreaseFarFromItsChordLandsOnTheTrueSheet) {
+  // The crease sags a sixth of its chord: from the straight start the fit stayed at 11.8 %.
+  for (int n : {64, 256}) {
+    const auto [distance, crease] = fold_against("cone-far", n);
+    EXPECT_TRUE(crease);
+    EXPECT_LT(distance, 0.015) << n;
+  }
+}
+
+TEST(SharpCrease, ALongCreaseWhoseBendChangesIsFollowedByItsFreedPoints) {
+  // No cubic follows this crease (the cubics alone: 2.5 %).
+  const auto [distance, crease] = fold_against("cylinder-oblique", 64);
+  EXPECT_TRUE(crease);
+  EXPECT_LT(distance, 0.015);
+}
+
+TEST(SharpCrease, AFoldedTabWithBothEndsOnOneEdgeFolds) {
+  for (const char* name : {"cylinder-tight", "catenary"}) {
+    const auto [distance, crease] = fold_against(name, 64);
+    EXPECT_TRUE(crease) << name;
+    EXPECT_LT(distance, 0.015) << name;
+  }
+}

@@ -260,6 +260,34 @@ struct PointsFunctor : Eigen::DenseFunctor<double> {
     }
     return 0;
   }
+  // The Jacobian in closed form: an edge moves with its sample ends only, the pull is linear.
+  int df(const InputType& x, JacobianType& J) const {
+    const int K = int(P.s.size());
+    J.setZero(values(), inputs());
+    for (size_t e = 0; e < P.edges.size(); ++e) {
+      const int u = P.edges[e][0], v = P.edges[e][1];
+      const Vec2 pu = u >= 0 ? P.fixed2[u] : point2(x, -u - 1), pv = v >= 0 ? P.fixed2[v] : point2(x, -v - 1);
+      const Vec3 xu = u >= 0 ? P.fixed3[u] : point3(x, -u - 1), xv = v >= 0 ? P.fixed3[v] : point3(x, -v - 1);
+      const double l3 = (xu - xv).norm(), l2 = (pu - pv).norm();
+      const Vec3 g3 = l3 > 1e-300 ? Vec3((xu - xv) / l3) : Vec3::Zero();
+      const double gn = l2 > 1e-300 ? (pu - pv).dot(n) / l2 : 0.0;
+      for (const auto& [id, sign] : {std::pair<int, double>{u, 1.0}, std::pair<int, double>{v, -1.0}}) {
+        if (id >= 0) continue;
+        const int k = -id - 1;
+        J(e, 4 * k) -= sign * gn;
+        J.block<1, 3>(e, 4 * k + 1) += sign * g3.transpose();
+      }
+    }
+    int r = int(P.edges.size());
+    for (int k = 0; k < K; ++k, r += 4)
+      for (int j : {k - 1, k, k + 1}) {
+        if (j < 0 || j >= K) continue;
+        const double c = weight * (j == k ? -2.0 : 1.0);
+        J(r, 4 * j) = c;
+        for (int d = 0; d < 3; ++d) J(r + 1 + d, 4 * j + 1 + d) = c;
+      }
+    return 0;
+  }
 };
 
 // The rms relative strain over the problem's edges with the crease's points at (pattern, position).
@@ -281,6 +309,10 @@ double points_rms_strain(const CreaseProblem& P, const std::vector<Vec2>& patter
 
 }  // namespace
 
+namespace {
+constexpr int kRefineSteps = 30;  // most function evaluations of the points' refit
+}  // namespace
+
 double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int max_iterations, std::vector<Vec2>& pattern,
                             std::vector<Vec3>& position) {
   const int K = int(P.s.size());
@@ -296,9 +328,9 @@ double refine_crease_points(const CreaseProblem& P, const CreaseFit& fit, int ma
   }
   const double weight = 0.001;
   PointsFunctor F(P, w0, x0, weight);
-  Eigen::NumericalDiff<PointsFunctor> diff(F);
-  Eigen::LevenbergMarquardt<Eigen::NumericalDiff<PointsFunctor>> lm(diff);
-  lm.setMaxfev(max_iterations * (4 * K + 1));
+  Eigen::LevenbergMarquardt<PointsFunctor> lm(F);
+  // From the cubics' points, a few steps settle it; each costs a QR of 4K columns.
+  lm.setMaxfev(std::min(max_iterations, kRefineSteps));
   lm.minimize(x);
   pattern.resize(K);
   position.resize(K);

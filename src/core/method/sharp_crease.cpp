@@ -52,6 +52,9 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
                                              const Vec3& normal, const FoldOptions& o,
                                              const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<double>& kink) {
   const int m = int(P2.size());
+  // With the kinks only, a region holding fewer than two of them has no candidate: skip its O(m³)
+  // triangulation.
+  if (kinks_only && std::count_if(kink.begin(), kink.end(), [](double k) { return k > 0; }) < 2) return std::nullopt;
   std::vector<Tri> tris = min_error_triangulation(P2, P3);
   if (tris.empty()) {  // too many points for the least-error triangulation: the kinks on Delaunay's
     std::vector<EdgeIds> loop;

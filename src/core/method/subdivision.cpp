@@ -113,7 +113,7 @@ class Builder {
   std::optional<BorderIndex> index_;  // a large non-convex region's edges, for the inside tests
   mutable std::vector<int> refused_by_;  // per boundary vertex: the edges that refused its last chords
   std::vector<double> kink_;       // per contour point: where a crease meets the outline (border_kinks)
-  std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try none again)
+  std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try only the kinks)
 
   void load(const Region& R) {
     const int m = int(R.boundary.size());

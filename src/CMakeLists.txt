@@ -20,7 +20,7 @@ function(pf_core_room name)
   target_link_libraries(paperfold_${name} PUBLIC pf_eigen ${R_DEPENDS} PRIVATE ${R_PRIVATE})
   target_compile_features(paperfold_${name} PUBLIC cxx_std_20)
 endfunction()
-pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/holes.cpp core/sheet/scene.cpp
+pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp core/sheet/polygon.cpp core/sheet/holes.cpp core/sheet/pieces.cpp core/sheet/scene.cpp
   core/sheet/triangulation_cgal.cpp PRIVATE pf_cgal)
 pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp core/mesh/occlusion_cgal.cpp
   DEPENDS paperfold_core_sheet PRIVATE pf_cgal)

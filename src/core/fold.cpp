@@ -2,6 +2,7 @@
 #include "core/creases/crease_pattern.h"
 #include "core/polish/polish.h"
 #include "core/checks/self_intersection.h"
+#include "core/sheet/pieces.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -188,6 +189,8 @@ FoldMesh build_mesh(const SubdivisionTree& T, int level, const FoldOptions& opti
 double pattern_diagonal(const SubdivisionTree& T) {
   Eigen::AlignedBox2d box;
   for (int i = 0; i < T.contour_points; ++i) box.extend(T.pattern[i]);
+  for (const auto& p : T.pieces)
+    for (int i = p.first_point; i < p.first_point + p.outline_points; ++i) box.extend(T.pattern[i]);
   return box.diagonal().norm();
 }
 }  // namespace
@@ -290,6 +293,94 @@ Message distortion_message(const FoldMesh& M, int contour_points, double thresho
 
 FoldResult fold(const Scene& scene, const FoldOptions& options) { return fold(scene, options, nullptr); }
 
+namespace {
+// A scene of several pieces (core/sheet/pieces.h), already validated: each piece folded by fold() on
+// its own (the first with `warm`), then one tree (the pieces' trees one after the other,
+// core/tree/tree.h) and one mesh (the first piece's vertices first). Counts are summed, the
+// statistics and the self-intersection check taken over the whole sheet; a piece's messages are
+// prefixed with it. The crease-pattern record is the first piece's, its folded frame holding the
+// other pieces' folded frames as its pieces.
+FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PieceScenes parts = split_pieces(scene);
+  FoldOptions each = options;
+  each.check_self_intersections = false;  // checked once over the whole sheet: pieces may pass through each other
+  FoldResult R;
+  R.anchor_error = 0;
+  R.tree.anchor_point.assign(scene.anchors.size(), -1);
+  double weighted_greedy = 0, weight = 0;  // the pieces' greedy rms, weighted by Σ L̄²
+  for (size_t k = 0; k < parts.scenes.size(); ++k) {
+    FoldResult P = fold(parts.scenes[k], each, k == 0 ? warm : nullptr);
+    const std::string prefix = piece_prefix(int(k));
+    if (!P.ok) {
+      for (Message m : P.errors) {
+        m.text = prefix + m.text;
+        if (k > 0) m.index = -1;
+        R.errors.push_back(std::move(m));
+      }
+      R.tree = {};
+      return R;
+    }
+    for (Message m : P.warnings) {
+      m.text = prefix + m.text;
+      if (k > 0) m.index = -1;
+      R.warnings.push_back(std::move(m));
+    }
+    const int points = int(R.tree.pattern.size()), regions = int(R.tree.regions.size()), splits = int(R.tree.splits.size());
+    if (k == 0) {
+      std::vector<int> anchors = std::move(R.tree.anchor_point);
+      R.tree = std::move(P.tree);
+      for (PrescribedEdge& e : R.tree.prescribed)
+        e.crease = e.crease >= 0 && e.crease < int(parts.creases[0].size()) ? parts.creases[0][e.crease] : -1;
+      R.tree.anchor_point = std::move(anchors);
+      R.mesh = std::move(P.mesh);
+      R.crease_pattern = std::move(P.crease_pattern);
+    } else {
+      append_piece(R.tree, P.tree, parts.creases[k]);
+      append_mesh(R.mesh, P.mesh, points, regions, splits);
+      if (R.crease_pattern.solved) {
+        const Scene& F = P.crease_pattern.solved ? P.crease_pattern.folded_frame : parts.scenes[k];
+        R.crease_pattern.folded_frame.pieces.push_back({F.pattern, F.contour, F.holes});
+      }
+    }
+    for (size_t a = 0; a < parts.anchors[k].size(); ++a) {
+      const int id = a < P.tree.anchor_point.size() ? P.tree.anchor_point[a] : -1;
+      R.tree.anchor_point[parts.anchors[k][a]] = id >= 0 ? id + (k == 0 ? 0 : points) : -1;
+    }
+    R.straight_folds += P.straight_folds, R.curved_folds += P.curved_folds, R.kinked_folds += P.kinked_folds;
+    R.curved_creases += P.curved_creases, R.prescribed_creases += P.prescribed_creases;
+    R.polished = R.polished || P.polished;
+    R.polish_iterations += P.polish_iterations, R.polish_added_points += P.polish_added_points;
+    R.preferred_intersection_free = R.preferred_intersection_free || P.preferred_intersection_free;
+    R.anchor_error = std::isnan(P.anchor_error) || std::isnan(R.anchor_error) ? std::numeric_limits<double>::quiet_NaN()
+                                                                              : std::max(R.anchor_error, P.anchor_error);
+    double w = 0;
+    for (double L : P.mesh.edge_pattern_length) w += L * L;
+    weighted_greedy += w * P.greedy_rms_edge_error * P.greedy_rms_edge_error, weight += w;
+  }
+  R.greedy_rms_edge_error = weight > 0 ? std::sqrt(weighted_greedy / weight) : 0;
+  R.depth = R.tree.depth;
+  R.stats = compute_stats(R.mesh);
+  R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (options.check_self_intersections) {
+    SelfIntersections si = find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree);
+    R.self_intersections = si.pairs;
+    R.stacked_layer_pairs = si.stacked_layer_pairs;
+    R.triangle_layer = std::move(si.layer);
+    R.self_intersecting_triangles = std::move(si.triangles);
+    if (si.pairs > 0)
+      R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",
+                            "the folded sheet passes through itself: " + std::to_string(si.pairs) +
+                                " pairs of triangles intersect (" + std::to_string(R.self_intersecting_triangles.size()) +
+                                " triangles)", -1});
+  }
+  R.ok = true;
+  return R;
+}
+
+}  // namespace
+
+
 FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
   FoldResult R;
   const auto t0 = std::chrono::steady_clock::now();
@@ -303,6 +394,8 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
     R.errors = v.errors;
     return R;
   }
+  // Several sheets: each folds on its own (and says its own warnings again, with its name).
+  if (!scene.pieces.empty()) return fold_pieces(scene, options, warm);
   std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
   if (!options.ignore_creases && is_unfolded_crease_pattern(scene)) {
     // A crease pattern: the crease solver folds it, and its solved sheet is the mesh.

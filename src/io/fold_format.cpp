@@ -1,5 +1,6 @@
 #include "io/fold_format.h"
 
+#include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
 #include "io/fold_border.h"
 #include "io/fold_unfold.h"
@@ -375,43 +376,52 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     }
     loops.push_back(std::move(loop));
   }
-  if (loops.size() > 1) {
-    // A loop inside another is a hole; loops side by side are separate pieces.
-    std::vector<std::vector<Vec2>> polys(loops.size());
-    for (size_t k = 0; k < loops.size(); ++k)
-      for (int v : loops[k]) polys[k].emplace_back(flat_coords[v].x(), flat_coords[v].y());
-    int holes = 0, first_hole = -1;
-    for (size_t k = 0; k < loops.size(); ++k)
-      for (size_t o = 0; o < loops.size(); ++o)
-        if (o != k && point_in_polygon(polys[o], polys[k][0], 0.0) > 0) {
-          if (holes++ == 0) first_hole = loops[k][0];
-          break;
-        }
-    if (holes > 0) {
-      L.errors.push_back(file_error(source, "holes", "the sheet has " + std::to_string(holes) + (holes == 1 ? " hole" : " holes") +
-                                                         " (a border loop inside another, through vertex " +
-                                                         std::to_string(first_hole) +
-                                                         "); patterns with holes are not supported"));
-      return L;
-    }
-    L.errors.push_back(file_error(source, "several_borders", "the border has " + std::to_string(loops.size()) +
-                                                         " loops side by side; only a sheet in one piece is supported"));
-    return L;
-  }
+  // Loops nested in others are holes, loops side by side pieces (core/sheet/pieces.h).
+  std::vector<std::vector<Vec2>> polys(loops.size());
+  for (size_t k = 0; k < loops.size(); ++k)
+    for (int v : loops[k]) polys[k].emplace_back(flat_coords[v].x(), flat_coords[v].y());
+  const LoopNesting nesting = nest_loops(polys);
+  const std::vector<int>& outlines = nesting.outlines;
   Scene s;
   s.name = source;
   for (const char* key : {"frame_title", "file_title"})
     if (file.contains(key) && file[key].is_string()) s.name = file[key].get<std::string>();
-  for (int v : loops[0]) {
-    s.pattern.emplace_back(flat_coords[v].x(), flat_coords[v].y());
-    s.contour.push_back(folded >= 0 ? folded_coords[v] : flat_coords[v]);
+  auto loop_of = [&](int k, std::vector<Vec2>& pattern, std::vector<Vec3>& contour) {
+    for (int v : loops[k]) {
+      pattern.emplace_back(flat_coords[v].x(), flat_coords[v].y());
+      contour.push_back(folded >= 0 ? folded_coords[v] : flat_coords[v]);
+    }
+  };
+  for (size_t p = 0; p < outlines.size(); ++p) {
+    Piece piece;
+    loop_of(outlines[p], piece.pattern, piece.contour);
+    for (int k : nesting.holes[p]) {
+      Hole h;
+      loop_of(k, h.pattern, h.contour);
+      piece.holes.push_back(std::move(h));
+    }
+    if (p == 0) {
+      s.pattern = std::move(piece.pattern), s.contour = std::move(piece.contour), s.holes = std::move(piece.holes);
+    } else {
+      s.pieces.push_back(std::move(piece));
+    }
+  }
+  if (!s.holes.empty() || !s.pieces.empty()) {
+    size_t holes = s.holes.size();
+    for (const Piece& p : s.pieces) holes += p.holes.size();
+    L.warnings.push_back({Message::Severity::Warning, "border_loops",
+                          source + ": the border has " + std::to_string(loops.size()) + " loops: " +
+                              std::to_string(outlines.size()) + (outlines.size() == 1 ? " piece" : " pieces") + " and " +
+                              std::to_string(holes) + (holes == 1 ? " hole" : " holes"),
+                          -1});
   }
   if (folded < 0)
     L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": no folded frame; the crease pattern is folded by its crease angles", -1});
   // The file's interior creases are prescribed creases (the FOLD angle: valley positive, degrees),
   // and its folded frame's interior vertices anchors.
   const json* angles = F.contains("edges_foldAngle") && F["edges_foldAngle"].is_array() ? &F["edges_foldAngle"] : nullptr;
-  std::set<int> on_border(loops[0].begin(), loops[0].end()), anchored;
+  std::set<int> on_border, anchored;
+  for (const auto& loop : loops) on_border.insert(loop.begin(), loop.end());
   for (const auto& [u, v, e] : crease_edges) {
     Crease c;
     c.pattern = {Vec2(flat_coords[u].x(), flat_coords[u].y()), Vec2(flat_coords[v].x(), flat_coords[v].y())};

@@ -95,8 +95,35 @@ bool read_point(const json& j, int dim, double* out) {
 
 namespace {
 
+// A list of loops, each {"pattern": [[x, y], ...], "contour": [[x, y, z], ...]} (holes, or pieces'
+// outlines); `field` names them in messages.
+template <class Bad>
+bool read_loops(const json& list, const std::string& field, std::vector<Hole>& out, Bad& bad) {
+  if (!list.is_array()) return bad("\"" + field + "\" must be an array of {\"pattern\", \"contour\"}", -1);
+  for (size_t h = 0; h < list.size(); ++h) {
+    const json& H = list[h];
+    const std::string at = field + "[" + std::to_string(h) + "]";
+    if (!H.is_object() || !H.contains("pattern") || !H["pattern"].is_array() || !H.contains("contour") || !H["contour"].is_array())
+      return bad(at + " must be {\"pattern\": [[x, y], ...], \"contour\": [[x, y, z], ...]}", -1);
+    Hole loop;
+    for (size_t k = 0; k < H["pattern"].size(); ++k) {
+      double v[2];
+      if (!read_point(H["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", -1);
+      loop.pattern.emplace_back(v[0], v[1]);
+    }
+    for (size_t k = 0; k < H["contour"].size(); ++k) {
+      double x[3];
+      if (!read_point(H["contour"][k], 3, x)) return bad(at + ".contour[" + std::to_string(k) + "] must be [x, y, z] numbers", -1);
+      loop.contour.emplace_back(x[0], x[1], x[2]);
+    }
+    out.push_back(std::move(loop));
+  }
+  return true;
+}
+
 // "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...],
 // "holes": [{"pattern": [[x, y], ...], "contour": [[x, y, z], ...]}, ...],
+// "pieces": [{"pattern": ..., "contour": ..., "holes": [...]}, ...] (further sheets),
 // "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...] and
 // "keyframes": [{"time": seconds, "contour": [[x, y, z], ...]}, ...]; the index is named in messages.
 bool read_creases_anchors_keyframes(const json& j, const std::string& source, Scene& s, std::vector<Message>& errors) {
@@ -129,25 +156,16 @@ bool read_creases_anchors_keyframes(const json& j, const std::string& source, Sc
       s.creases.push_back(std::move(crease));
     }
   }
-  if (j.contains("holes")) {
-    if (!j["holes"].is_array()) return bad("\"holes\" must be an array of {\"pattern\", \"contour\"}", -1);
-    for (size_t h = 0; h < j["holes"].size(); ++h) {
-      const json& H = j["holes"][h];
-      const std::string at = "holes[" + std::to_string(h) + "]";
-      if (!H.is_object() || !H.contains("pattern") || !H["pattern"].is_array() || !H.contains("contour") || !H["contour"].is_array())
-        return bad(at + " must be {\"pattern\": [[x, y], ...], \"contour\": [[x, y, z], ...]}", -1);
-      Hole hole;
-      for (size_t k = 0; k < H["pattern"].size(); ++k) {
-        double v[2];
-        if (!read_point(H["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", -1);
-        hole.pattern.emplace_back(v[0], v[1]);
-      }
-      for (size_t k = 0; k < H["contour"].size(); ++k) {
-        double x[3];
-        if (!read_point(H["contour"][k], 3, x)) return bad(at + ".contour[" + std::to_string(k) + "] must be [x, y, z] numbers", -1);
-        hole.contour.emplace_back(x[0], x[1], x[2]);
-      }
-      s.holes.push_back(std::move(hole));
+  if (j.contains("holes") && !read_loops(j["holes"], "holes", s.holes, bad)) return false;
+  if (j.contains("pieces")) {
+    if (!j["pieces"].is_array()) return bad("\"pieces\" must be an array of {\"pattern\", \"contour\", \"holes\"}", -1);
+    std::vector<Hole> outlines;
+    if (!read_loops(j["pieces"], "pieces", outlines, bad)) return false;
+    for (size_t p = 0; p < outlines.size(); ++p) {
+      Piece piece{std::move(outlines[p].pattern), std::move(outlines[p].contour), {}};
+      const json& P = j["pieces"][p];
+      if (P.contains("holes") && !read_loops(P["holes"], "pieces[" + std::to_string(p) + "].holes", piece.holes, bad)) return false;
+      s.pieces.push_back(std::move(piece));
     }
   }
   if (j.contains("anchors")) {
@@ -324,16 +342,38 @@ std::string scene_to_json(const Scene& s) {
     }
     out << "  ],\n";
   }
+  auto loop = [&](const std::vector<Vec2>& P, const std::vector<Vec3>& C, const char* indent) {
+    out << "{\"pattern\": [";
+    for (size_t k = 0; k < P.size(); ++k) out << (k ? ", [" : "[") << P[k].x() << ", " << P[k].y() << "]";
+    out << "],\n" << indent << "\"contour\": [";
+    for (size_t k = 0; k < C.size(); ++k) out << (k ? ", [" : "[") << C[k].x() << ", " << C[k].y() << ", " << C[k].z() << "]";
+    out << "]";
+  };
   if (!s.holes.empty()) {
     out << "  \"holes\": [\n";
     for (size_t h = 0; h < s.holes.size(); ++h) {
-      const Hole& H = s.holes[h];
-      out << "    {\"pattern\": [";
-      for (size_t k = 0; k < H.pattern.size(); ++k) out << (k ? ", [" : "[") << H.pattern[k].x() << ", " << H.pattern[k].y() << "]";
-      out << "],\n     \"contour\": [";
-      for (size_t k = 0; k < H.contour.size(); ++k)
-        out << (k ? ", [" : "[") << H.contour[k].x() << ", " << H.contour[k].y() << ", " << H.contour[k].z() << "]";
-      out << "]}" << (h + 1 < s.holes.size() ? ",\n" : "\n");
+      out << "    ";
+      loop(s.holes[h].pattern, s.holes[h].contour, "     ");
+      out << "}" << (h + 1 < s.holes.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  if (!s.pieces.empty()) {
+    out << "  \"pieces\": [\n";
+    for (size_t p = 0; p < s.pieces.size(); ++p) {
+      const Piece& P = s.pieces[p];
+      out << "    ";
+      loop(P.pattern, P.contour, "     ");
+      if (!P.holes.empty()) {
+        out << ",\n     \"holes\": [";
+        for (size_t h = 0; h < P.holes.size(); ++h) {
+          out << (h ? ",\n       " : "");
+          loop(P.holes[h].pattern, P.holes[h].contour, "        ");
+          out << "}";
+        }
+        out << "]";
+      }
+      out << "}" << (p + 1 < s.pieces.size() ? ",\n" : "\n");
     }
     out << "  ],\n";
   }

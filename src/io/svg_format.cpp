@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
 #include "io/svg_paths.h"
 
@@ -389,37 +390,48 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
   if (!R.read(doc)) return fail(R.code_, R.error_);
   const Border border = chain_border(R.shapes_, vertex_tolerance);
   if (!border.code.empty()) return fail(border.code, border.error);
-  std::vector<Vec2> outline;
-  if (border.loops.size() > 1) {
-    int hole = -1;
-    for (size_t k = 0; k < border.loops.size() && hole < 0; ++k)
-      for (size_t o = 0; o < border.loops.size(); ++o)
-        if (o != k && point_in_polygon(border.loops[o], border.loops[k][0], 0.0) > 0) hole = int(k);
-    if (hole >= 0)
-      return fail("holes", "the black border has a loop inside another (through " + at(border.loops[hole][0]) +
-                               "): patterns with holes are not supported");
-    return fail("several_borders", "the black border has " + std::to_string(border.loops.size()) +
-                                       " loops side by side; only a sheet in one piece is supported");
-  }
-  if (border.loops.size() == 1) {
-    outline = border.loops[0];
-  } else {
+  // Black loops nested in others are holes, loops side by side pieces (core/sheet/pieces.h).
+  std::vector<std::vector<Vec2>> loops = border.loops;
+  if (loops.empty()) {
     // No black stroke: the first closed shape that is not a crease is the outline.
     for (const Shape& s : R.shapes_) {
       if (s.stroked && s.role != StrokeRole::Other) continue;
       for (const Polyline& l : s.lines)
-        if (l.closed && l.points.size() >= 3 && outline.empty()) outline = l.points;
+        if (l.closed && l.points.size() >= 3 && loops.empty()) loops.push_back(l.points);
     }
-    if (outline.empty())
+    if (loops.empty())
       return fail("no_outline", "no black border strokes, and no closed shape (polygon, rect or closed path) to take as the outline");
   }
+  const LoopNesting nesting = nest_loops(loops);
+  // SVG y points down; the pattern's y points up. A flat sheet's contour is its pattern.
+  auto flip = [&](int k, std::vector<Vec2>& pattern, std::vector<Vec3>& contour) {
+    for (const Vec2& p : loops[k]) {
+      pattern.emplace_back(p.x(), -p.y());
+      contour.emplace_back(p.x(), -p.y(), 0.0);
+    }
+  };
   Scene s;
   s.name = source;
-  for (const Vec2& p : outline) {
-    s.pattern.emplace_back(p.x(), -p.y());  // SVG y points down; the pattern's y points up
-    s.contour.emplace_back(p.x(), -p.y(), 0.0);
+  size_t holes = 0;
+  for (size_t p = 0; p < nesting.outlines.size(); ++p) {
+    Piece piece;
+    flip(nesting.outlines[p], piece.pattern, piece.contour);
+    for (int k : nesting.holes[p]) {
+      Hole h;
+      flip(k, h.pattern, h.contour);
+      piece.holes.push_back(std::move(h));
+      ++holes;
+    }
+    if (p == 0) s.pattern = std::move(piece.pattern), s.contour = std::move(piece.contour), s.holes = std::move(piece.holes);
+    else s.pieces.push_back(std::move(piece));
   }
   L.scene = std::move(s);
+  if (loops.size() > 1)
+    L.warnings.push_back({Message::Severity::Warning, "border_loops",
+                          source + ": the black border has " + std::to_string(loops.size()) + " loops: " +
+                              std::to_string(nesting.outlines.size()) + (nesting.outlines.size() == 1 ? " piece" : " pieces") +
+                              " and " + std::to_string(holes) + (holes == 1 ? " hole" : " holes"),
+                          -1});
   L.warnings.push_back({Message::Severity::Warning, "flat_only", source + ": an SVG crease pattern has no 3D positions; it is folded by its crease angles", -1});
   if (border.spurs > 0)
     L.warnings.push_back({Message::Severity::Warning, "border_spur",
@@ -449,19 +461,28 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
     }
   }
   // Crease points within the tolerance of the border lie on it (files round their coordinates).
-  const std::vector<Vec2>& P = L.scene->pattern;
+  std::vector<const std::vector<Vec2>*> border_loops{&L.scene->pattern};
+  for (const Hole& h : L.scene->holes) border_loops.push_back(&h.pattern);
+  for (const Piece& piece : L.scene->pieces) {
+    border_loops.push_back(&piece.pattern);
+    for (const Hole& h : piece.holes) border_loops.push_back(&h.pattern);
+  }
   Eigen::AlignedBox2d box;
-  for (const Vec2& p : P) box.extend(p);
+  for (const auto* P : border_loops)
+    for (const Vec2& p : *P) box.extend(p);
   const double eps = vertex_tolerance * box.diagonal().norm();
   int snapped = 0;
   for (SvgCrease& c : out.creases)
     for (Vec2& p : c.pattern) {
       double best = eps;
       Vec2 onto = p;
-      for (size_t i = 0; i < P.size(); ++i) {
-        double t = 0;
-        const double d = segment_distance(p, P[i], P[(i + 1) % P.size()], &t);
-        if (d <= best && d > 0) best = d, onto = (1 - t) * P[i] + t * P[(i + 1) % P.size()];
+      for (const auto* loop : border_loops) {
+        const std::vector<Vec2>& P = *loop;
+        for (size_t i = 0; i < P.size(); ++i) {
+          double t = 0;
+          const double d = segment_distance(p, P[i], P[(i + 1) % P.size()], &t);
+          if (d <= best && d > 0) best = d, onto = (1 - t) * P[i] + t * P[(i + 1) % P.size()];
+        }
       }
       if (onto != p) p = onto, ++snapped;
     }

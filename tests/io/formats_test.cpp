@@ -239,8 +239,8 @@ TEST(FoldFormat, RejectionsNameTheFieldAndIndex) {
     "edges_assignment": ["B","B","B","B","B","B","B","B"],
     "faces_vertices": [[0,1,2,3],[4,5,6,7]]})");
   L = parse(j);
-  EXPECT_EQ(L.errors[0].code, "several_borders");
-  EXPECT_NE(first_error(L).find("2 loops"), std::string::npos);
+  ASSERT_TRUE(L.ok());  // two pieces (core/sheet/pieces.h)
+  EXPECT_EQ(L.scene->pieces.size(), 1u);
 
   EXPECT_EQ(io::parse_fold("{\"vertices_coords\": [[0,", "t.fold").errors[0].code, "malformed_json");
   EXPECT_EQ(io::parse_fold(std::string(5000, '['), "t.fold").errors[0].code, "too_deep");

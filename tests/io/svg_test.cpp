@@ -164,7 +164,7 @@ TEST(SvgCreasePattern, ABlackRectIsABorderAndAPlainShapeIsAnOutline) {
   EXPECT_EQ(code(parse("<rect/>")), "no_outline");
 }
 
-TEST(SvgCreasePattern, OpenBranchingAndHoledBordersAreRefusedByName) {
+TEST(SvgCreasePattern, OpenAndBranchingBordersAreRefusedByName) {
   io::SvgCreasePattern P = parse(R"(<line id="top" stroke="#000" x1="0" y1="0" x2="4" y2="0"/>
                                     <polyline stroke="#000" points="4,0 4,3 0,3"/>)");
   EXPECT_EQ(code(P), "open_border");
@@ -183,14 +183,37 @@ TEST(SvgCreasePattern, OpenBranchingAndHoledBordersAreRefusedByName) {
   bool spur_said = false;
   for (const Message& m : P.load.warnings) spur_said |= m.code == "border_spur";
   EXPECT_TRUE(spur_said);
-  P = parse(R"(<rect stroke="#000" x="0" y="0" width="4" height="4"/><rect stroke="#000" x="1" y="1" width="1" height="1"/>)");
-  EXPECT_EQ(code(P), "holes");
-  P = parse(R"(<rect stroke="#000" x="0" y="0" width="1" height="1"/><rect stroke="#000" x="3" y="0" width="1" height="1"/>)");
-  EXPECT_EQ(code(P), "several_borders");
   P = parse(R"(<path id="p" stroke="#000" d="M 0 0 L 1 Z"/>)");
   EXPECT_EQ(code(P), "malformed_path");
   EXPECT_NE(text(P).find("<path id=\"p\">"), std::string::npos) << text(P);
   EXPECT_EQ(code(io::parse_svg_crease_pattern("<svg><rect", "t.svg")), "malformed_svg");
+}
+
+TEST(SvgCreasePattern, BlackLoopsInsideOthersAreHolesAndLoopsSideBySidePieces) {
+  // A frame with a hole, and beside it a small square with a square hole holding a smaller square.
+  io::SvgCreasePattern P = parse(R"(<rect stroke="#000" x="0" y="0" width="4" height="4"/><rect stroke="#000" x="1" y="1" width="1" height="1"/>
+      <rect stroke="#000" x="6" y="0" width="3" height="3"/><rect stroke="#000" x="6.5" y="0.5" width="2" height="2"/>
+      <rect stroke="#000" x="7" y="1" width="1" height="1"/>)");
+  ASSERT_TRUE(P.load.ok()) << text(P);
+  const Scene& s = *P.load.scene;
+  EXPECT_EQ(s.pattern.size(), 4u);
+  EXPECT_NEAR(std::abs(signed_area(s.pattern)), 16, 1e-12);  // the largest piece first
+  ASSERT_EQ(s.holes.size(), 1u);
+  EXPECT_NEAR(std::abs(signed_area(s.holes[0].pattern)), 1, 1e-12);
+  ASSERT_EQ(s.pieces.size(), 2u);
+  EXPECT_NEAR(std::abs(signed_area(s.pieces[0].pattern)), 9, 1e-12);
+  ASSERT_EQ(s.pieces[0].holes.size(), 1u);
+  EXPECT_NEAR(std::abs(signed_area(s.pieces[0].holes[0].pattern)), 4, 1e-12);
+  EXPECT_NEAR(std::abs(signed_area(s.pieces[1].pattern)), 1, 1e-12);  // the square in the hole
+  EXPECT_TRUE(s.pieces[1].holes.empty());
+  bool said = false;
+  for (const Message& m : P.load.warnings) said |= m.code == "border_loops" && m.text.find("3 pieces and 2 holes") != std::string::npos;
+  EXPECT_TRUE(said);
+  // Flat, it folds: three pieces, the one in the hole apart from the frame around it.
+  const FoldResult R = fold(s, FoldOptions{});
+  ASSERT_TRUE(R.ok) << (R.errors.empty() ? "" : R.errors[0].text);
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-12);
+  EXPECT_NEAR(R.stats.area_pattern, 16 - 1 + 9 - 4 + 1, 1e-9);
 }
 
 TEST(SvgCreasePattern, PaperfoldsOwnExportRoundTrips) {

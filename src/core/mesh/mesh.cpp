@@ -40,4 +40,25 @@ MeshStats compute_stats(const FoldMesh& M) {
   return S;
 }
 
+void append_mesh(FoldMesh& into, const FoldMesh& piece, int point_offset, int region_offset, int split_offset) {
+  const int vertices = int(into.position.size());
+  into.position.insert(into.position.end(), piece.position.begin(), piece.position.end());
+  into.pattern.insert(into.pattern.end(), piece.pattern.begin(), piece.pattern.end());
+  for (int p : piece.vertex_point) into.vertex_point.push_back(p >= 0 ? p + point_offset : p);
+  for (Tri t : piece.triangles) {
+    for (int& v : t) v += vertices;
+    into.triangles.push_back(t);
+  }
+  for (int r : piece.triangle_region) into.triangle_region.push_back(r >= 0 ? r + region_offset : r);
+  for (EdgeIds e : piece.edges) into.edges.push_back({e[0] + vertices, e[1] + vertices});
+  auto append = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
+  append(into.edge_length, piece.edge_length);
+  append(into.edge_pattern_length, piece.edge_pattern_length);
+  append(into.edge_rel_error, piece.edge_rel_error);
+  append(into.edge_dihedral, piece.edge_dihedral);
+  for (int s : piece.edge_split) into.edge_split.push_back(s >= 0 ? s + split_offset : s);
+  append(into.edge_class, piece.edge_class);
+  append(into.edge_assignment, piece.edge_assignment);
+}
+
 }  // namespace paperfold

@@ -38,6 +38,11 @@ struct MeshStats {
   double area_3d = 0, area_pattern = 0, area_ratio = 1;
 };
 
+// Appends the mesh of a further piece of the sheet after this one's vertices, its tree points,
+// regions and splits numbered from the given offsets (where the piece's tree was appended:
+// core/tree/tree.h, append_piece).
+void append_mesh(FoldMesh& into, const FoldMesh& piece, int point_offset, int region_offset, int split_offset);
+
 // Counts, edge errors and areas of a mesh.
 MeshStats compute_stats(const FoldMesh& mesh);
 

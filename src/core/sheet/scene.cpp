@@ -8,6 +8,7 @@
 
 #include "core/sheet/geometry.h"
 #include "core/sheet/holes.h"
+#include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
 
 namespace paperfold {
@@ -45,8 +46,14 @@ bool same_holes(const std::vector<Hole>& a, const std::vector<Hole>& b) {
                     [](const Hole& x, const Hole& y) { return x.pattern == y.pattern && x.contour == y.contour; });
 }
 
+bool same_pieces(const std::vector<Piece>& a, const std::vector<Piece>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Piece& x, const Piece& y) {
+    return x.pattern == y.pattern && x.contour == y.contour && same_holes(x.holes, y.holes);
+  });
+}
+
 bool same_geometry(const Scene& a, const Scene& b) {
-  return a.pattern == b.pattern && a.contour == b.contour && same_holes(a.holes, b.holes) &&
+  return a.pattern == b.pattern && a.contour == b.contour && same_holes(a.holes, b.holes) && same_pieces(a.pieces, b.pieces) &&
          same_creases(a.creases, b.creases) && same_anchors(a.anchors, b.anchors);
 }
 
@@ -57,6 +64,7 @@ double signed_area(const std::vector<Vec2>& p) {
 }
 
 Validation validate_scene(const Scene& scene, const FoldOptions& options) {
+  if (!scene.pieces.empty()) return validate_pieces(scene, options);
   Validation v;
   const auto& P = scene.pattern;
   const auto& C = scene.contour;

@@ -33,6 +33,14 @@ struct Hole {
   std::vector<Vec3> contour;
 };
 
+// A further piece of the sheet: a sheet of its own beside the first (a file with two sheets side by
+// side), folded on its own; its outline, the 3D placement of every point, and its holes.
+struct Piece {
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> contour;
+  std::vector<Hole> holes;
+};
+
 // A pose of the contour at a time (seconds): an animated scene's keyframe.
 struct Keyframe {
   double time = 0;
@@ -43,6 +51,7 @@ struct Scene {
   std::vector<Vec2> pattern;
   std::vector<Vec3> contour;
   std::vector<Hole> holes;      // optional: inner loops, inside the outline and apart from each other
+  std::vector<Piece> pieces;    // optional: further sheets, apart from this one and each other in the pattern
   std::vector<Crease> creases;  // optional: splits taken first (paper §5)
   std::vector<Anchor> anchors;  // optional: interior points the sheet passes through
   std::vector<Keyframe> keyframes;  // optional: 2 or more, increasing times (`contour` is the pose edited)
@@ -61,7 +70,8 @@ struct Validation {
 // creases or anchors outside the sheet, with too few points or an unknown assignment (index named),
 // keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
 // and point named); holes validated as the outline is, and refused when they leave the sheet, cross
-// or hold one another (the hole named), or come with creases, anchors or keyframes (not folded yet).
+// or hold one another (the hole named), or come with creases, anchors or keyframes (not folded yet);
+// further pieces validated each as a scene of its own (core/sheet/pieces.h).
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance,
 // holes' edges included.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
@@ -71,7 +81,8 @@ bool same_creases(const std::vector<Crease>& a, const std::vector<Crease>& b);
 bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b);
 bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>& b);
 bool same_holes(const std::vector<Hole>& a, const std::vector<Hole>& b);
-// What a fold reads of a scene besides its settings: pattern, contour, holes, creases and anchors.
+bool same_pieces(const std::vector<Piece>& a, const std::vector<Piece>& b);
+// What a fold reads of a scene besides its settings: pattern, contour, holes, pieces, creases and anchors.
 bool same_geometry(const Scene& a, const Scene& b);
 
 // Signed area of the pattern polygon (positive when counter-clockwise).

@@ -1,5 +1,7 @@
 #include "core/tree/tree.h"
 
+#include <algorithm>
+
 namespace paperfold {
 
 const char* to_string(StopReason r) {
@@ -77,10 +79,50 @@ int split_region(SubdivisionTree& T, int r, BorderEnd a, BorderEnd b, const std:
   return split_index;
 }
 
+std::vector<int> tree_roots(const SubdivisionTree& tree) {
+  std::vector<int> roots;
+  if (tree.regions.empty()) return roots;
+  roots.push_back(0);
+  for (const auto& p : tree.pieces) roots.push_back(p.root);
+  return roots;
+}
+
+void append_piece(SubdivisionTree& into, const SubdivisionTree& piece, const std::vector<int>& crease_index) {
+  const int points = int(into.pattern.size()), regions = int(into.regions.size()), splits = int(into.splits.size());
+  auto point = [&](int id) { return id >= 0 ? id + points : id; };
+  auto region = [&](int id) { return id >= 0 ? id + regions : id; };
+  auto split = [&](int id) { return id >= 0 ? id + splits : id; };
+  into.pieces.push_back({regions, points, piece.contour_points});
+  into.pattern.insert(into.pattern.end(), piece.pattern.begin(), piece.pattern.end());
+  into.position.insert(into.position.end(), piece.position.begin(), piece.position.end());
+  for (int s : piece.point_split) into.point_split.push_back(split(s));
+  for (Region R : piece.regions) {
+    for (int& id : R.boundary) id = point(id);
+    R.parent = region(R.parent);
+    R.split = split(R.split);
+    for (int& c : R.children) c = region(c);
+    into.regions.push_back(std::move(R));
+  }
+  for (Split S : piece.splits) {
+    S.region = region(S.region);
+    for (int& id : S.polyline) id = point(id);
+    into.splits.push_back(std::move(S));
+  }
+  into.depth = std::max(into.depth, piece.depth);
+  into.messages.insert(into.messages.end(), piece.messages.begin(), piece.messages.end());
+  for (PrescribedEdge e : piece.prescribed) {
+    e.a = point(e.a), e.b = point(e.b);
+    e.crease = e.crease >= 0 && e.crease < int(crease_index.size()) ? crease_index[e.crease] : -1;
+    into.prescribed.push_back(e);
+  }
+  for (auto b : piece.hole_bridges) into.hole_bridges.push_back({point(b[0]), point(b[1])});
+}
+
 std::vector<int> regions_at_level(const SubdivisionTree& tree, int level) {
   std::vector<int> out;
   if (tree.regions.empty()) return out;
-  std::vector<int> stack{0};
+  std::vector<int> roots = tree_roots(tree);
+  std::vector<int> stack(roots.rbegin(), roots.rend());
   while (!stack.empty()) {
     int r = stack.back();
     stack.pop_back();

@@ -73,7 +73,23 @@ struct SubdivisionTree {
   // Per scene hole: the bridge joining it to the root's loop (a point of the loop, a point of the
   // hole). The root's boundary walks each bridge there and back (core/sheet/holes.h).
   std::vector<std::array<int, 2>> hole_bridges;
+  // A scene of several pieces (core/sheet/pieces.h): the first piece's tree comes first, and each
+  // further piece's follows it, its root region, its first point (its outline's points, then its
+  // holes') and its outline's point count. Empty for one piece.
+  struct Piece {
+    int root = -1, first_point = -1, outline_points = 0;
+  };
+  std::vector<Piece> pieces;
 };
+
+// Appends the tree of a further piece: its points, regions and splits renumbered after this tree's,
+// its messages, prescribed edges (their `crease` mapped through `crease_index`, the whole scene's
+// numbering) and bridges; the piece recorded in `pieces`. `anchor_point` is left to the caller (it
+// is per scene anchor).
+void append_piece(SubdivisionTree& into, const SubdivisionTree& piece, const std::vector<int>& crease_index);
+
+// The root regions: 0, then each further piece's.
+std::vector<int> tree_roots(const SubdivisionTree& tree);
 
 // One end of a fold on a region's boundary: vertex `edge` (t == 0) or the point at share t along
 // boundary edge `edge`.

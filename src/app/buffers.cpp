@@ -208,20 +208,25 @@ void upload_mesh(App& a) {
   // slowest at.
   if (!a.show_error) {
     const auto& T = shown_tree(a);
-    const int n = T.contour_points;
-    std::vector<Vec2> corner;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 d0 = T.pattern[i] - T.pattern[(i + n - 1) % n], d1 = T.pattern[(i + 1) % n] - T.pattern[i];
-      const double c = d0.x() * d1.y() - d0.y() * d1.x();
-      if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(T.pattern[i]);
-    }
-    std::vector<int> outline(corner.size());
-    for (size_t i = 0; i < corner.size(); ++i) outline[i] = int(i);
-    const PlanarMesh P = corner.size() >= 3 ? triangulate_regions(corner, {outline}, {0}, 0, 0) : PlanarMesh{};
-    for (const Tri& t : P.triangles) {
-      for (int k : t) {
-        const vec2 u(float(P.pattern[k].x()), float(P.pattern[k].y()));
-        s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    std::vector<std::array<int, 2>> outlines{{0, T.contour_points}};  // (first point, count) per piece
+    for (const auto& p : T.pieces) outlines.push_back({p.first_point, p.outline_points});
+    for (const auto& [first, n] : outlines) {
+      if (first < 0 || n < 3 || first + n > int(T.pattern.size())) continue;
+      std::vector<Vec2> corner;
+      for (int i = 0; i < n; ++i) {
+        const Vec2 prev = T.pattern[first + (i + n - 1) % n], here = T.pattern[first + i], next = T.pattern[first + (i + 1) % n];
+        const Vec2 d0 = here - prev, d1 = next - here;
+        const double c = d0.x() * d1.y() - d0.y() * d1.x();
+        if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(here);
+      }
+      std::vector<int> outline(corner.size());
+      for (size_t i = 0; i < corner.size(); ++i) outline[i] = int(i);
+      const PlanarMesh P = corner.size() >= 3 ? triangulate_regions(corner, {outline}, {0}, 0, 0) : PlanarMesh{};
+      for (const Tri& t : P.triangles) {
+        for (int k : t) {
+          const vec2 u(float(P.pattern[k].x()), float(P.pattern[k].y()));
+          s2.insert(s2.end(), {u.x, u.y, 0.0f, u.x, u.y, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+        }
       }
     }
   }

@@ -2,6 +2,7 @@
 // shows only the sheet's contact shadow, and pictures drawn multisampled off screen.
 #include "app/studio.h"
 #include "core/mesh/occlusion.h"
+#include "core/sheet/pieces.h"
 
 #include <chrono>
 #include <cmath>
@@ -292,8 +293,7 @@ std::vector<unsigned char> render_presentation(App& a, int w, int h, float scale
   if (split > 0) {
     // The pattern view fitted to its half, without markers.
     const Camera2D kept = a.cam2;
-    Eigen::AlignedBox2d b;
-    for (const Vec2& q : a.scene.pattern) b.extend(q);
+    const Eigen::AlignedBox2d b = pattern_box(a.scene);
     const float half_aspect = float(split) / float(h);
     a.cam2.center = vec2(float(b.center().x()), float(b.center().y()));
     a.cam2.half_height = 0.55f * std::max(float(b.sizes().y()), float(b.sizes().x()) / half_aspect);

@@ -1,6 +1,7 @@
 // The studio's two views: cameras, layout, projection between window pixels and the views, drawing.
 #include "app/studio.h"
 #include "core/sheet/geometry.h"
+#include "core/sheet/pieces.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -54,8 +55,7 @@ mat4 view_proj2(const App& a, float aspect) {
 // view with a small margin. The pattern view fits the pattern's box.
 void frame_all(App& a) {
   frame_sheet(a, a.rect3.w / std::max(1.0f, a.rect3.h), 0.92f);
-  Eigen::AlignedBox2d p;
-  for (const auto& q : a.scene.pattern) p.extend(q);
+  const Eigen::AlignedBox2d p = pattern_box(a.scene);  // every piece
   if (!p.isEmpty()) {
     a.cam2.center = vec2(float(p.center().x()), float(p.center().y()));
     float aspect = a.rect2.w / std::max(1.0f, a.rect2.h);
@@ -209,8 +209,7 @@ void draw_markers(App& a, bool flat, const mat4& vp, int ph, float scale) {
   // Point markers shrink when the sheet is small on screen (zoomed far out), down to a third.
   float extent = 0;  // the sheet's size in this view, pixels
   if (flat) {
-    Eigen::AlignedBox2d b;
-    for (const Vec2& q : a.scene.pattern) b.extend(q);
+    const Eigen::AlignedBox2d b = pattern_box(a.scene);
     extent = float(b.diagonal().norm()) / (2 * a.cam2.half_height) * float(ph) / scale;
   } else {
     extent = float(bounds3(a).diagonal().norm()) / (2 * a.cam3.distance * std::tan(glm::radians(20.0f))) * float(ph) / scale;

@@ -120,6 +120,11 @@ EditCommand diff_command(const std::string& label, const Scene& before, const Sc
     c.holes_before = before.holes;
     c.holes_after = after.holes;
   }
+  if (!same_pieces(before.pieces, after.pieces)) {
+    c.pieces = true;
+    c.pieces_before = before.pieces;
+    c.pieces_after = after.pieces;
+  }
   if (!same_anchors(before.anchors, after.anchors)) {
     c.anchors = true;
     c.anchors_before = before.anchors;
@@ -158,6 +163,7 @@ bool History::undo(Scene& s) {
   const EditCommand& c = commands_[--cursor_];
   if (c.anchors) s.anchors = c.anchors_before;
   if (c.holes) s.holes = c.holes_before;
+  if (c.pieces) s.pieces = c.pieces_before;
   if (c.creases) s.creases = c.creases_before;
   if (c.keyframes) s.keyframes = c.keyframes_before;
   if (c.whole) {
@@ -177,6 +183,7 @@ bool History::redo(Scene& s) {
   const EditCommand& c = commands_[cursor_++];
   if (c.anchors) s.anchors = c.anchors_after;
   if (c.holes) s.holes = c.holes_after;
+  if (c.pieces) s.pieces = c.pieces_after;
   if (c.creases) s.creases = c.creases_after;
   if (c.keyframes) s.keyframes = c.keyframes_after;
   if (c.whole) {

@@ -426,6 +426,7 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   F.scene.anchors.assign(start_.anchors.begin(), start_.anchors.begin() + scene_anchors_);
   for (int k = 0; k < scene_anchors_; ++k) F.scene.anchors[k].position = anchors[k];
   F.scene.holes = start_.holes;
+  F.scene.pieces = start_.pieces;  // further pieces stay where they are: the drag moves the first
   for (size_t h = 0, k = size_t(scene_anchors_); h < F.scene.holes.size(); ++h)
     for (Vec3& x : F.scene.holes[h].contour) x = anchors[k++];
   F.index_of_start.assign(n, -1);

@@ -248,6 +248,32 @@ PYBIND11_MODULE(paperfold, m) {
              }
              s.holes = std::move(out);
            }, "[(pattern (k, 2), contour (k, 3)), ...]: inner loops of the sheet")
+      .def_property("pieces", [](const Scene& s) {
+             py::list out;
+             for (const auto& p : s.pieces) {
+               py::list holes;
+               for (const auto& h : p.holes) holes.append(py::make_tuple(array_of(h.pattern), array_of(h.contour)));
+               out.append(py::make_tuple(array_of(p.pattern), array_of(p.contour), holes));
+             }
+             return out;
+           },
+           [](Scene& s, const py::iterable& pieces) {
+             std::vector<Piece> out;
+             for (const auto& p : pieces) {
+               const auto t = p.cast<py::tuple>();
+               if (t.size() != 2 && t.size() != 3)
+                 raise_error("bad_piece", "a piece is (pattern (n, 2), contour (n, 3)[, holes])");
+               Piece piece{points2(t[0], "piece pattern"), points3(t[1], "piece contour"), {}};
+               if (t.size() == 3)
+                 for (const auto& h : t[2].cast<py::iterable>()) {
+                   const auto pair = h.cast<py::tuple>();
+                   if (pair.size() != 2) raise_error("bad_hole", "a hole is (pattern (k, 2), contour (k, 3))");
+                   piece.holes.push_back({points2(pair[0], "hole pattern"), points3(pair[1], "hole contour")});
+                 }
+               out.push_back(std::move(piece));
+             }
+             s.pieces = std::move(out);
+           }, "[(pattern (n, 2), contour (n, 3), [holes]), ...]: further sheets beside this one, each folded on its own")
       .def_property_readonly("creases", &creases_of, "[{'pattern': (k, 2), 'assignment': 'M'|'V'|'F'|'U', 'angle': degrees or nan}]")
       .def_property_readonly("anchors", &anchors_of, "[{'pattern': (u, v), 'position': (x, y, z)}]")
       .def_property("keyframes", [](const Scene& s) {
@@ -269,7 +295,8 @@ PYBIND11_MODULE(paperfold, m) {
            }, py::arg("path"), "Writes the scene as .json.")
       .def("__repr__", [](const Scene& s) {
         return "<paperfold.Scene '" + s.name + "': " + std::to_string(s.pattern.size()) + " points, " +
-               std::to_string(s.holes.size()) + " holes, " + std::to_string(s.creases.size()) + " creases, " +
+               std::to_string(s.holes.size()) + " holes, " + std::to_string(s.pieces.size()) + " more pieces, " +
+               std::to_string(s.creases.size()) + " creases, " +
                std::to_string(s.anchors.size()) + " anchors>";
       });
 

@@ -81,6 +81,40 @@ TEST(FoldFormat, RoundTripGivesTheSamePatternAndContour) {
   }
 }
 
+TEST(FoldFormat, TwoSheetsRoundTripAsPiecesAndFoldToTheirFoldedFrame) {
+  // Two sheets side by side, each with its crease, flat and folded: a folded frame of two pieces.
+  const std::string file = R"({"file_spec": 1.1, "frame_classes": ["creasePattern"],
+    "vertices_coords": [[0,0],[1,0],[1,1],[0,1],[0.5,0],[0.5,1],  [2,0],[3,0],[3,1],[2,1],[2,0.5],[3,0.5]],
+    "edges_vertices": [[0,4],[4,1],[1,2],[2,5],[5,3],[3,0],[4,5],  [6,7],[7,11],[11,8],[8,9],[9,10],[10,6],[10,11]],
+    "edges_assignment": ["B","B","B","B","B","B","V",  "B","B","B","B","B","B","M"],
+    "edges_foldAngle": [0,0,0,0,0,0,90,  0,0,0,0,0,0,-60],
+    "faces_vertices": [[0,4,5,3],[4,1,2,5],[6,7,11,10],[10,11,8,9]],
+    "file_frames": [{"frame_classes": ["foldedForm"], "frame_parent": 0, "frame_inherit": true,
+      "vertices_coords": [[0,0,0],[0.5,0,0.5],[0.5,1,0.5],[0,1,0],[0.5,0,0],[0.5,1,0],
+                          [2,0,0],[3,0,0],[3,0.75,-0.4330127018922193],[2,0.75,-0.4330127018922193],[2,0.5,0],[3,0.5,0]]}]})";
+  io::FoldForm form;
+  io::SceneLoad L = io::parse_fold(file, "two.fold", &form);
+  ASSERT_TRUE(L.ok()) << first_error(L);
+  ASSERT_EQ(L.scene->pieces.size(), 1u);
+  EXPECT_EQ(L.scene->creases.size(), 2u);
+  FoldResult R = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_EQ(R.prescribed_creases, 2);
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+  // Every vertex where the file's folded frame has it.
+  for (size_t v = 0; v < R.mesh.pattern.size(); ++v)
+    for (size_t w = 0; w < form.flat.size(); ++w)
+      if ((R.mesh.pattern[v] - form.flat[w]).norm() < 1e-12) EXPECT_LT((R.mesh.position[v] - form.folded[w]).norm(), 1e-9) << v;
+  // Its export holds both sheets, and reads back as two pieces with the same positions.
+  io::SceneLoad back = io::parse_fold(io::mesh_to_fold(R.mesh, R.tree, "two"), "two.fold");
+  ASSERT_TRUE(back.ok()) << first_error(back);
+  EXPECT_EQ(back.scene->pieces.size(), 1u);
+  FoldResult again = fold(*back.scene, FoldOptions{});
+  ASSERT_TRUE(again.ok);
+  EXPECT_NEAR(again.stats.area_3d, R.stats.area_3d, 1e-9);
+  EXPECT_LT(again.stats.max_rel_edge_error, 1e-9);
+}
+
 TEST(FoldFormat, ExportHasAssignmentsAnglesFacesAndAFoldedFrame) {
   FoldResult R = folded("accordion", 60);
   auto j = nlohmann::json::parse(io::mesh_to_fold(R.mesh, R.tree, "acc"));

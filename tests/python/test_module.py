@@ -353,3 +353,22 @@ def test_holes_are_read_folded_saved_and_set_as_the_cli_does(tmp_path):
     square.holes = [([[0.3, 0.3], [1.7, 0.3], [0.5, 0.7]], [[0.3, 0.3, 0], [1.7, 0.3, 0], [0.5, 0.7, 0]])]
     with pytest.raises(paperfold.Error, match=r"\[hole_outside\]"):
         paperfold.fold_scene(square)
+
+
+def test_pieces_are_set_folded_saved_and_read_as_the_cli_does(tmp_path):
+    # Two unit squares side by side, the second stood up: one scene of two pieces.
+    square = paperfold.Scene([[0, 0], [1, 0], [1, 1], [0, 1]], [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    square.pieces = [([[2, 0], [3, 0], [3, 1], [2, 1]], [[2, 0, 0], [3, 0, 0], [3, 0, 1], [2, 0, 1]])]
+    assert len(square.pieces) == 1 and square.pieces[0][2] == []
+    folded = paperfold.fold_scene(square)
+    assert folded.report["triangles"] == 4
+    assert folded.report["max_rel_edge_error"] < 1e-12
+    path = str(tmp_path / "two.json")
+    square.save(path)
+    again = paperfold.load(path)
+    np.testing.assert_array_equal(again.pieces[0][1], square.pieces[0][1])
+    same_values(paperfold.fold_scene(again).report, cli_report(path))
+    # Pieces that overlap are refused with the CLI's code.
+    square.pieces = [([[0.5, 0], [1.5, 0], [1.5, 1], [0.5, 1]], [[0.5, 0, 0], [1.5, 0, 0], [1.5, 1, 0], [0.5, 1, 0]])]
+    with pytest.raises(paperfold.Error, match=r"\[pieces_overlap\]"):
+        paperfold.fold_scene(square)

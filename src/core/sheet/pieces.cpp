@@ -51,6 +51,12 @@ bool on_piece(const Scene& s, const Vec2& p, double tol) {
 
 }  // namespace
 
+Eigen::AlignedBox2d pattern_box(const Scene& scene) {
+  Eigen::AlignedBox2d b = box_of(scene.pattern);
+  for (const Piece& p : scene.pieces) b.extend(box_of(p.pattern));
+  return b;
+}
+
 std::string piece_prefix(int k) { return k == 0 ? std::string() : "pieces[" + std::to_string(k - 1) + "]: "; }
 
 PieceScenes split_pieces(const Scene& scene) {

@@ -2,6 +2,7 @@
 // The scene's own outline is the first piece and `Scene::pieces` the others; a crease or anchor
 // belongs to the piece that holds it. Pure geometry, no CGAL.
 #pragma once
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct PieceScenes {
   std::vector<std::vector<int>> creases, anchors;
 };
 PieceScenes split_pieces(const Scene& scene);
+
+// The box of every piece's outline in the pattern.
+Eigen::AlignedBox2d pattern_box(const Scene& scene);
 
 // How a message names piece k: "" for the first (the scene's own outline), "pieces[k-1]: " after.
 std::string piece_prefix(int k);

@@ -1,5 +1,7 @@
 #include "editor/editor.h"
 
+#include "core/sheet/cuts.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -85,7 +87,11 @@ std::vector<int> mismatched_edges(const Scene& s, double tolerance) {
   std::vector<int> out;
   const size_t n = s.pattern.size();
   if (s.contour.size() != n) return out;
+  std::vector<char> mouth(n, 0);  // an edge a cut opens on is two pieces, with the lips between
+  for (const CutPoints& c : cut_points(s))
+    if (c.mouth_edge >= 0) mouth[c.mouth_edge] = 1;
   for (size_t i = 0; i < n; ++i) {
+    if (mouth[i]) continue;
     size_t j = (i + 1) % n;
     double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
     if (l2 > 0 && std::abs(l3 - l2) > tolerance * l2) out.push_back(int(i));
@@ -119,6 +125,11 @@ EditCommand diff_command(const std::string& label, const Scene& before, const Sc
     c.holes = true;
     c.holes_before = before.holes;
     c.holes_after = after.holes;
+  }
+  if (!same_cuts(before.cuts, after.cuts)) {
+    c.cuts = true;
+    c.cuts_before = before.cuts;
+    c.cuts_after = after.cuts;
   }
   if (!same_pieces(before.pieces, after.pieces)) {
     c.pieces = true;
@@ -164,6 +175,7 @@ bool History::undo(Scene& s) {
   if (c.anchors) s.anchors = c.anchors_before;
   if (c.holes) s.holes = c.holes_before;
   if (c.pieces) s.pieces = c.pieces_before;
+  if (c.cuts) s.cuts = c.cuts_before;
   if (c.creases) s.creases = c.creases_before;
   if (c.keyframes) s.keyframes = c.keyframes_before;
   if (c.whole) {
@@ -184,6 +196,7 @@ bool History::redo(Scene& s) {
   if (c.anchors) s.anchors = c.anchors_after;
   if (c.holes) s.holes = c.holes_after;
   if (c.pieces) s.pieces = c.pieces_after;
+  if (c.cuts) s.cuts = c.cuts_after;
   if (c.creases) s.creases = c.creases_after;
   if (c.keyframes) s.keyframes = c.keyframes_after;
   if (c.whole) {

@@ -52,13 +52,15 @@ struct EditCommand {
   std::vector<Anchor> anchors_before, anchors_after;
   bool holes = false;  // the holes' contours changed (they turn with a paper drag)
   std::vector<Hole> holes_before, holes_after;
+  bool cuts = false;  // the cuts' lips changed (they turn with a paper drag)
+  std::vector<Cut> cuts_before, cuts_after;
   bool pieces = false;  // the further pieces changed (a file's, opened over this scene)
   std::vector<Piece> pieces_before, pieces_after;
   bool creases = false;  // the scene's creases changed (a crease drag's frame has the sheet's own)
   std::vector<Crease> creases_before, creases_after;
   bool keyframes = false;  // a key was set, replaced or deleted
   std::vector<Keyframe> keyframes_before, keyframes_after;
-  bool empty() const { return !whole && ids.empty() && !anchors && !holes && !pieces && !creases && !keyframes; }
+  bool empty() const { return !whole && ids.empty() && !anchors && !holes && !cuts && !pieces && !creases && !keyframes; }
 };
 
 // Builds the command that turns `before` into `after` (points that differ only, or whole lists when the

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/fold.h"
+#include "core/sheet/cuts.h"
 #include "core/sheet/geometry.h"
 #include "core/sheet/polygon.h"
 #include "editor/paper_drag.h"
@@ -14,7 +15,19 @@ ContourValidity contour_validity(const Scene& s) {
   ContourValidity v;
   const int n = int(s.pattern.size());
   if (int(s.contour.size()) != n) return v;
+  // A cut's lips part: an outline edge it opens on is not one straight piece, and a chord across a
+  // cut is longer on the sheet than its straight length (round the tip). Both are left out here.
+  std::vector<char> mouth(n, 0);
+  for (const CutPoints& c : cut_points(s))
+    if (c.mouth_edge >= 0) mouth[c.mouth_edge] = 1;
+  const auto across_a_cut = [&](const Vec2& a, const Vec2& b) {
+    for (const Cut& c : s.cuts)
+      for (size_t k = 0; k + 1 < c.pattern.size(); ++k)
+        if (segments_intersect(a, b, c.pattern[k], c.pattern[k + 1], 0.0)) return true;
+    return false;
+  };
   for (int i = 0; i < n; ++i) {
+    if (mouth[i]) continue;
     const int j = (i + 1) % n;
     const double l2 = (s.pattern[j] - s.pattern[i]).norm(), l3 = (s.contour[j] - s.contour[i]).norm();
     if (l2 > 0) v.max_edge_error = std::max(v.max_edge_error, std::abs(l3 - l2) / l2);
@@ -29,6 +42,9 @@ ContourValidity contour_validity(const Scene& s) {
       if (straight <= 0) continue;
       const double l3 = (s.contour[j] - s.contour[i]).norm();
       if ((l3 - straight) / straight <= v.max_chord_stretch) continue;
+      if (!s.cuts.empty() && ((j == i + 1 && mouth[i]) || (i == 0 && j == n - 1 && mouth[n - 1]) ||
+                              across_a_cut(s.pattern[i], s.pattern[j])))
+        continue;
       const double l2 = on_sheet.between_vertices(i, j);
       const double r = (l3 - l2) / l2;
       if (r > v.max_chord_stretch) {
@@ -49,6 +65,10 @@ MakeValidResult make_valid(const Scene& scene) {
   const Validation check = validate_scene(scene, scene.settings);
   if (!check.ok()) {
     out.errors = check.errors;
+    return out;
+  }
+  if (!scene.cuts.empty()) {  // its hinges and distances are the outline's alone
+    out.errors.push_back({Message::Severity::Error, "cuts_unsupported", "make valid does not move sheets with cuts yet", -1});
     return out;
   }
   double stretch = 0, shrink = 0;

@@ -74,6 +74,16 @@ PaperDrag::PaperDrag(const Scene& start, const SubdivisionTree* tree, std::vecto
   scene_anchors_ = int(start_.anchors.size());
   for (const Hole& h : start_.holes)
     for (size_t k = 0; k < h.pattern.size(); ++k) start_.anchors.push_back({h.pattern[k], h.contour[k]});
+  // So are a cut's lips (each lip point just off the cut on its own side, so that it turns with the
+  // piece on that side).
+  for (const Cut& c : start_.cuts)
+    for (const auto* lip : {&c.left, &c.right})
+      for (size_t k = 0; k < c.pattern.size(); ++k) {
+        const size_t a = k + 1 < c.pattern.size() ? k : k - 1;
+        const Vec2 d = (c.pattern[a + 1] - c.pattern[a]).normalized();
+        const Vec2 off = (lip == &c.left ? 1e-6 : -1e-6) * diag_ * Vec2(-d.y(), d.x());
+        start_.anchors.push_back({c.pattern[k] + off, (*lip)[k]});
+      }
   rebuild();
 }
 
@@ -427,8 +437,13 @@ PaperFrame PaperDrag::solve_targets(const std::vector<Vec3>& targets) {
   for (int k = 0; k < scene_anchors_; ++k) F.scene.anchors[k].position = anchors[k];
   F.scene.holes = start_.holes;
   F.scene.pieces = start_.pieces;  // further pieces stay where they are: the drag moves the first
-  for (size_t h = 0, k = size_t(scene_anchors_); h < F.scene.holes.size(); ++h)
-    for (Vec3& x : F.scene.holes[h].contour) x = anchors[k++];
+  size_t next = size_t(scene_anchors_);
+  for (size_t h = 0; h < F.scene.holes.size(); ++h)
+    for (Vec3& x : F.scene.holes[h].contour) x = anchors[next++];
+  F.scene.cuts = start_.cuts;
+  for (Cut& c : F.scene.cuts)
+    for (auto* lip : {&c.left, &c.right})
+      for (Vec3& x : *lip) x = anchors[next++];
   F.index_of_start.assign(n, -1);
   for (size_t p = 0; p < border_.size(); ++p) {
     if (!keep[p]) continue;

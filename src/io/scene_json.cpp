@@ -123,6 +123,7 @@ bool read_loops(const json& list, const std::string& field, std::vector<Hole>& o
 
 // "creases": [{"pattern": [[x, y], ...], "assignment": "M"|"V"|"F"|"U", "angle": degrees}, ...],
 // "holes": [{"pattern": [[x, y], ...], "contour": [[x, y, z], ...]}, ...],
+// "cuts": [{"pattern": [[x, y], ...], "left": [[x, y, z], ...], "right": [[x, y, z], ...]}, ...],
 // "pieces": [{"pattern": ..., "contour": ..., "holes": [...]}, ...] (further sheets),
 // "anchors": [{"pattern": [x, y], "position": [x, y, z]}, ...] and
 // "keyframes": [{"time": seconds, "contour": [[x, y, z], ...]}, ...]; the index is named in messages.
@@ -157,6 +158,30 @@ bool read_creases_anchors_keyframes(const json& j, const std::string& source, Sc
     }
   }
   if (j.contains("holes") && !read_loops(j["holes"], "holes", s.holes, bad)) return false;
+  if (j.contains("cuts")) {
+    if (!j["cuts"].is_array()) return bad("\"cuts\" must be an array of {\"pattern\", \"left\", \"right\"}", -1);
+    for (size_t c = 0; c < j["cuts"].size(); ++c) {
+      const json& K = j["cuts"][c];
+      const std::string at = "cuts[" + std::to_string(c) + "]";
+      if (!K.is_object() || !K.contains("pattern") || !K["pattern"].is_array() || !K.contains("left") || !K["left"].is_array() ||
+          !K.contains("right") || !K["right"].is_array())
+        return bad(at + " must be {\"pattern\": [[x, y], ...], \"left\": [[x, y, z], ...], \"right\": [[x, y, z], ...]}", -1);
+      Cut cut;
+      for (size_t k = 0; k < K["pattern"].size(); ++k) {
+        double v[2];
+        if (!read_point(K["pattern"][k], 2, v)) return bad(at + ".pattern[" + std::to_string(k) + "] must be [x, y] numbers", -1);
+        cut.pattern.emplace_back(v[0], v[1]);
+      }
+      for (const char* side : {"left", "right"})
+        for (size_t k = 0; k < K[side].size(); ++k) {
+          double x[3];
+          if (!read_point(K[side][k], 3, x))
+            return bad(at + "." + side + "[" + std::to_string(k) + "] must be [x, y, z] numbers", -1);
+          (side[0] == 'l' ? cut.left : cut.right).emplace_back(x[0], x[1], x[2]);
+        }
+      s.cuts.push_back(std::move(cut));
+    }
+  }
   if (j.contains("pieces")) {
     if (!j["pieces"].is_array()) return bad("\"pieces\" must be an array of {\"pattern\", \"contour\", \"holes\"}", -1);
     std::vector<Hole> outlines;
@@ -355,6 +380,21 @@ std::string scene_to_json(const Scene& s) {
       out << "    ";
       loop(s.holes[h].pattern, s.holes[h].contour, "     ");
       out << "}" << (h + 1 < s.holes.size() ? ",\n" : "\n");
+    }
+    out << "  ],\n";
+  }
+  if (!s.cuts.empty()) {
+    out << "  \"cuts\": [\n";
+    for (size_t c = 0; c < s.cuts.size(); ++c) {
+      const Cut& K = s.cuts[c];
+      out << "    {\"pattern\": [";
+      for (size_t k = 0; k < K.pattern.size(); ++k) out << (k ? ", [" : "[") << K.pattern[k].x() << ", " << K.pattern[k].y() << "]";
+      for (const auto* lip : {&K.left, &K.right}) {
+        out << "],\n     \"" << (lip == &K.left ? "left" : "right") << "\": [";
+        for (size_t k = 0; k < lip->size(); ++k)
+          out << (k ? ", [" : "[") << (*lip)[k].x() << ", " << (*lip)[k].y() << ", " << (*lip)[k].z() << "]";
+      }
+      out << "]}" << (c + 1 < s.cuts.size() ? ",\n" : "\n");
     }
     out << "  ],\n";
   }

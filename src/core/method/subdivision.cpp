@@ -12,6 +12,8 @@
 #include "core/method/bent_fold.h"
 #include "core/method/curved_crease.h"
 #include "core/method/curved_fold.h"
+#include "core/method/cut_tips.h"
+#include "core/sheet/cuts.h"
 #include "core/sheet/geometry.h"
 #include "core/sheet/holes.h"
 #include "core/sheet/polygon.h"
@@ -49,7 +51,25 @@ class Builder {
     T_.contour_points = n;
     if (o.sharp_creases) kink_ = border_kinks(scene.pattern, scene.contour, o.sharp_crease_kink_angle);
     Region root;
-    if (scene.holes.empty()) {
+    if (!scene.cuts.empty()) {  // the cuts walked into the outline or joined as holes (core/sheet/cuts.h)
+      const CutLoops C = cut_loops(scene);
+      std::vector<std::vector<int>> inner;
+      for (int k = 0, first = n; k < int(scene.holes.size()); first += int(scene.holes[k].pattern.size()), ++k) {
+        std::vector<int> ids(scene.holes[k].pattern.size());
+        for (size_t i = 0; i < ids.size(); ++i) ids[i] = first + int(i);
+        if (signed_area(scene.holes[k].pattern) > 0) std::reverse(ids.begin(), ids.end());
+        inner.push_back(std::move(ids));
+      }
+      std::vector<char> at_tip(inner.size(), 0);
+      inner.insert(inner.end(), C.inner.begin(), C.inner.end());
+      at_tip.resize(inner.size(), 1);
+      JoinedBorder J = join_loops(T_.pattern, T_.position, C.outline, inner, at_tip, o.length_tolerance);
+      root.boundary = std::move(J.loop);
+      root.on_contour = std::move(J.on_contour);
+      J.bridges.resize(scene.holes.size());
+      T_.hole_bridges = std::move(J.bridges);
+      cut_tips_ = C.tips;
+    } else if (scene.holes.empty()) {
       root.boundary.resize(n);
       for (int i = 0; i < n; ++i) root.boundary[i] = i;
       if (signed_area(scene.pattern) < 0) std::reverse(root.boundary.begin(), root.boundary.end());
@@ -73,7 +93,9 @@ class Builder {
 
   SubdivisionTree run() {
     // Prescribed creases and anchors first; the recursion goes on from the regions they leave.
-    const std::vector<int> start = opt_.ignore_creases ? std::vector<int>{0} : apply_prescribed(T_, scene_, opt_);
+    const std::vector<int> start = !cut_tips_.empty()     ? split_cut_tips(T_, cut_tips_, opt_.length_tolerance)
+                                   : opt_.ignore_creases ? std::vector<int>{0}
+                                                         : apply_prescribed(T_, scene_, opt_);
     std::deque<int> queue(start.begin(), start.end());  // breadth first: the split budget is spent level by level
     while (!queue.empty()) {
       int r = queue.front();
@@ -114,6 +136,7 @@ class Builder {
   mutable std::vector<int> refused_by_;  // per boundary vertex: the edges that refused its last chords
   std::vector<double> kink_;       // per contour point: where a crease meets the outline (border_kinks)
   std::vector<char> sharp_split_;  // per split: made by sharp_crease (its sides try only the kinks)
+  std::vector<int> cut_tips_;      // the cuts' tips, split first (core/method/cut_tips.h)
 
   void load(const Region& R) {
     const int m = int(R.boundary.size());

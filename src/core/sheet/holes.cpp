@@ -7,6 +7,7 @@
 #include <queue>
 #include <sstream>
 
+#include "core/sheet/cuts.h"
 #include "core/sheet/geometry.h"
 #include "core/sheet/polygon.h"
 
@@ -43,12 +44,22 @@ std::array<int, 2> first_meeting(const std::vector<Vec2>& a, const std::vector<V
 std::vector<Vec2> all_pattern_points(const Scene& scene) {
   std::vector<Vec2> out = scene.pattern;
   for (const Hole& h : scene.holes) out.insert(out.end(), h.pattern.begin(), h.pattern.end());
+  const std::vector<CutPoints> cuts = cut_points(scene);
+  for (size_t c = 0; c < cuts.size(); ++c)
+    for (const auto* lip : {&cuts[c].left, &cuts[c].right})
+      for (size_t i = 0; i < lip->size(); ++i)
+        if ((*lip)[i] >= int(out.size())) out.push_back(scene.cuts[c].pattern[i]);
   return out;
 }
 
 std::vector<Vec3> all_contour_points(const Scene& scene) {
   std::vector<Vec3> out = scene.contour;
   for (const Hole& h : scene.holes) out.insert(out.end(), h.contour.begin(), h.contour.end());
+  const std::vector<CutPoints> cuts = cut_points(scene);
+  for (size_t c = 0; c < cuts.size(); ++c)
+    for (const auto* lip : {&cuts[c].left, &cuts[c].right})
+      for (size_t i = 0; i < lip->size(); ++i)
+        if ((*lip)[i] >= int(out.size())) out.push_back((lip == &cuts[c].left ? scene.cuts[c].left : scene.cuts[c].right)[i]);
   return out;
 }
 
@@ -147,8 +158,10 @@ std::vector<Vec2> points_of(const std::vector<Vec2>& pattern, const std::vector<
 // keeps its length; then the shortest of all. {-1, -1} when holes not joined yet block every bridge.
 std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position,
                                const std::vector<int>& loop, const std::vector<int>& H,
-                               const std::vector<std::vector<Vec2>>& others, double length_tolerance, double tol) {
+                               const std::vector<std::vector<Vec2>>& others, double length_tolerance, double tol,
+                               bool first_only) {
   const std::vector<Vec2> loop2 = points_of(pattern, loop);
+  const int hole_ends = first_only ? 1 : int(H.size());  // the hole points a bridge may end at
   const BorderIndex index(loop2);
   const int m = int(loop.size());
   Eigen::AlignedBox2d hole_box;
@@ -186,7 +199,7 @@ std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vect
     std::vector<Candidate> all;
     all.reserve(first * H.size());
     for (size_t q = 0; q < first; ++q)
-      for (int b = 0, a = near[q].second; b < int(H.size()); ++b) {
+      for (int b = 0, a = near[q].second; b < hole_ends; ++b) {
         const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
         if (l2 > tol) all.push_back({keeps_length(a, b, l2) ? 0 : 1, l2, a, b});
       }
@@ -201,7 +214,7 @@ std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vect
   }
   // 2. From each hole point in turn, the shortest bridge to any loop point that keeps its length
   // (a ruling through the hole often ends far along the outline).
-  for (int b = 0; b < int(H.size()); ++b) {
+  for (int b = 0; b < hole_ends; ++b) {
     std::vector<std::pair<double, int>> exact;
     for (int a = 0; a < m; ++a) {
       const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
@@ -215,7 +228,7 @@ std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vect
   // 3. The shortest of all.
   std::vector<Candidate> all;
   for (int a = 0; a < m; ++a)
-    for (int b = 0; b < int(H.size()); ++b) {
+    for (int b = 0; b < hole_ends; ++b) {
       const double l2 = (pattern[loop[a]] - pattern[H[b]]).norm();
       if (l2 > tol) all.push_back({0, l2, a, b});
     }
@@ -229,10 +242,9 @@ std::array<int, 2> find_bridge(const std::vector<Vec2>& pattern, const std::vect
 
 JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int outline_points,
                         const std::vector<int>& hole_points, double length_tolerance) {
-  JoinedBorder J;
-  for (int i = 0; i < outline_points; ++i) J.loop.push_back(i);
-  if (signed_area(points_of(pattern, J.loop)) < 0) std::reverse(J.loop.begin(), J.loop.end());
-  J.on_contour.assign(J.loop.size(), 1);
+  std::vector<int> outer;
+  for (int i = 0; i < outline_points; ++i) outer.push_back(i);
+  if (signed_area(points_of(pattern, outer)) < 0) std::reverse(outer.begin(), outer.end());
   // The holes' loops, clockwise.
   std::vector<std::vector<int>> holes;
   for (int k = 0, first = outline_points; k < int(hole_points.size()); first += hole_points[k], ++k) {
@@ -241,6 +253,15 @@ JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3
     if (signed_area(points_of(pattern, ids)) > 0) std::reverse(ids.begin(), ids.end());
     holes.push_back(std::move(ids));
   }
+  return join_loops(pattern, position, outer, holes, std::vector<char>(holes.size(), 0), length_tolerance);
+}
+
+JoinedBorder join_loops(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, const std::vector<int>& outer,
+                        const std::vector<std::vector<int>>& holes, const std::vector<char>& first_only,
+                        double length_tolerance) {
+  JoinedBorder J;
+  J.loop = outer;
+  J.on_contour.assign(J.loop.size(), 1);
   Eigen::AlignedBox2d box;
   for (const Vec2& p : pattern) box.extend(p);
   const double tol = 1e-9 * box.diagonal().norm();
@@ -257,7 +278,7 @@ JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3
       std::vector<std::vector<Vec2>> others;
       for (size_t l = 0; l < holes.size(); ++l)
         if (!joined[l]) others.push_back(points_of(pattern, holes[l]));
-      const auto [at, v] = find_bridge(pattern, position, J.loop, H, others, length_tolerance, tol);
+      const auto [at, v] = find_bridge(pattern, position, J.loop, H, others, length_tolerance, tol, first_only[k] != 0);
       if (at < 0) continue;
       // Splice: ..., loop[at], H[v], H[v + 1], ..., H[v - 1], H[v], loop[at], loop[at + 1], ...
       std::vector<int> loop(J.loop.begin(), J.loop.begin() + at + 1);

@@ -31,8 +31,14 @@ struct JoinedBorder {
 };
 JoinedBorder join_holes(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, int outline_points,
                         const std::vector<int>& hole_points, double length_tolerance);
+// The same from loops of point ids: the outer one counter-clockwise, the holes with the sheet on
+// their left; a hole with `first_only` set is bridged at its first point (a cut's tip).
+JoinedBorder join_loops(const std::vector<Vec2>& pattern, const std::vector<Vec3>& position, const std::vector<int>& outer,
+                        const std::vector<std::vector<int>>& holes, const std::vector<char>& first_only,
+                        double length_tolerance);
 
-// The scene's points as the tree numbers them: the outline's, then each hole's.
+// The scene's points as the tree numbers them: the outline's, then each hole's, then each cut's
+// (core/sheet/cuts.h).
 std::vector<Vec2> all_pattern_points(const Scene& scene);
 std::vector<Vec3> all_contour_points(const Scene& scene);
 

@@ -1,12 +1,14 @@
 #include "core/sheet/scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <cstring>
 #include <sstream>
 
 #include "core/sheet/geometry.h"
+#include "core/sheet/cuts.h"
 #include "core/sheet/holes.h"
 #include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
@@ -52,8 +54,15 @@ bool same_pieces(const std::vector<Piece>& a, const std::vector<Piece>& b) {
   });
 }
 
+bool same_cuts(const std::vector<Cut>& a, const std::vector<Cut>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Cut& x, const Cut& y) {
+    return x.pattern == y.pattern && x.left == y.left && x.right == y.right;
+  });
+}
+
 bool same_geometry(const Scene& a, const Scene& b) {
   return a.pattern == b.pattern && a.contour == b.contour && same_holes(a.holes, b.holes) && same_pieces(a.pieces, b.pieces) &&
+         same_cuts(a.cuts, b.cuts) &&
          same_creases(a.creases, b.creases) && same_anchors(a.anchors, b.anchors);
 }
 
@@ -74,8 +83,9 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
                                                    " points; at least 3 are needed"));
     return v;
   }
-  size_t total = P.size();  // the holes' points count as the outline's do
+  size_t total = P.size();  // the holes' and the cuts' points count as the outline's do
   for (const Hole& h : scene.holes) total += h.pattern.size();
+  for (const Cut& c : scene.cuts) total += 2 * c.pattern.size();
   if (total > size_t(options.max_points)) {
     v.errors.push_back(error("too_many_points", (scene.holes.empty() ? "the pattern has " : "the outline and holes have ") +
                                                     std::to_string(total) + " points; at most " +
@@ -272,18 +282,41 @@ Validation validate_scene(const Scene& scene, const FoldOptions& options) {
   std::vector<std::pair<double, std::string>> hole_stretched;
   validate_holes(scene, diag, options.stretch_tolerance, v, hole_stretched);
   if (!v.ok()) return v;
+  validate_cuts(scene, diag, options.stretch_tolerance, v, hole_stretched);
+  if (!v.ok()) return v;
   struct Stretched {
     double ratio;
     std::string edge;  // "i-j", or "holes[k] edge i-j"
     int index;         // the outline's edge, or -1
   };
   std::vector<Stretched> stretched;
+  // An outline edge with a cut's mouth on it is two pieces, each ending at one of the lips.
+  std::vector<std::vector<std::pair<double, std::array<Vec3, 2>>>> mouths(n);  // per edge: (share, lips)
+  {
+    const std::vector<CutPoints> cuts = cut_points(scene);
+    for (size_t c = 0; c < cuts.size(); ++c)
+      if (cuts[c].mouth_edge >= 0)
+        mouths[cuts[c].mouth_edge].push_back({cuts[c].mouth_t, {scene.cuts[c].left[0], scene.cuts[c].right[0]}});
+  }
   for (int i = 0; i < n; ++i) {
     int j = (i + 1) % n;
-    double l2 = (P[i] - P[j]).norm();
-    double l3 = (C[i] - C[j]).norm();
-    double r = (l3 - l2) / l2;
-    if (r > options.stretch_tolerance) stretched.push_back({r, std::to_string(i) + "-" + std::to_string(j), i});
+    std::sort(mouths[i].begin(), mouths[i].end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Walking i -> j, the piece before a mouth ends at its left lip when the pattern is
+    // counter-clockwise (the border walks into the cut along it), at its right lip when clockwise.
+    const bool ccw = area > 0;
+    double from_t = 0;
+    Vec3 from = C[i];
+    double worst = -1;
+    auto piece = [&](double t1, const Vec3& to) {
+      const double l2 = (t1 - from_t) * (P[j] - P[i]).norm(), l3 = (to - from).norm();
+      if (l2 > 0) worst = std::max(worst, (l3 - l2) / l2);
+    };
+    for (const auto& [t, lips] : mouths[i]) {
+      piece(t, ccw ? lips[0] : lips[1]);
+      from_t = t, from = ccw ? lips[1] : lips[0];
+    }
+    piece(1, C[j]);
+    if (worst > options.stretch_tolerance) stretched.push_back({worst, std::to_string(i) + "-" + std::to_string(j), i});
   }
   for (const auto& [r, edge] : hole_stretched) stretched.push_back({r, edge, -1});
   if (!stretched.empty()) {

@@ -33,6 +33,17 @@ struct Hole {
   std::vector<Vec3> contour;
 };
 
+// A cut: a slit through the sheet along a pattern polyline, the border running along both its lips.
+// Its first point lies inside an outline edge (the cut opens there) or inside the sheet; its other
+// points lie inside. `left` and `right` place the lips in 3D, point by point: the lips on the left
+// and on the right of the walk from the first point to the last. Where the cut ends inside the sheet
+// (its tip: the last point, and the first of a cut that does not open on the border) the two lips
+// meet, at their left position.
+struct Cut {
+  std::vector<Vec2> pattern;
+  std::vector<Vec3> left, right;
+};
+
 // A further piece of the sheet: a sheet of its own beside the first (a file with two sheets side by
 // side), folded on its own; its outline, the 3D placement of every point, and its holes.
 struct Piece {
@@ -52,6 +63,7 @@ struct Scene {
   std::vector<Vec3> contour;
   std::vector<Hole> holes;      // optional: inner loops, inside the outline and apart from each other
   std::vector<Piece> pieces;    // optional: further sheets, apart from this one and each other in the pattern
+  std::vector<Cut> cuts;        // optional: slits in this piece, apart from each other and the holes
   std::vector<Crease> creases;  // optional: splits taken first (paper §5)
   std::vector<Anchor> anchors;  // optional: interior points the sheet passes through
   std::vector<Keyframe> keyframes;  // optional: 2 or more, increasing times (`contour` is the pose edited)
@@ -71,7 +83,8 @@ struct Validation {
 // keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
 // and point named); holes validated as the outline is, and refused when they leave the sheet, cross
 // or hold one another (the hole named), or come with creases, anchors or keyframes (not folded yet);
-// further pieces validated each as a scene of its own (core/sheet/pieces.h).
+// cuts validated against the sheet, its holes and each other (core/sheet/cuts.h); further pieces
+// validated each as a scene of its own (core/sheet/pieces.h).
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance,
 // holes' edges included.
 Validation validate_scene(const Scene& scene, const FoldOptions& options);
@@ -82,7 +95,8 @@ bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b);
 bool same_keyframes(const std::vector<Keyframe>& a, const std::vector<Keyframe>& b);
 bool same_holes(const std::vector<Hole>& a, const std::vector<Hole>& b);
 bool same_pieces(const std::vector<Piece>& a, const std::vector<Piece>& b);
-// What a fold reads of a scene besides its settings: pattern, contour, holes, pieces, creases and anchors.
+bool same_cuts(const std::vector<Cut>& a, const std::vector<Cut>& b);
+// What a fold reads of a scene besides its settings: pattern, contour, holes, cuts, pieces, creases and anchors.
 bool same_geometry(const Scene& a, const Scene& b);
 
 // Signed area of the pattern polygon (positive when counter-clockwise).

@@ -248,6 +248,20 @@ PYBIND11_MODULE(paperfold, m) {
              }
              s.holes = std::move(out);
            }, "[(pattern (k, 2), contour (k, 3)), ...]: inner loops of the sheet")
+      .def_property("cuts", [](const Scene& s) {
+             py::list out;
+             for (const auto& c : s.cuts) out.append(py::make_tuple(array_of(c.pattern), array_of(c.left), array_of(c.right)));
+             return out;
+           },
+           [](Scene& s, const py::iterable& cuts) {
+             std::vector<Cut> out;
+             for (const auto& c : cuts) {
+               const auto t = c.cast<py::tuple>();
+               if (t.size() != 3) raise_error("bad_cut", "a cut is (pattern (k, 2), left lip (k, 3), right lip (k, 3))");
+               out.push_back({points2(t[0], "cut pattern"), points3(t[1], "cut left lip"), points3(t[2], "cut right lip")});
+             }
+             s.cuts = std::move(out);
+           }, "[(pattern (k, 2), left (k, 3), right (k, 3)), ...]: slits, each lip placed in 3D")
       .def_property("pieces", [](const Scene& s) {
              py::list out;
              for (const auto& p : s.pieces) {

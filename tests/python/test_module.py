@@ -372,3 +372,23 @@ def test_pieces_are_set_folded_saved_and_read_as_the_cli_does(tmp_path):
     square.pieces = [([[0.5, 0], [1.5, 0], [1.5, 1], [0.5, 1]], [[0.5, 0, 0], [1.5, 0, 0], [1.5, 1, 0], [0.5, 1, 0]])]
     with pytest.raises(paperfold.Error, match=r"\[pieces_overlap\]"):
         paperfold.fold_scene(square)
+
+
+def test_cuts_are_set_folded_and_saved_as_the_cli_does(tmp_path):
+    # A slit from the left edge's middle to the centre, its upper lip lifted with the flap above it
+    # (turned 90 degrees about the line x = 0.5).
+    pattern = [[0, 0], [0.5, 0], [1, 0], [1, 1], [0.5, 1], [0, 1], [0, 0.75], [0, 0.25]]
+    def lifted(x, y):
+        return [0.5, y, 0.5 - x] if (x < 0.5 and y > 0.5) else [x, y, 0]
+    scene = paperfold.Scene(pattern, [lifted(x, y) for x, y in pattern])
+    # The left lip (above the slit, walking in) is the flap's; the right one lies flat.
+    scene.cuts = [([[0, 0.5], [0.5, 0.5]], [[0.5, 0.5, 0.5], [0.5, 0.5, 0]], [[0, 0.5, 0], [0.5, 0.5, 0]])]
+    assert len(scene.cuts) == 1
+    folded = paperfold.fold_scene(scene)
+    assert folded.report["max_rel_edge_error"] < 1e-12
+    path = str(tmp_path / "slit.json")
+    scene.save(path)
+    same_values(paperfold.fold_scene(paperfold.load(path)).report, cli_report(path))
+    scene.cuts = [([[0.2, 0.5], [1.5, 0.5]], [[0.2, 0.5, 0], [1.5, 0.5, 0]], [[0.2, 0.5, 0], [1.5, 0.5, 0]])]
+    with pytest.raises(paperfold.Error, match=r"\[cut_outside\]"):
+        paperfold.fold_scene(scene)

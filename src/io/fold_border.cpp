@@ -1,6 +1,11 @@
 #include "io/fold_border.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+
+#include "core/sheet/geometry.h"
+#include "core/sheet/polygon.h"
 #include <vector>
 
 namespace paperfold::io {
@@ -91,6 +96,53 @@ BorderRepair border_from_faces(json& frame, int vertex_count) {
   frame["edges_assignment"] = assignment;
   return {"border_from_faces", why + ": the border is the " + std::to_string(border) + " edges that bound one face" +
                                    (added ? " (" + std::to_string(added) + " of them added)" : "")};
+}
+
+int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta) {
+  const auto at = [&](int v) { return Vec2(flat[v].x(), flat[v].y()); };
+  // Vertices of the loops at the same flat place as another of them.
+  std::map<std::pair<long long, long long>, std::vector<int>> place;
+  const double cell = std::max(delta, 1e-300);
+  for (const auto& loop : loops)
+    for (int v : loop) place[{(long long)std::llround(flat[v].x() / cell), (long long)std::llround(flat[v].y() / cell)}].push_back(v);
+  std::vector<char> lip(flat.size(), 0);
+  for (const auto& [key, vs] : place)
+    for (int v : vs)
+      for (int w : vs)
+        if (v != w && (at(v) - at(w)).norm() <= 0.01 * delta) lip[v] = 1;
+  // Which side of each loop the paper is on: the left of a loop inside an even number of others
+  // when it runs counter-clockwise, of one inside an odd number when it runs clockwise.
+  std::vector<std::vector<Vec2>> polys(loops.size());
+  for (size_t k = 0; k < loops.size(); ++k)
+    for (int v : loops[k]) polys[k].push_back(at(v));
+  int moved = 0;
+  std::vector<std::pair<int, Vec2>> moves;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const auto& L = loops[k];
+    const int m = int(L.size());
+    double area = 0;
+    for (int i = 0; i < m; ++i) area += cross2(polys[k][i], polys[k][(i + 1) % m]);
+    int depth = 0;
+    for (size_t o = 0; o < loops.size(); ++o) {
+      if (o == k) continue;
+      for (int i = 0; i < m; ++i)
+        if (!lip[L[i]]) {
+          depth += point_in_polygon(polys[o], polys[k][i], 0.0) > 0;
+          break;
+        }
+    }
+    const double left = ((depth % 2 == 0) == (area > 0)) ? 1.0 : -1.0;
+    for (int i = 0; i < m; ++i) {
+      if (!lip[L[i]]) continue;
+      const Vec2 p = polys[k][(i + m - 1) % m], v = polys[k][i], q = polys[k][(i + 1) % m];
+      const Vec2 a = (v - p).normalized(), b = (q - v).normalized();
+      Vec2 n = Vec2(-a.y(), a.x()) + Vec2(-b.y(), b.x());
+      if (n.norm() < 1e-9) n = Vec2(-a.y(), a.x());
+      moves.emplace_back(L[i], left * delta * n.normalized());
+    }
+  }
+  for (const auto& [v, d] : moves) flat[v].x() += d.x(), flat[v].y() += d.y(), ++moved;
+  return moved;
 }
 
 }  // namespace paperfold::io

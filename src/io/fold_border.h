@@ -4,6 +4,9 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "core/sheet/types.h"
 
 namespace paperfold::io {
 
@@ -21,5 +24,11 @@ struct BorderRepair {
 //   become `U`, and every other assignment stays.
 // A frame whose edges give a border, or whose faces do not, is left alone (the reader then says why).
 BorderRepair border_from_faces(nlohmann::json& frame, int vertex_count);
+
+// A border that runs along both lips of a cut (two vertices at one flat place, apart in the folded
+// frame) touches itself, which no simple pattern does. Each such vertex of the `loops` (flat vertex
+// ids) moves `delta` into its own side of the paper (along the bisector of its corner), so that the
+// lips lie apart by about 2 delta and the outline is simple. Returns how many vertices moved.
+int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta);
 
 }  // namespace paperfold::io

@@ -241,13 +241,12 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       }
     }
   }
-  if (folded < 0 && mismatched >= 0) {
-    L.errors.push_back(file_error(source, "count_mismatch",
-                           frame_name(mismatched) +
-                               " has " + std::to_string(mismatched_count) + " vertices_coords but the flat frame has " +
-                               std::to_string(flat_coords.size()) + "; no frame folds the flat one"));
-    return L;
-  }
+  if (folded < 0 && mismatched >= 0)  // other patterns (a file of steps): the flat frame opens on its own
+    L.warnings.push_back({Message::Severity::Warning, "frames_skipped",
+                          source + ": " + frame_name(mismatched) + " has " + std::to_string(mismatched_count) +
+                              " vertices_coords but the flat frame has " + std::to_string(flat_coords.size()) +
+                              "; no frame folds the flat one, which is read alone",
+                          -1});
   const int nv = int(flat_coords.size());
   if (const BorderRepair R = border_from_faces(flat_frame, nv); !R.code.empty())
     L.warnings.push_back({Message::Severity::Warning, R.code, source + ": " + R.text, -1});
@@ -375,6 +374,17 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       if (loop.size() > border.size()) break;
     }
     loops.push_back(std::move(loop));
+  }
+  // A border along both lips of a cut touches itself: the lips are set a hair apart.
+  {
+    Eigen::AlignedBox2d box;
+    for (const Vec3& p : flat_coords) box.extend(Vec2(p.x(), p.y()));
+    if (const int opened = open_cut_lips(loops, flat_coords, kCutLipGap * box.diagonal().norm()); opened > 0)
+      L.warnings.push_back({Message::Severity::Warning, "cut_lips_opened",
+                            source + ": the border runs along both lips of a cut (" + std::to_string(opened) +
+                                " vertices at the same flat place as another); each moved " + std::to_string(kCutLipGap) +
+                                " of the diagonal into its own side, so that the pattern does not touch itself",
+                            -1});
   }
   // Loops nested in others are holes, loops side by side pieces (core/sheet/pieces.h).
   std::vector<std::vector<Vec2>> polys(loops.size());

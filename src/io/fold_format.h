@@ -26,6 +26,9 @@ struct FoldForm {
 // kFoldVertexTolerance), in the flat frame and in the folded one, merge, with a `vertex_tolerance`
 // warning: files slightly off (a border vertex written twice) still close their border.
 inline constexpr double kFoldVertexTolerance = 1e-4;
+// A border that runs along both lips of an opened cut (coincident flat vertices that the folded frame
+// keeps apart) has its lips moved this share of the diagonal apart, each into its own side.
+inline constexpr double kCutLipGap = 1e-5;
 SceneLoad parse_fold(const std::string& text, const std::string& source = "fold", FoldForm* form = nullptr,
                      double vertex_tolerance = 0);
 

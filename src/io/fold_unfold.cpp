@@ -99,47 +99,66 @@ Unfolding unfold_faces(const std::vector<Vec3>& X, const std::vector<std::vector
   const double land = rounded ? std::max(tol * 100, 2 * total * box.diagonal().norm()) : tol * 100;
   double gap = 0;  // the farthest a corner lands from where an earlier face put it
   // Breadth-first across shared edges, each face by the rigid motion that puts its shared edge on the
-  // placed one.
+  // placed one. Faces no shared edge reaches are further pieces: each is laid flat the same way and
+  // set beside the pieces before it (a tenth of their size apart), unless it shares a vertex with them.
   std::vector<char> placed_face(nf, 0), placed(nv, 0);
-  std::deque<int> queue{0};
-  placed_face[0] = 1;
-  for (size_t i = 0; i < faces[0].size(); ++i) U.flat[faces[0][i]] = local[0][i], placed[faces[0][i]] = 1;
-  int count = 1;
-  while (!queue.empty()) {
-    const int f = queue.front();
-    queue.pop_front();
-    const auto& F = faces[f];
-    for (size_t i = 0; i < F.size(); ++i) {
-      const int a = F[i], b = F[(i + 1) % F.size()];
-      for (int g : faces_of_edge[{std::min(a, b), std::max(a, b)}]) {
-        if (placed_face[g]) continue;
-        const auto& G = faces[g];
-        const int ia = int(std::find(G.begin(), G.end(), a) - G.begin()), ib = int(std::find(G.begin(), G.end(), b) - G.begin());
-        const Vec2 la = local[g][ia], lb = local[g][ib];
-        const double turn = std::atan2(cross2(lb - la, U.flat[b] - U.flat[a]), (lb - la).dot(U.flat[b] - U.flat[a]));
-        const Eigen::Rotation2Dd R(turn);
-        for (size_t k = 0; k < G.size(); ++k) {
-          const Vec2 p = U.flat[a] + R * (local[g][k] - la);
-          if (placed[G[k]]) {
-            gap = std::max(gap, (U.flat[G[k]] - p).norm());
-            if ((U.flat[G[k]] - p).norm() > land)
-              return fail("not_developable", "vertex " + std::to_string(G[k]) + " lands in two places when the faces are "
-                                                 "laid flat: no flat sheet folds to this", G[k]);
-          } else {
-            U.flat[G[k]] = p;
-            placed[G[k]] = 1;
+  int count = 0;
+  Eigen::AlignedBox2d laid;  // the pieces so far
+  for (int first = 0; first < nf; ++first) {
+    if (placed_face[first]) continue;
+    for (int v : faces[first])
+      if (placed[v])
+        return fail("several_pieces", "faces_vertices[" + std::to_string(first) + "] meets the faces before it at vertex " +
+                                          std::to_string(v) + " but shares no edge with them", first);
+    std::vector<int> piece_vertices;
+    std::deque<int> queue{first};
+    placed_face[first] = 1;
+    for (size_t i = 0; i < faces[first].size(); ++i) {
+      U.flat[faces[first][i]] = local[first][i], placed[faces[first][i]] = 1;
+      piece_vertices.push_back(faces[first][i]);
+    }
+    ++count;
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      const auto& F = faces[f];
+      for (size_t i = 0; i < F.size(); ++i) {
+        const int a = F[i], b = F[(i + 1) % F.size()];
+        for (int g : faces_of_edge[{std::min(a, b), std::max(a, b)}]) {
+          if (placed_face[g]) continue;
+          const auto& G = faces[g];
+          const int ia = int(std::find(G.begin(), G.end(), a) - G.begin()), ib = int(std::find(G.begin(), G.end(), b) - G.begin());
+          const Vec2 la = local[g][ia], lb = local[g][ib];
+          const double turn = std::atan2(cross2(lb - la, U.flat[b] - U.flat[a]), (lb - la).dot(U.flat[b] - U.flat[a]));
+          const Eigen::Rotation2Dd R(turn);
+          for (size_t k = 0; k < G.size(); ++k) {
+            const Vec2 p = U.flat[a] + R * (local[g][k] - la);
+            if (placed[G[k]]) {
+              gap = std::max(gap, (U.flat[G[k]] - p).norm());
+              if ((U.flat[G[k]] - p).norm() > land)
+                return fail("not_developable", "vertex " + std::to_string(G[k]) + " lands in two places when the faces are "
+                                                   "laid flat: no flat sheet folds to this", G[k]);
+            } else {
+              U.flat[G[k]] = p;
+              placed[G[k]] = 1;
+              piece_vertices.push_back(G[k]);
+            }
           }
+          placed_face[g] = 1;
+          ++count;
+          queue.push_back(g);
         }
-        placed_face[g] = 1;
-        ++count;
-        queue.push_back(g);
       }
     }
-  }
-  if (count < nf) {
-    int f = 0;
-    while (placed_face[f]) ++f;
-    return fail("several_pieces", "faces_vertices[" + std::to_string(f) + "] is not joined to face 0 by shared edges", f);
+    Eigen::AlignedBox2d piece;
+    for (int v : piece_vertices) piece.extend(U.flat[v]);
+    if (!laid.isEmpty()) {
+      const double apart = 0.1 * std::max(laid.sizes().maxCoeff(), piece.sizes().maxCoeff());
+      const Vec2 shift(laid.max().x() + apart - piece.min().x(), laid.min().y() - piece.min().y());
+      for (int v : piece_vertices) U.flat[v] += shift;
+      piece.translate(shift);
+    }
+    laid.extend(piece);
   }
   if (rounded) {
     char text[240];

@@ -203,6 +203,14 @@ const std::vector<Row>& rows() {
       {"fold_folded_only_overlapping", [] { return std::string(R"({"frame_classes": ["foldedForm"], "vertices_coords": [[0, 0, 0], [1.0, 0.0, 0.0], [0.173648177667, 0.984807753012, 0.1], [-0.939692620786, 0.342020143326, 0.2], [-0.5, -0.866025403784, 0.3], [0.766044443119, -0.642787609687, 0.4], [0.766044443119, 0.642787609687, 0.5]], "edges_vertices": [[0, 1], [0, 2], [0, 3], [0, 4], [0, 5], [0, 6], [1, 2], [2, 3], [3, 4], [4, 5], [5, 6]], "edges_assignment": ["B", "V", "V", "V", "V", "B", "B", "B", "B", "B", "B"], "faces_vertices": [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 6]]})"); }, ".fold", 2, "overlapping_unfold"},
       {"fold_folded_only_without_faces", [] { return std::string(R"({"frame_classes": ["foldedForm"], "vertices_coords": [[0,1,0],[0,0,1],[0,-1,0],[1,0,0]], "edges_vertices": [[0,1],[1,2],[2,3],[3,0]], "edges_assignment": ["B","B","B","B"], "faces_vertices": []})"); }, ".fold", 2, "bad_face"},
       {"fold_unknown_assignment", [] { return replace(kFoldSquare, R"("V"])", R"("Q"])"); }, ".fold", 2, "unknown_assignment"},
+      {"fold_frames_of_other_patterns", [] { return replace(kFoldSquare, R"("faces_vertices": [[0,1,2],[0,2,3]])", R"("faces_vertices": [[0,1,2],[0,2,3]], "file_frames": [{"vertices_coords": [[0,0,0],[1,0,0],[1,1,0]]}])"); }, ".fold", 0, "frames_skipped"},
+      {"fold_folded_pieces_apart", [] { return std::string(R"({"vertices_coords": [[0,0,0],[1,0,0],[0,1,0],[5,0,1],[6,0,1],[5,0,2]], "faces_vertices": [[0,1,2],[3,4,5]]})"); }, ".fold", 0, "border_loops"},
+      {"fold_folded_pieces_meeting_at_a_vertex", [] { return std::string(R"({"vertices_coords": [[0,0,0],[1,0,0],[0,1,0],[1,1,1],[1,0,1]], "faces_vertices": [[0,1,2],[1,3,4]]})"); }, ".fold", 2, "several_pieces"},
+      // A flap cut from the left edge along y = 1 to (1, 1), turned up about x = 1: both lips on the border.
+      {"fold_border_along_both_lips_of_a_cut", [] { return std::string(R"({"vertices_coords": [[0,0],[2,0],[2,2],[1,2],[0,2],[0,1],[1,1],[0,1]],
+          "edges_vertices": [[0,1],[1,2],[2,3],[3,4],[4,5],[5,6],[6,7],[7,0],[3,6]], "edges_assignment": ["B","B","B","B","B","B","B","B","V"],
+          "faces_vertices": [[0,1,2,3,6,7],[6,3,4,5]],
+          "file_frames": [{"frame_parent": 0, "frame_inherit": true, "vertices_coords": [[0,0,0],[2,0,0],[2,2,0],[1,2,0],[1,2,1],[1,1,1],[1,1,0],[0,1,0]]}]})"); }, ".fold", 0, "cut_lips_opened"},
       {"fold_mismatched_lengths", [] { return replace(kFoldSquare, R"(,"V"])", "]"); }, ".fold", 2, "count_mismatch"},
       {"fold_no_border", [] { return replace(replace(kFoldSquare, R"(["B","B","B","B","V"])", R"(["F","F","F","F","V"])"), R"("faces_vertices": [[0,1,2],[0,2,3]])", R"("faces_vertices": [])"); }, ".fold", 2, "no_border"},
       // Faces make the border plain where the edges do not give it.

@@ -254,11 +254,16 @@ TEST(FoldFormat, RejectionsNameTheFieldAndIndex) {
   EXPECT_EQ(L.errors[0].code, "wrong_type");
   EXPECT_NE(first_error(L).find("faces_vertices[1] names 9"), std::string::npos) << first_error(L);
 
+  // A frame over another vertex count is another pattern (a file of steps): the flat frame is read
+  // alone, and the warning names the frame.
   j = square_fold();
   j["file_frames"][0]["vertices_coords"].erase(3);
   L = parse(j);
-  EXPECT_EQ(L.errors[0].code, "count_mismatch");
-  EXPECT_NE(first_error(L).find("file_frames[0] has 3 vertices_coords"), std::string::npos) << first_error(L);
+  ASSERT_TRUE(L.ok()) << first_error(L);
+  bool skipped = false;
+  for (const Message& m : L.warnings)
+    skipped |= m.code == "frames_skipped" && m.text.find("file_frames[0] has 3 vertices_coords") != std::string::npos;
+  EXPECT_TRUE(skipped);
 
   j = square_fold();
   j["edges_vertices"][2] = {2, 9};

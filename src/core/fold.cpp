@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -309,6 +310,7 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
   R.anchor_error = 0;
   R.tree.anchor_point.assign(scene.anchors.size(), -1);
   double weighted_greedy = 0, weight = 0;  // the pieces' greedy rms, weighted by Σ L̄²
+  std::map<std::string, int> repeats;      // per warning code: the further pieces that gave it again
   for (size_t k = 0; k < parts.scenes.size(); ++k) {
     FoldResult P = fold(parts.scenes[k], each, k == 0 ? warm : nullptr);
     const std::string prefix = piece_prefix(int(k));
@@ -322,6 +324,13 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
       return R;
     }
     for (Message m : P.warnings) {
+      // A warning another piece gave already is counted there, not repeated (nine square twists
+      // side by side would say the same nine times).
+      const auto said = std::find_if(R.warnings.begin(), R.warnings.end(), [&](const Message& w) { return w.code == m.code; });
+      if (said != R.warnings.end()) {
+        ++repeats[m.code];
+        continue;
+      }
       m.text = prefix + m.text;
       if (k > 0) m.index = -1;
       R.warnings.push_back(std::move(m));
@@ -358,6 +367,9 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
     for (double L : P.mesh.edge_pattern_length) w += L * L;
     weighted_greedy += w * P.greedy_rms_edge_error * P.greedy_rms_edge_error, weight += w;
   }
+  for (Message& w : R.warnings)
+    if (const auto it = repeats.find(w.code); it != repeats.end())
+      w.text += " (and the like on " + std::to_string(it->second) + (it->second == 1 ? " more piece)" : " more pieces)");
   R.greedy_rms_edge_error = weight > 0 ? std::sqrt(weighted_greedy / weight) : 0;
   R.depth = R.tree.depth;
   R.stats = compute_stats(R.mesh);

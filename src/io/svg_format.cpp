@@ -447,7 +447,14 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
       case StrokeRole::Valley: a = 'V'; break;
       case StrokeRole::Undriven: a = 'U'; break;
       case StrokeRole::Facet: a = 'F'; break;
-      case StrokeRole::Cut: ++cuts; continue;
+      case StrokeRole::Cut:
+        ++cuts;
+        for (const Polyline& l : sh.lines) {
+          std::vector<Vec2> c;
+          for (const Vec2& p : l.points) c.emplace_back(p.x(), -p.y());
+          if (c.size() >= 2) out.cuts.push_back(std::move(c));
+        }
+        continue;
       default: continue;
     }
     for (const Polyline& l : sh.lines) {
@@ -472,8 +479,11 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
     for (const Vec2& p : *P) box.extend(p);
   const double eps = vertex_tolerance * box.diagonal().norm();
   int snapped = 0;
-  for (SvgCrease& c : out.creases)
-    for (Vec2& p : c.pattern) {
+  std::vector<std::vector<Vec2>*> lines;
+  for (SvgCrease& c : out.creases) lines.push_back(&c.pattern);
+  for (auto& c : out.cuts) lines.push_back(&c);
+  for (auto* line : lines)
+    for (Vec2& p : *line) {
       double best = eps;
       Vec2 onto = p;
       for (const auto* loop : border_loops) {
@@ -495,9 +505,13 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
       << eps << " units, " << 100 * vertex_tolerance << " % of the diagonal) moved onto the border";
     L.warnings.push_back({Message::Severity::Warning, "vertex_tolerance", t.str(), -1});
   }
-  if (cuts > 0)
+  // A sheet with creases folds by the crease solver, which does not cut yet: its cuts are left out.
+  if (cuts > 0 && !out.creases.empty()) {
     L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
-                          source + ": " + std::to_string(cuts) + " green cut stroke" + (cuts == 1 ? " was" : "s were") + " ignored", -1});
+                          source + ": " + std::to_string(cuts) + " green cut stroke" + (cuts == 1 ? " was" : "s were") +
+                              " ignored: a sheet with creases is not cut yet", -1});
+    out.cuts.clear();
+  }
   return out;
 }
 
@@ -510,6 +524,13 @@ SceneLoad parse_svg_scene(const std::string& text, const std::string& source, do
       k.assignment = c.assignment;
       if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
       P.load.scene->creases.push_back(std::move(k));
+    }
+  if (P.load.ok())  // flat: both lips of each cut lie where its pattern is
+    for (const auto& c : P.cuts) {
+      Cut k{c, {}, {}};
+      for (const Vec2& p : c) k.left.emplace_back(p.x(), p.y(), 0.0);
+      k.right = k.left;
+      P.load.scene->cuts.push_back(std::move(k));
     }
   // No 3D positions: the sheet stays flat here, and the fold folds it by its crease angles to the
   // scene's fold amount (core/creases/crease_pattern).

@@ -23,6 +23,7 @@ struct SvgCrease {
 struct SvgCreasePattern {
   SceneLoad load;  // the pattern (the black border, chained into one loop) as a flat sheet
   std::vector<SvgCrease> creases;
+  std::vector<std::vector<Vec2>> cuts;  // green strokes, as pattern polylines (ends near the border on it)
   double vertex_tolerance = 0;  // the merge distance used, in the file's units
 };
 

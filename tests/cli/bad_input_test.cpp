@@ -187,6 +187,8 @@ const std::vector<Row>& rows() {
       {"svg_branching_border", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="3"/><line stroke="#000" x1="4" y1="0" x2="0" y2="3"/></svg>)"); }, ".svg", 2, "branching_border"},
       {"svg_border_spur", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="3"/><line stroke="#000" x1="4" y1="0" x2="6" y2="-1"/></svg>)"); }, ".svg", 0, "border_spur"},
       {"svg_sheet_with_a_hole", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="4"/><rect stroke="#000" x="1" y="1" width="1" height="1"/></svg>)"); }, ".svg", 0, "border_loops"},
+      {"svg_cuts_without_creases", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="4"/><line stroke="#0f0" x1="0" y1="2" x2="2" y2="2"/></svg>)"); }, ".svg", 0, ""},
+      {"svg_cuts_with_creases", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="4" height="4"/><line stroke="#0f0" x1="0" y1="2" x2="2" y2="2"/><line stroke="#f00" x1="3" y1="0" x2="3" y2="4"/></svg>)"); }, ".svg", 0, "cuts_ignored"},
       {"svg_two_sheets", [] { return std::string(R"(<svg><rect stroke="#000" x="0" y="0" width="1" height="1"/><rect stroke="#000" x="3" y="0" width="1" height="1"/></svg>)"); }, ".svg", 0, "border_loops"},
       {"svg_not_xml", [] { return std::string("<svg><rect"); }, ".svg", 2, "malformed_svg"},
       {"svg_malformed_path", [] { return std::string(R"(<svg><path stroke="#000" d="M 0 0 L 1 Z"/></svg>)"); }, ".svg", 2, "malformed_path"},

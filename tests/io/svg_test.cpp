@@ -216,6 +216,28 @@ TEST(SvgCreasePattern, BlackLoopsInsideOthersAreHolesAndLoopsSideBySidePieces) {
   EXPECT_NEAR(R.stats.area_pattern, 16 - 1 + 9 - 4 + 1, 1e-9);
 }
 
+TEST(SvgCreasePattern, GreenStrokesCutASheetWithoutCreases) {
+  // A slit from the left edge (its end within the tolerance of the border snaps onto it) and a slit inside.
+  io::SceneLoad L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
+      <line stroke="#0f0" x1="0.005" y1="5" x2="4" y2="5"/><polyline stroke="#00ff00" fill="none" points="6,2 8,2 8,4"/></svg>)", "cut.svg");
+  ASSERT_TRUE(L.ok()) << L.errors[0].text;
+  ASSERT_EQ(L.scene->cuts.size(), 2u);
+  EXPECT_EQ(L.scene->cuts[0].pattern[0], Vec2(0, -5));  // on the border (y flipped)
+  EXPECT_EQ(L.scene->cuts[1].pattern.size(), 3u);
+  const FoldResult R = fold(*L.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-12);
+  EXPECT_NEAR(R.stats.area_pattern, 100, 1e-9);
+  // With creases the sheet folds by the crease solver, which does not cut: the cuts are left out, and said.
+  L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
+      <line stroke="#0f0" x1="0" y1="5" x2="4" y2="5"/><line stroke="#f00" x1="7" y1="0" x2="7" y2="10"/></svg>)", "cut.svg");
+  ASSERT_TRUE(L.ok());
+  EXPECT_TRUE(L.scene->cuts.empty());
+  bool said = false;
+  for (const Message& m : L.warnings) said |= m.code == "cuts_ignored";
+  EXPECT_TRUE(said);
+}
+
 TEST(SvgCreasePattern, PaperfoldsOwnExportRoundTrips) {
   // A non-convex sheet: its exported border comes back as the mesh's border loop (scaled), and every
   // crease with its fold angle from the stroke opacity.

@@ -36,7 +36,7 @@ pf_core_room(core_polish SOURCES core/polish/polish.cpp DEPENDS paperfold_core_c
 pf_core_room(core_fold SOURCES core/fold.cpp DEPENDS paperfold_core_polish paperfold_core_checks paperfold_core_method
   paperfold_core_mesh)
 pf_core_room(core_animation SOURCES core/animation/animation.cpp core/animation/fold_sweep.cpp DEPENDS paperfold_core_fold)
-pf_core_room(core_examples SOURCES core/examples/examples.cpp core/examples/holed_examples.cpp DEPENDS paperfold_core_sheet)
+pf_core_room(core_examples SOURCES core/examples/examples.cpp core/examples/holed_examples.cpp core/examples/cut_examples.cpp DEPENDS paperfold_core_sheet)
 set(PF_CORE_ROOMS paperfold_core_sheet paperfold_core_mesh paperfold_core_tree paperfold_core_creases paperfold_core_method
   paperfold_core_checks paperfold_core_polish paperfold_core_fold paperfold_core_animation paperfold_core_examples
   PARENT_SCOPE)

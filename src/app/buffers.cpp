@@ -153,9 +153,12 @@ void upload_mesh(App& a) {
       col = vec4(0.5f, 0.5f, 0.5f, 1);  // neutral: blue is a valley
       push_line(l2, pu, pv, col);
     }
-    // A crease pattern's creases (mesh edges with the scene's assignment, on no split of the method).
+    // A crease pattern's creases (mesh edges with the scene's assignment, on no split of the method),
+    // and the creases on no split (a hole's or a cut's bridge that folds) in the first level's colour.
     if (a.show_folds2d && s < 0 && is_crease && M.edge_assignment[e])
       push_line(l2, pu, pv, vec4(c == EdgeClass::Mountain ? kMountain : kValley, 1));
+    else if (a.show_folds2d && s < 0 && is_crease && c != EdgeClass::Boundary)
+      push_line(l2, pu, pv, vec4(level_color(0), 1));
     if (a.show_folds2d && s >= 0 && s < int(splits.size())) {
       // The scene's own creases in their mountain and valley colours; the method's folds by level.
       if (splits[s].kind == SplitKind::Prescribed && is_crease) push_line(l2, pu, pv, vec4(c == EdgeClass::Mountain ? kMountain : kValley, 1));

@@ -108,6 +108,11 @@ void handle_mouse(App& a) {
       if (!a.selection.contains(hit) || shift) a.selection.click(hit, shift);
       std::vector<int> grabbed(a.selection.points.begin(), a.selection.points.end());
       if (grabbed.empty()) return;
+      if (over == ViewId::Sheet)
+        if (const Message m = editor::drag_refusal(a.scene, a.have_result && a.result.crease_pattern.solved); !m.code.empty()) {
+          set_status(a, m.text, true);  // the scene stays as it is
+          return;
+        }
       a.drag.view = over;
       a.drag.start_selection = a.selection.points;
       a.drag.start_pins = a.pinned;

@@ -17,6 +17,7 @@ using glm::vec4;
 // What the sheet view shows: the mesh on screen and the contour where it is drawn.
 std::vector<Vec3> shown_points(const App& a) {
   std::vector<Vec3> x = shown_contour(a);
+  for (const Piece& p : a.scene.pieces) x.insert(x.end(), p.contour.begin(), p.contour.end());  // before their fold
   if (a.have_result) {
     const FoldMesh& m = shown_mesh(a);
     x.insert(x.end(), m.position.begin(), m.position.end());

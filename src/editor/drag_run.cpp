@@ -59,6 +59,7 @@ DragRun run_drag(const Scene& scene, const DragRequest& a) {
   base_options.check_self_intersections = false;  // only the tree is used
   const FoldResult base = fold(scene, base_options);
   if (!base.ok) return run.errors = base.errors, run;
+  if (const Message m = drag_refusal(scene, base.crease_pattern.solved); !m.code.empty()) return run.errors = {m}, run;
   std::vector<double> ms;
   std::vector<int> idx, inserted_after;
   run.mode = a.mode;

@@ -4,6 +4,16 @@
 
 namespace paperfold::editor {
 
+Message drag_refusal(const Scene& scene, bool crease_pattern) {
+  if (!scene.cuts.empty())
+    return {Message::Severity::Error, "cuts_unsupported",
+            "a sheet with cuts is not dragged yet: its lips would not follow the outline", -1};
+  if (!scene.pieces.empty() && crease_pattern)
+    return {Message::Severity::Error, "pieces_unsupported",
+            "a crease pattern of several pieces is not dragged yet: the crease drag moves one sheet", -1};
+  return {};
+}
+
 DragGesture DragGesture::press_sheet(const Scene& scene, const SubdivisionTree* tree, std::vector<int> grabbed, int hit,
                                      std::set<int> pinned, DragMode mode, const Ray& ray, const Vec3& plane_normal,
                                      const CreaseState* crease_state) {

@@ -15,6 +15,13 @@
 
 namespace paperfold::editor {
 
+// Why a drag in the sheet view cannot move this scene yet (empty when it can): a sheet with cuts (its
+// lips would not follow the outline: `cuts_unsupported`), or a crease pattern of several pieces (the
+// crease drag moves one sheet: `pieces_unsupported`). `crease_pattern`: the scene folds by the crease
+// solver.
+Message drag_refusal(const Scene& scene, bool crease_pattern);
+
+
 struct Ray {
   Vec3 origin = Vec3::Zero();
   Vec3 direction = Vec3::UnitZ();

@@ -279,6 +279,12 @@ struct DragRow {
   const char* scene = nullptr;  // the input scene (default: the unit square)
 };
 const char* kBowtie = R"({"pattern": [[0,0],[1,1],[1,0],[0,1]], "contour": [[0,0,0],[1,1,0],[1,0,0],[0,1,0]]})";
+const char* kSlitSquare = R"({"pattern": [[0,0],[1,0],[1,1],[0,1]], "contour": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]],
+  "cuts": [{"pattern": [[0, 0.5], [0.5, 0.5]], "left": [[0, 0.5, 0], [0.5, 0.5, 0]], "right": [[0, 0.5, 0], [0.5, 0.5, 0]]}]})";
+const char* kTwoCreasedSquares = R"({"pattern": [[0,0],[2,0],[2,2],[0,2]], "contour": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]],
+  "creases": [{"pattern": [[1,0],[1,2]], "assignment": "V", "angle": 90}, {"pattern": [[0,1],[2,1]], "assignment": "M", "angle": 90},
+              {"pattern": [[4,0],[4,2]], "assignment": "V", "angle": 90}, {"pattern": [[3,1],[5,1]], "assignment": "M", "angle": 90}],
+  "pieces": [{"pattern": [[3,0],[5,0],[5,2],[3,2]], "contour": [[3,0,0],[5,0,0],[5,2,0],[3,2,0]]}]})";
 
 const std::vector<DragRow>& drag_rows() {
   static const std::vector<DragRow> r = {
@@ -296,6 +302,8 @@ const std::vector<DragRow>& drag_rows() {
       {"zero_steps", "--point 0 --by=0,0,1 --steps 0", "bad_steps"},
       {"not_a_scene_output", "--point 0 --by=0,0,1", "unknown_extension", "out.obj"},
       {"make_valid_unfoldable", "--point 0 --by=0,0,0", "self_intersecting", "out.json", kBowtie},
+      {"sheet_with_cuts", "--point 1 --by=0,0,0.1", "cuts_unsupported", "out.json", kSlitSquare},
+      {"crease_pattern_of_two_pieces", "--point 1 --by=0,0,0.1", "pieces_unsupported", "out.json", kTwoCreasedSquares},
   };
   return r;
 }

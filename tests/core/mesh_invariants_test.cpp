@@ -9,11 +9,23 @@
 #include "core/sheet/geometry.h"
 #include "core/sheet/polygon.h"
 #include "core/sheet/scene.h"
+#include "core/sheet/cuts.h"
 #include "support/truth.h"
 
 using namespace paperfold;
 
 class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+namespace {
+// The inner border loops of a scene (holes, every piece's, and cuts inside the sheet) and its pieces.
+int inner_loops(const Scene& s) {
+  int n = int(s.holes.size());
+  for (const Piece& p : s.pieces) n += int(p.holes.size());
+  for (const CutPoints& c : cut_points(s)) n += c.mouth_edge < 0;
+  return n;
+}
+int pieces_of(const Scene& s) { return 1 + int(s.pieces.size()); }
+}  // namespace
 
 TEST_P(EveryScene, EveryLevelIsAWellFormedFoldAlignedDisk) {
   ExampleScene ex = make_example(GetParam(), 48);
@@ -22,13 +34,13 @@ TEST_P(EveryScene, EveryLevelIsAWellFormedFoldAlignedDisk) {
   ASSERT_TRUE(R.ok) << R.errors[0].text;
   for (int level = 0; level <= R.depth; ++level) {
     FoldMesh M = level == R.depth ? R.mesh : mesh_at_level(R.tree, level, o);
-    EXPECT_EQ(test_support::mesh_invariant_problem(M, int(ex.scene.holes.size())), "") << GetParam() << " level " << level;
+    EXPECT_EQ(test_support::mesh_invariant_problem(M, inner_loops(ex.scene), pieces_of(ex.scene)), "") << GetParam() << " level " << level;
     EXPECT_EQ(test_support::fold_edges_problem(R.tree, M, level), "") << GetParam() << " level " << level;
     for (size_t i = 0; i < ex.scene.contour.size(); ++i) ASSERT_EQ(M.position[i], ex.scene.contour[i]);
   }
-  // Level 0 has no fold edges; the full mesh has every split's fold.
+  // Level 0 has no fold edges but a cut's first splits (of level 0); the full mesh has every split's fold.
   FoldMesh L0 = mesh_at_level(R.tree, 0, o);
-  for (int s : L0.edge_split) EXPECT_EQ(s, -1);
+  for (int s : L0.edge_split) EXPECT_TRUE(s == -1 || R.tree.splits[s].level == 0) << GetParam() << " split " << s;
   std::vector<char> seen(R.tree.splits.size(), 0);
   for (int s : R.mesh.edge_split)
     if (s >= 0) seen[s] = 1;
@@ -41,7 +53,7 @@ TEST_P(EveryScene, UnrefinedMeshesAreWellFormedToo) {
   o.mesh_shape_bound = 0;
   FoldResult R = fold(ex.scene, o);
   ASSERT_TRUE(R.ok);
-  EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh, int(ex.scene.holes.size())), "");
+  EXPECT_EQ(test_support::mesh_invariant_problem(R.mesh, inner_loops(ex.scene), pieces_of(ex.scene)), "");
   EXPECT_EQ(test_support::fold_edges_problem(R.tree, R.mesh, -1), "");
 }
 
@@ -53,17 +65,26 @@ TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
   FoldResult R = fold(ex.scene, o);
   ASSERT_TRUE(R.ok);
   const auto& T = R.tree;
-  double area = std::abs(signed_area(ex.scene.pattern));
-  for (const Hole& h : ex.scene.holes) area -= std::abs(signed_area(h.pattern));
+  // Each piece as a sheet of its own (the scene's outline is the first).
+  std::vector<Scene> sheets{ex.scene};
+  for (const Piece& p : ex.scene.pieces) sheets.push_back(Scene{"", p.pattern, p.contour, p.holes});
+  double area = 0;
   Eigen::AlignedBox2d box;
-  for (const Vec2& p : ex.scene.pattern) box.extend(p);
+  for (const Scene& sh : sheets) {
+    area += std::abs(signed_area(sh.pattern));
+    for (const Hole& h : sh.holes) area -= std::abs(signed_area(h.pattern));
+    for (const Vec2& p : sh.pattern) box.extend(p);
+  }
   const double tol = 1e-7 * box.diagonal().norm();
-  // On the sheet: inside the outline and outside every hole.
+  // On the sheet: inside a piece's outline and outside its holes.
   const auto on_sheet = [&](const Vec2& p) {
-    if (point_in_polygon(ex.scene.pattern, p, 0.0) <= 0) return false;
-    for (const Hole& h : ex.scene.holes)
-      if (point_in_polygon(h.pattern, p, 0.0) >= 0) return false;
-    return true;
+    for (const Scene& sh : sheets) {
+      if (point_in_polygon(sh.pattern, p, 0.0) <= 0) continue;
+      bool in_hole = false;
+      for (const Hole& h : sh.holes) in_hole |= point_in_polygon(h.pattern, p, 0.0) >= 0;
+      if (!in_hole) return true;
+    }
+    return false;
   };
   for (size_t k = 0; k < T.splits.size(); ++k) {
     const Split& S = T.splits[k];
@@ -71,9 +92,14 @@ TEST_P(EveryScene, EverySplitRunsInsideItsRegionAndEveryLevelCoversThePattern) {
     for (int id : T.regions[S.region].boundary) region.push_back(T.pattern[id]);
     const Vec2 a = T.pattern[S.polyline.front()], b = T.pattern[S.polyline.back()];
     EXPECT_TRUE(segment_inside(region, a, b, tol)) << GetParam() << ": split " << k << " leaves its region";
-    EXPECT_TRUE(segment_inside(ex.scene.pattern, a, b, tol)) << GetParam() << ": split " << k << " leaves the sheet";
-    for (const Hole& h : ex.scene.holes)
-      EXPECT_FALSE(segment_meets_border(h.pattern, a, b, tol)) << GetParam() << ": split " << k << " crosses a hole";
+    bool inside = false;
+    for (const Scene& sh : sheets) {
+      if (!segment_inside(sh.pattern, a, b, tol)) continue;
+      inside = true;
+      for (const Hole& h : sh.holes)
+        EXPECT_FALSE(segment_meets_border(h.pattern, a, b, tol)) << GetParam() << ": split " << k << " crosses a hole";
+    }
+    EXPECT_TRUE(inside) << GetParam() << ": split " << k << " leaves the sheet";
     EXPECT_TRUE(on_sheet(0.5 * (a + b))) << GetParam() << ": split " << k << " runs through a hole";
   }
   for (int level = 0; level <= R.depth; ++level) {

@@ -90,7 +90,7 @@ TruthDistance truth_distance(const FoldMesh& M, const std::function<Vec3(const V
   return D;
 }
 
-std::string mesh_invariant_problem(const FoldMesh& M, int holes) {
+std::string mesh_invariant_problem(const FoldMesh& M, int holes, int pieces) {
   const int V = int(M.position.size());
   std::map<std::pair<int, int>, int> directed;
   double total = 0;
@@ -136,14 +136,14 @@ std::string mesh_invariant_problem(const FoldMesh& M, int holes) {
     if (cur != first) return "the boundary is not closed at vertex " + std::to_string(first);
     ++loops;
   }
-  if (loops != 1 + holes)
-    return "the boundary has " + std::to_string(loops) + " loops, not " + std::to_string(1 + holes);
+  if (loops != pieces + holes)
+    return "the boundary has " + std::to_string(loops) + " loops, not " + std::to_string(pieces + holes);
   std::set<int> used;
   for (const Tri& t : M.triangles) used.insert(t.begin(), t.end());
   if (int(used.size()) != V) return "some vertices are in no triangle";
   const int E = int(M.edges.size());
   const int chi = V - E + int(M.triangles.size());
-  if (chi != 1 - holes) return "Euler characteristic is " + std::to_string(chi) + ", not " + std::to_string(1 - holes);
+  if (chi != pieces - holes) return "Euler characteristic is " + std::to_string(chi) + ", not " + std::to_string(pieces - holes);
   return {};
 }
 
@@ -170,9 +170,18 @@ std::string fold_edges_problem(const SubdivisionTree& T, const FoldMesh& M, int 
       std::sort(on.begin(), on.end());
       if (on.size() < 2 || on.front().first > 1e-9 || on.back().first < 1 - 1e-9)
         return "split " + std::to_string(s) + ": fold segment " + std::to_string(k) + " has no mesh vertices at its ends";
-      for (size_t i = 0; i + 1 < on.size(); ++i) {
-        auto key = std::minmax(on[i].second, on[i + 1].second);
-        if (!edges.count({key.first, key.second}))
+      // Vertices at one place (a cut's two lips) are one stop along the segment: some edge must join
+      // each stop to the next.
+      std::vector<std::vector<int>> stops;
+      for (size_t i = 0; i < on.size(); ++i) {
+        if (stops.empty() || on[i].first - on[i - 1].first > 1e-9) stops.emplace_back();
+        stops.back().push_back(on[i].second);
+      }
+      for (size_t i = 0; i + 1 < stops.size(); ++i) {
+        bool joined = false;
+        for (int a : stops[i])
+          for (int b : stops[i + 1]) joined |= edges.count({std::min(a, b), std::max(a, b)}) > 0;
+        if (!joined)
           return "split " + std::to_string(s) + ": fold segment " + std::to_string(k) + " is not a chain of mesh edges";
       }
     }

@@ -29,7 +29,7 @@ double form_distance(const FoldMesh& mesh, const std::vector<Vec2>& flat, const 
 // Empty when the mesh is a consistently oriented manifold disk with `holes` holes (a boundary of
 // 1 + holes loops, Euler characteristic 1 - holes) and no degenerate triangles; otherwise the first
 // problem found.
-std::string mesh_invariant_problem(const FoldMesh& mesh, int holes = 0);
+std::string mesh_invariant_problem(const FoldMesh& mesh, int holes = 0, int pieces = 1);
 
 // Empty when every fold polyline of splits with level <= `level` (all if < 0) is made of mesh edges.
 std::string fold_edges_problem(const SubdivisionTree& tree, const FoldMesh& mesh, int level);

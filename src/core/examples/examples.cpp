@@ -13,7 +13,8 @@ namespace paperfold {
 std::vector<std::string> example_names() {
   return {"flat-rigid", "oblique-fold", "accordion",  "cylinder",     "cone",      "curved-fold",
           "compressed", "pinched-base", "l-bracket", "star",        "letter-u",  "star-cylinder",
-          "creased-accordion", "frame-fold", "holed-cylinder", "holed-cone", "ten-holes"};
+          "creased-accordion", "frame-fold", "holed-cylinder", "holed-cone", "ten-holes",
+          "slit-flap", "popup-card", "two-sheets"};
 }
 
 std::vector<Vec2> sample_boundary(const std::vector<Vec2>& corners, const std::vector<Vec2>& extra, int n) {
@@ -281,7 +282,9 @@ ExampleScene make_example(const std::string& name, int n) {
                                           {{0, 1.5}, {1, 1.5}, {2, 1.5}, {3, 1.5}}, n),
                           ex.truth);
   } else {
-    return make_holed_example(name, n);  // throws for an unknown name
+    const std::vector<std::string> holed = holed_example_names();
+    if (std::find(holed.begin(), holed.end(), name) != holed.end()) return make_holed_example(name, n);
+    return make_cut_example(name, n);  // throws for an unknown name
   }
   return ex;
 }

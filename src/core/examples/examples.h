@@ -18,7 +18,8 @@ struct ExampleScene {
 
 // Names: flat-rigid, oblique-fold, accordion, cylinder, cone, curved-fold, compressed, pinched-base,
 // the non-convex l-bracket, star, letter-u and star-cylinder, creased-accordion (prescribed
-// creases and anchors), and the sheets with holes of holed_example_names().
+// creases and anchors), the sheets with holes of holed_example_names(), and the cut sheets and
+// pieces of cut_example_names().
 std::vector<std::string> example_names();
 // n = approximate number of contour points (crease ends and corners are always included).
 // Throws std::invalid_argument for an unknown name.
@@ -28,6 +29,13 @@ ExampleScene make_example(const std::string& name, int n = 48);
 // across its hole), holed-cylinder (three holes), holed-cone (a star-shaped hole) and ten-holes.
 std::vector<std::string> holed_example_names();
 ExampleScene make_holed_example(const std::string& name, int n = 48);
+
+// Sheets with cuts and scenes of several pieces (core/examples/cut_examples.cpp): slit-flap (a flap
+// cut from the border, turned up), popup-card (two cuts, the strip between folded out into a step)
+// and two-sheets (a folded square beside a rolled plate). The cut sheets' truth is left empty (it has
+// two values along a cut).
+std::vector<std::string> cut_example_names();
+ExampleScene make_cut_example(const std::string& name, int n = 48);
 
 // Keyframed exact isometries, for animation: the scene (its contour is keyframe 0) and each key's truth.
 // Names: opening-fold (the oblique fold opening from flat to 150°), rolling-cylinder (a sheet rolled

@@ -44,7 +44,10 @@ std::vector<int> split_cut_tips(SubdivisionTree& T, const std::vector<int>& tips
     Split S;
     S.kind = SplitKind::Straight;
     S.chord_error = ((T.position[boundary[best]] - A3).norm() - best_length) / best_length;
-    split_region(T, r, BorderEnd{at, 0}, BorderEnd{best, 0}, {}, S);
+    const int k = split_region(T, r, BorderEnd{at, 0}, BorderEnd{best, 0}, {}, S);
+    // Level 0: the cut is open in every mesh of the tree, the coarsest included.
+    T.splits[k].level = 0;
+    for (int child : T.regions[r].children) T.regions[child].level = T.regions[r].level;
   }
   std::vector<int> leaves;
   for (int q = 0; q < int(T.regions.size()); ++q)

@@ -10,8 +10,9 @@ namespace paperfold {
 
 // Splits, tip by tip, the leaf region holding the tip along a straight fold from it to a point of
 // that region's boundary: the shortest that runs inside the region and keeps its 3D length within
-// length_tolerance (a ruling through the tip), else the shortest that runs inside. Returns the leaves
-// the recursion starts from.
+// length_tolerance (a ruling through the tip), else the shortest that runs inside. These splits are
+// of level 0 (their sides keep the level of the region they divide), so that every level's mesh has
+// the cuts open. Returns the leaves the recursion starts from.
 std::vector<int> split_cut_tips(SubdivisionTree& T, const std::vector<int>& tips, double length_tolerance);
 
 }  // namespace paperfold

@@ -127,7 +127,9 @@ std::vector<int> regions_at_level(const SubdivisionTree& tree, int level) {
     int r = stack.back();
     stack.pop_back();
     const Region& R = tree.regions[r];
-    if (R.split < 0 || (level >= 0 && R.level >= level)) {
+    // A region shows at `level` when its split's fold is not there yet (a cut's first splits are of
+    // level 0, there at every level).
+    if (R.split < 0 || (level >= 0 && tree.splits[R.split].level > level)) {
       out.push_back(r);
       continue;
     }

@@ -36,7 +36,7 @@ struct Region {
 
 struct Split {
   int region = -1;               // the region it divides
-  int level = 1;                 // region level + 1: the fold appears in meshes of level >= this
+  int level = 1;                 // region level + 1 (0 for a cut's first splits): the fold appears in meshes of level >= this
   SplitKind kind = SplitKind::Straight;
   std::vector<int> polyline;     // point ids from Γ(t1) to Γ(t2); 2 for straight, more for curved
   double chord_error = 0;        // (|Γ(t1)-Γ(t2)| - |Γ̄(t1)-Γ̄(t2)|) / |Γ̄(t1)-Γ̄(t2)| (negative: compressed)

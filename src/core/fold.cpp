@@ -295,6 +295,20 @@ Message distortion_message(const FoldMesh& M, int contour_points, double thresho
 FoldResult fold(const Scene& scene, const FoldOptions& options) { return fold(scene, options, nullptr); }
 
 namespace {
+// The self-intersection check's findings into the result, and a warning when the sheet passes
+// through itself.
+void record_crossings(FoldResult& R, SelfIntersections si) {
+  R.self_intersections = si.pairs;
+  R.stacked_layer_pairs = si.stacked_layer_pairs;
+  R.triangle_layer = std::move(si.layer);
+  R.self_intersecting_triangles = std::move(si.triangles);
+  if (si.pairs > 0)
+    R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",
+                          "the folded sheet passes through itself: " + std::to_string(si.pairs) +
+                              " pairs of triangles intersect (" + std::to_string(R.self_intersecting_triangles.size()) +
+                              " triangles)", -1});
+}
+
 // A scene of several pieces (core/sheet/pieces.h), already validated: each piece folded by fold() on
 // its own (the first with `warm`), then one tree (the pieces' trees one after the other,
 // core/tree/tree.h) and one mesh (the first piece's vertices first). Counts are summed, the
@@ -374,18 +388,7 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
   R.depth = R.tree.depth;
   R.stats = compute_stats(R.mesh);
   R.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (options.check_self_intersections) {
-    SelfIntersections si = find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree);
-    R.self_intersections = si.pairs;
-    R.stacked_layer_pairs = si.stacked_layer_pairs;
-    R.triangle_layer = std::move(si.layer);
-    R.self_intersecting_triangles = std::move(si.triangles);
-    if (si.pairs > 0)
-      R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",
-                            "the folded sheet passes through itself: " + std::to_string(si.pairs) +
-                                " pairs of triangles intersect (" + std::to_string(R.self_intersecting_triangles.size()) +
-                                " triangles)", -1});
-  }
+  if (options.check_self_intersections) record_crossings(R, find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree));
   R.ok = true;
   return R;
 }
@@ -519,17 +522,8 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
   R.stats = compute_stats(R.mesh);
   if (options.check_self_intersections) {  // a sheet that passes through itself is named, not hidden
     // A polished mesh is searched whole: its split points may take a rigid region off its plane.
-    SelfIntersections si = kept_si && !R.polished ? std::move(*kept_si)
-                                                  : find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree);
-    R.self_intersections = si.pairs;
-    R.stacked_layer_pairs = si.stacked_layer_pairs;
-    R.triangle_layer = std::move(si.layer);
-    R.self_intersecting_triangles = std::move(si.triangles);
-    if (si.pairs > 0)
-      R.warnings.push_back({Message::Severity::Warning, "self_intersecting_sheet",
-                            "the folded sheet passes through itself: " + std::to_string(si.pairs) +
-                                " pairs of triangles intersect (" + std::to_string(R.self_intersecting_triangles.size()) +
-                                " triangles)", -1});
+    record_crossings(R, kept_si && !R.polished ? std::move(*kept_si)
+                                               : find_self_intersections(R.mesh, R.polished ? nullptr : &R.tree));
   }
   if (options.distortion_warning > 0 && R.stats.max_rel_edge_error > options.distortion_warning) {
     int reported = -1;  // a stretched contour edge is already its own warning

@@ -10,6 +10,7 @@
 #include "core/fold.h"
 #include "core/sheet/pieces.h"
 #include "core/sheet/scene.h"
+#include "support/truth.h"
 
 using namespace paperfold;
 
@@ -45,22 +46,6 @@ Map rolled(double x0, double r) {
 void place(const std::vector<Vec2>& pattern, const Map& g, std::vector<Vec3>& contour) {
   contour.clear();
   for (const Vec2& p : pattern) contour.push_back(g(p));
-}
-
-// Largest distance from the mesh to the truth at the same pattern point, over the whole pattern's
-// diagonal, at every triangle's corners, edge midpoints and centroid; `g` chooses the piece's map.
-double worst_distance(const FoldMesh& M, const Map& g) {
-  Eigen::AlignedBox2d box;
-  for (const Vec2& p : M.pattern) box.extend(p);
-  double worst = 0;
-  const double w[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}, {1 / 3.0, 1 / 3.0, 1 / 3.0}};
-  for (const Tri& t : M.triangles)
-    for (const auto& b : w) {
-      const Vec2 p = b[0] * M.pattern[t[0]] + b[1] * M.pattern[t[1]] + b[2] * M.pattern[t[2]];
-      const Vec3 x = b[0] * M.position[t[0]] + b[1] * M.position[t[1]] + b[2] * M.position[t[2]];
-      worst = std::max(worst, (x - g(p)).norm());
-    }
-  return worst / box.diagonal().norm();
 }
 
 // A folded square (x in [0, 1]) and beside it a rectangle rolled onto a cylinder (x in [2, 3.5]).
@@ -126,7 +111,7 @@ TEST(Pieces, TwoSheetsFoldEachOnItsOwnOntoTheirTruths) {
     const FoldResult R = fold(s, FoldOptions{});
     ASSERT_TRUE(R.ok) << R.errors[0].text;
     EXPECT_LT(R.stats.max_rel_edge_error, 0.005) << n;
-    EXPECT_LT(pieces_test::worst_distance(R.mesh, kTwoSheetsTruth), 0.005) << n;
+    EXPECT_LT(test_support::truth_distance(R.mesh, kTwoSheetsTruth).max, 0.005) << n;
     EXPECT_NEAR(R.stats.area_pattern, 1 + 1.5, 1e-9);
     // The first piece's contour points are the mesh's first vertices; the second's follow in the tree.
     for (int i = 0; i < n; ++i) EXPECT_EQ(R.mesh.position[i], s.contour[i]);

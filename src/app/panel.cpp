@@ -1,6 +1,7 @@
 // The studio's panel (Dear ImGui): scene, edit, levels, display, fold options, statistics, messages,
 // screenshots; and the unsaved-changes prompt.
 #include "app/studio.h"
+#include "core/sheet/pieces.h"
 
 #include <filesystem>
 #include "core/creases/crease_pattern.h"
@@ -290,6 +291,21 @@ void panel(App& a) {
     if (ImGui::Button("Pin selected")) for (int p : a.selection.points) a.pinned.insert(p);
     ImGui::SameLine();
     if (ImGui::Button("Unpin all")) a.pinned.clear();
+    if (!a.scene.pieces.empty() && a.scene.cuts.empty()) {
+      // The drag edits the scene's own outline: another piece is brought first to be edited.
+      if (ImGui::Button("Next piece")) {
+        const Scene before = a.scene;
+        a.scene = rotate_pieces(a.scene);
+        a.selection.clear();
+        a.pinned.clear();
+        commit_edit(a, before, "next piece");
+        request_fold(a);
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Its points are the handles; the one edited before goes last.");
+      ImGui::SameLine();
+      ImGui::TextDisabled("%zu pieces; the handles are on one", a.scene.pieces.size() + 1);
+    }
     ImGui::Checkbox("draft while dragging", &a.draft_while_dragging);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Fold with straight folds only during a drag (fast), with every option on release.");

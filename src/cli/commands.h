@@ -56,6 +56,7 @@ struct DragArgs {
   std::string to, by;            // "X,Y,Z"
   std::string mode = "paper";    // paper, chain or free
   int steps = 20;
+  int piece = 0;                 // the piece whose points --point names (0: the scene's own outline)
 };
 int run_drag(const DragArgs& args);
 

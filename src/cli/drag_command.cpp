@@ -1,5 +1,5 @@
 // `paperfold drag SCENE --point I ... (--to=X,Y,Z | --by=DX,DY,DZ) [--pin K ...] [--mode M] [--steps N]
-// -o OUT.json [--report R.json]`: exactly the studio's drag (editor::DragGesture) over N frames from
+// [--piece P] -o OUT.json [--report R.json]`: exactly the studio's drag (editor::DragGesture) over N frames from
 // press to release; writes the dragged scene with its settings unchanged and a JSON report.
 #include <iostream>
 #include <sstream>
@@ -48,6 +48,7 @@ int run_drag(const DragArgs& a) {
   request.pins = a.pins;
   request.mode = a.mode;
   request.steps = a.steps;
+  request.piece = a.piece;
   if (a.to.empty() != a.by.empty()) {
     const bool to = !a.to.empty();
     Vec3 move;

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
   drag->add_option("--pin", drag_args.pins, "contour point that stays; may be repeated");
   drag->add_option("--mode", drag_args.mode, "paper (default: hinged isometric moves), chain or free");
   drag->add_option("--steps", drag_args.steps, "drag frames from press to release (default 20)");
+  drag->add_option("--piece", drag_args.piece, "the piece to drag, of a scene of several: 0 the scene's own outline (default), K its pieces[K-1]");
   drag->add_option("-o,--output", drag_args.output, "dragged scene .json to write")->required();
   drag->add_option("--report", drag_args.report, "report JSON path (default: stdout)");
 

@@ -1,5 +1,7 @@
 #include "editor/drag_run.h"
 
+#include "core/sheet/pieces.h"
+
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -33,10 +35,26 @@ std::vector<Message> check_drag_request(const DragRequest& r) {
   return {};
 }
 
-DragRun run_drag(const Scene& scene, const DragRequest& a) {
+DragRun run_drag(const Scene& whole, const DragRequest& a) {
   DragRun run;
   run.errors = check_drag_request(a);
   if (!run.ok()) return run;
+  // Another piece is dragged as the first (its points numbered from 0), then turned back into place.
+  const int count = 1 + int(whole.pieces.size());
+  if (a.piece < 0 || a.piece >= count)
+    return run.errors = {refusal("bad_piece", "piece " + std::to_string(a.piece) + " is not a piece of this scene (0.." +
+                                                  std::to_string(count - 1) + ")")},
+           run;
+  if (a.piece > 0 && !whole.cuts.empty())
+    return run.errors = {refusal("cuts_unsupported", "the cuts are the first piece's, so only it is dragged")}, run;
+  if (a.piece > 0) {
+    DragRequest first = a;
+    first.piece = 0;
+    run = run_drag(rotate_pieces(whole, a.piece), first);
+    if (run.ok()) run.scene = rotate_pieces(run.scene, count - a.piece);
+    return run;
+  }
+  const Scene& scene = whole;
   DragMode mode = DragMode::Paper;
   parse_mode(a.mode, mode);
   const int n = int(scene.pattern.size());

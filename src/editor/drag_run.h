@@ -17,6 +17,7 @@ struct DragRequest {
   std::optional<Vec3> to, by;       // exactly one: the first point's target, or the move of all
   std::string mode = "paper";       // paper, chain or free
   int steps = 20;                   // frames from press to release
+  int piece = 0;                    // of a scene of several pieces: 0 its own outline, K its pieces[K-1]
 };
 
 // A point the drag added to the pattern (paper mode): its index in the new scene, the start point whose

@@ -153,12 +153,13 @@ Scene load(const std::string& path) {
 }
 
 py::tuple drag(const Scene& scene, const py::object& points, const py::object& to, const py::object& by,
-               const std::vector<int>& pins, const std::string& mode, int steps) {
+               const std::vector<int>& pins, const std::string& mode, int steps, int piece) {
   editor::DragRequest r;
   r.points = py::isinstance<py::int_>(points) ? std::vector<int>{points.cast<int>()} : points.cast<std::vector<int>>();
   r.pins = pins;
   r.mode = mode;
   r.steps = steps;
+  r.piece = piece;
   if (!to.is_none()) r.to = points3(py::module_::import("numpy").attr("reshape")(to, py::make_tuple(1, 3)), "to")[0];
   if (!by.is_none()) r.by = points3(py::module_::import("numpy").attr("reshape")(by, py::make_tuple(1, 3)), "by")[0];
   editor::DragRun run;
@@ -393,5 +394,5 @@ PYBIND11_MODULE(paperfold, m) {
   });
   m.def("drag", &drag, py::arg("scene"), py::arg("points"), py::kw_only(), py::arg("to") = py::none(),
         py::arg("by") = py::none(), py::arg("pins") = std::vector<int>{}, py::arg("mode") = "paper", py::arg("steps") = 20,
-        "The studio's drag, as `paperfold drag`: returns (dragged Scene, report dict).");
+        py::arg("piece") = 0, "The studio's drag, as `paperfold drag`: returns (dragged Scene, report dict).");
 }

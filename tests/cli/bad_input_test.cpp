@@ -304,6 +304,9 @@ const std::vector<DragRow>& drag_rows() {
       {"make_valid_unfoldable", "--point 0 --by=0,0,0", "self_intersecting", "out.json", kBowtie},
       {"sheet_with_cuts", "--point 1 --by=0,0,0.1", "cuts_unsupported", "out.json", kSlitSquare},
       {"crease_pattern_of_two_pieces", "--point 1 --by=0,0,0.1", "pieces_unsupported", "out.json", kTwoCreasedSquares},
+      {"piece_out_of_range", "--point 1 --by=0,0,0.1 --piece 2", "bad_piece", "out.json", kTwoCreasedSquares},
+      {"negative_piece", "--point 1 --by=0,0,0.1 --piece -1", "bad_piece"},
+      {"piece_of_a_single_sheet", "--point 1 --by=0,0,0.1 --piece 1", "bad_piece", "out.json", kSlitSquare},
   };
   return r;
 }

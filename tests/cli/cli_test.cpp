@@ -202,6 +202,24 @@ TEST(Cli, DragWritesTheDraggedSceneAndItsReport) {
   std::remove(report.c_str());
 }
 
+TEST(Cli, DragOfAFurtherPieceMovesItAndKeepsThePiecesInTheirPlaces) {
+  // two-sheets: a folded square and a rolled plate; the plate's first point is lifted.
+  const std::string out = tmp("dragged_piece.json");
+  CliRun r = run("drag " + asset("two-sheets.json") + " --piece 1 --point 0 --by=0,0,0.05 --steps 5 -o " + out + " --report -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out), orig(asset("two-sheets.json"));
+  const auto j = nlohmann::json::parse(in), o = nlohmann::json::parse(orig);
+  EXPECT_EQ(j["pattern"], o["pattern"]);  // the square is first, as it was, and unmoved
+  EXPECT_EQ(j["contour"], o["contour"]);
+  ASSERT_EQ(j["pieces"].size(), 1u);
+  const auto& before = o["pieces"][0]["contour"][0], after = j["pieces"][0]["contour"][0];
+  EXPECT_NEAR(after[2].get<double>() - before[2].get<double>(), 0.05, 1e-3);
+  CliRun f = run("fold " + out);
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_LT(nlohmann::json::parse(f.out)["max_rel_edge_error"].get<double>(), 0.01);
+  std::remove(out.c_str());
+}
+
 TEST(Cli, DragToATargetInsertsCreaseEndsBetweenNeighbours) {
   const std::string scene = tmp("flat.json"), out = tmp("flat_dragged.json"), report = tmp("flat_report.json");
   ASSERT_EQ(run("example flat-rigid -n 24 -o " + scene).code, 0);

@@ -392,3 +392,12 @@ def test_cuts_are_set_folded_and_saved_as_the_cli_does(tmp_path):
     scene.cuts = [([[0.2, 0.5], [1.5, 0.5]], [[0.2, 0.5, 0], [1.5, 0.5, 0]], [[0.2, 0.5, 0], [1.5, 0.5, 0]])]
     with pytest.raises(paperfold.Error, match=r"\[cut_outside\]"):
         paperfold.fold_scene(scene)
+
+
+def test_a_further_piece_is_dragged_by_its_index_as_the_cli_does(tmp_path):
+    scene = paperfold.example("two-sheets", 48)
+    dragged, report = paperfold.drag(scene, [0], by=(0, 0, 0.05), piece=1, steps=5)
+    np.testing.assert_array_equal(dragged.contour, scene.contour)  # the first piece stays
+    assert abs(dragged.pieces[0][1][0][2] - scene.pieces[0][1][0][2] - 0.05) < 1e-3
+    with pytest.raises(paperfold.Error, match=r"\[bad_piece\]"):
+        paperfold.drag(scene, [0], by=(0, 0, 0.05), piece=2)

@@ -51,6 +51,20 @@ bool on_piece(const Scene& s, const Vec2& p, double tol) {
 
 }  // namespace
 
+Scene rotate_pieces(const Scene& scene, int by) {
+  if (scene.pieces.empty() || !scene.cuts.empty()) return scene;
+  const int count = 1 + int(scene.pieces.size());
+  Scene s = scene;
+  for (int k = 0; k < ((by % count) + count) % count; ++k) {
+    Piece first{std::move(s.pattern), std::move(s.contour), std::move(s.holes)};
+    Piece& next = s.pieces.front();
+    s.pattern = std::move(next.pattern), s.contour = std::move(next.contour), s.holes = std::move(next.holes);
+    s.pieces.erase(s.pieces.begin());
+    s.pieces.push_back(std::move(first));
+  }
+  return s;
+}
+
 Eigen::AlignedBox2d pattern_box(const Scene& scene) {
   Eigen::AlignedBox2d b = box_of(scene.pattern);
   for (const Piece& p : scene.pieces) b.extend(box_of(p.pattern));

@@ -20,6 +20,12 @@ struct PieceScenes {
 };
 PieceScenes split_pieces(const Scene& scene);
 
+// The scene with its pieces turned `by` places: the first further piece becomes the scene's own
+// outline (the one the editor drags) and the old first goes last. Turning by the number of pieces
+// (1 + pieces.size()) gives the scene back. Creases and anchors stay (they belong to the piece they
+// lie on); a scene with cuts is returned as it is (its cuts are the first piece's).
+Scene rotate_pieces(const Scene& scene, int by = 1);
+
 // The box of every piece's outline in the pattern.
 Eigen::AlignedBox2d pattern_box(const Scene& scene);
 

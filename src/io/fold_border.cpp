@@ -98,7 +98,8 @@ BorderRepair border_from_faces(json& frame, int vertex_count) {
                                    (added ? " (" + std::to_string(added) + " of them added)" : "")};
 }
 
-int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta) {
+int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta,
+                  const std::vector<std::vector<int>>& faces) {
   const auto at = [&](int v) { return Vec2(flat[v].x(), flat[v].y()); };
   // Vertices of the loops at the same flat place as another of them.
   std::map<std::pair<long long, long long>, std::vector<int>> place;
@@ -117,6 +118,15 @@ int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>&
     for (int v : loops[k]) polys[k].push_back(at(v));
   int moved = 0;
   std::vector<std::pair<int, Vec2>> moves;
+  // Towards its faces' middle: the side its paper is on, whatever the loop's orientation.
+  std::vector<Vec2> toward(flat.size(), Vec2::Zero());
+  for (const auto& f : faces) {
+    Vec2 c = Vec2::Zero();
+    for (int v : f) c += at(v);
+    c /= double(f.size());
+    for (int v : f)
+      if (v >= 0 && v < int(flat.size()) && lip[v]) toward[v] += (c - at(v)).normalized();
+  }
   for (size_t k = 0; k < loops.size(); ++k) {
     const auto& L = loops[k];
     const int m = int(L.size());
@@ -138,7 +148,12 @@ int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>&
       const Vec2 a = (v - p).normalized(), b = (q - v).normalized();
       Vec2 n = Vec2(-a.y(), a.x()) + Vec2(-b.y(), b.x());
       if (n.norm() < 1e-9) n = Vec2(-a.y(), a.x());
-      moves.emplace_back(L[i], left * delta * n.normalized());
+      n = left * n.normalized();
+      if (toward[L[i]].norm() > 1e-9) {
+        // Its faces say which side: the bisector (or its opposite) pointing that way.
+        if (n.dot(toward[L[i]]) < 0) n = -n;
+      }
+      moves.emplace_back(L[i], delta * n);
     }
   }
   for (const auto& [v, d] : moves) flat[v].x() += d.x(), flat[v].y() += d.y(), ++moved;

@@ -27,8 +27,11 @@ BorderRepair border_from_faces(nlohmann::json& frame, int vertex_count);
 
 // A border that runs along both lips of a cut (two vertices at one flat place, apart in the folded
 // frame) touches itself, which no simple pattern does. Each such vertex of the `loops` (flat vertex
-// ids) moves `delta` into its own side of the paper (along the bisector of its corner), so that the
-// lips lie apart by about 2 delta and the outline is simple. Returns how many vertices moved.
-int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta);
+// ids) moves `delta` into its own side of the paper: towards the middle of the faces that hold it
+// (`faces`, flat vertex ids; a slit inside the sheet is a loop of no area, whose orientation says
+// nothing), else along the bisector of its corner. The lips then lie about 2 delta apart and the
+// outline is simple. Returns how many vertices moved.
+int open_cut_lips(const std::vector<std::vector<int>>& loops, std::vector<Vec3>& flat, double delta,
+                  const std::vector<std::vector<int>>& faces);
 
 }  // namespace paperfold::io

@@ -379,7 +379,11 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   {
     Eigen::AlignedBox2d box;
     for (const Vec3& p : flat_coords) box.extend(Vec2(p.x(), p.y()));
-    if (const int opened = open_cut_lips(loops, flat_coords, kCutLipGap * box.diagonal().norm()); opened > 0)
+    std::vector<std::vector<int>> faces;
+    if (F.contains("faces_vertices") && read_faces(F, nv, faces).empty())
+      for (auto& f : faces)
+        for (int& v : f) v = rep[v];  // merged vertices, as the loops hold them
+    if (const int opened = open_cut_lips(loops, flat_coords, kCutLipGap * box.diagonal().norm(), faces); opened > 0)
       L.warnings.push_back({Message::Severity::Warning, "cut_lips_opened",
                             source + ": the border runs along both lips of a cut (" + std::to_string(opened) +
                                 " vertices at the same flat place as another); each moved " + std::to_string(kCutLipGap) +
@@ -443,6 +447,20 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
     for (int w : {u, v})
       if (folded >= 0 && !on_border.count(w) && anchored.insert(w).second)
         s.anchors.push_back({Vec2(flat_coords[w].x(), flat_coords[w].y()), folded_coords[w]});
+  }
+  // A sheet with holes folds from its borders alone (core/sheet/holes.h). With a folded frame the
+  // borders give its shape, so the file's creases and anchors are left out, and said; a crease
+  // pattern with holes (no folded frame) is refused by the validation instead.
+  bool holed = !s.holes.empty();
+  for (const Piece& p : s.pieces) holed |= !p.holes.empty();
+  if (holed && folded >= 0 && (!s.creases.empty() || !s.anchors.empty())) {
+    L.warnings.push_back({Message::Severity::Warning, "creases_ignored",
+                          source + ": a sheet with holes folds from its borders alone: the file's " +
+                              std::to_string(s.creases.size()) + " creases and " + std::to_string(s.anchors.size()) +
+                              " interior points are left out (the folded frame's borders give the shape)",
+                          -1});
+    s.creases.clear();
+    s.anchors.clear();
   }
   if (form) {
     form->flat.clear();

@@ -115,6 +115,25 @@ TEST(FoldFormat, TwoSheetsRoundTripAsPiecesAndFoldToTheirFoldedFrame) {
   EXPECT_LT(again.stats.max_rel_edge_error, 1e-9);
 }
 
+TEST(FoldFormat, ExportsOfHoledAndCutSheetsReadBackAndFold) {
+  // A frame with a hole, and a pop-up card whose two cuts lie inside the sheet: their exports hold
+  // inner border loops (the cuts' lips at one flat place), and they read back and fold by their borders.
+  for (const char* name : {"frame-fold", "popup-card", "slit-flap"}) {
+    const ExampleScene ex = make_example(name, 48);
+    const FoldResult R = fold(ex.scene, FoldOptions{});
+    ASSERT_TRUE(R.ok) << name;
+    io::SceneLoad L = io::parse_fold(io::mesh_to_fold(R.mesh, R.tree, name), name);
+    ASSERT_TRUE(L.ok()) << name << ": " << first_error(L);
+    const FoldResult again = fold(*L.scene, FoldOptions{});
+    ASSERT_TRUE(again.ok) << name << ": " << again.errors[0].text;
+    EXPECT_LT(again.stats.max_rel_edge_error, 1e-3) << name;  // the lips' gap, 1e-5 of the diagonal
+    EXPECT_NEAR(again.stats.area_3d, R.stats.area_3d, 1e-3 * R.stats.area_3d) << name;
+    std::set<std::string> said;
+    for (const Message& m : L.warnings) said.insert(m.code);
+    EXPECT_TRUE(said.count(std::string(name) == "frame-fold" ? "creases_ignored" : "cut_lips_opened")) << name;
+  }
+}
+
 TEST(FoldFormat, ExportHasAssignmentsAnglesFacesAndAFoldedFrame) {
   FoldResult R = folded("accordion", 60);
   auto j = nlohmann::json::parse(io::mesh_to_fold(R.mesh, R.tree, "acc"));

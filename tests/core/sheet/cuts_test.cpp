@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 
 #include "core/fold.h"
 #include "core/sheet/cuts.h"
@@ -187,5 +188,33 @@ TEST(Cuts, APopUpCardsStripBetweenTwoCutsFoldsOutIntoAStep) {
     EXPECT_EQ(R.self_intersections, 0);
     // The lips of the cut at y = 0.35 part between its tips: the strip stands, the card lies.
     EXPECT_NEAR((s.cuts[0].left[2] - s.cuts[0].right[2]).norm(), 0.3 * std::sqrt(2.0), 1e-12);
+  }
+}
+
+TEST(Cuts, TabsBetweenTwoCutsFromTheBorderTurnOutExactly) {
+  using namespace cuts_test;
+  // Held out: a tab between two parallel cuts from the left edge of a 2 x 1 sheet, turned about the
+  // line through both tips; heights, depth and angle drawn at random (seeded), each at two samplings.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    const double h1 = 0.15 + 0.3 * u(rng), h2 = h1 + 0.15 + 0.3 * u(rng), a = 0.4 + 1.2 * u(rng);
+    const double t = (40 + 130 * u(rng)) * std::numbers::pi / 180 * (trial % 2 ? 1 : -1);
+    const auto g = [=](const Vec2& p, const Vec2& side) -> Vec3 {
+      if (side.x() < a && side.y() > h1 && side.y() < h2) return Vec3(a - (a - p.x()) * std::cos(t), p.y(), (a - p.x()) * std::sin(t));
+      return Vec3(p.x(), p.y(), 0);
+    };
+    for (const int per_unit : {6, 24}) {
+      // The outline: the corners, the hinge's ends on no edge (it runs between the tips), and the
+      // left edge's samples without the mouths.
+      std::vector<Vec2> outline = polyline({{0, 0}, {2, 0}, {2, 1}, {0, 1}}, per_unit, true);
+      std::erase_if(outline, [&](const Vec2& p) { return p.x() == 0 && (std::abs(p.y() - h1) < 1e-6 || std::abs(p.y() - h2) < 1e-6); });
+      const Scene s = placed(outline, {polyline({{0, h1}, {a, h1}}, per_unit, false), polyline({{0, h2}, {a, h2}}, per_unit, false)}, g);
+      const FoldResult R = fold(s, FoldOptions{});
+      ASSERT_TRUE(R.ok) << trial << ": " << R.errors[0].text;
+      EXPECT_LT(R.stats.max_rel_edge_error, 1e-9) << trial << " at " << per_unit;
+      EXPECT_LT(cuts_test::worst_distance(R.mesh, g), 1e-9) << trial << " at " << per_unit;
+      EXPECT_EQ(R.self_intersections, 0) << trial << " at " << per_unit;
+    }
   }
 }

@@ -210,17 +210,20 @@ void upload_mesh(App& a) {
   // non-convex) instead of the mesh, whose long thin triangles are what a software rasteriser is
   // slowest at.
   if (!a.show_error) {
+    // The coarsest level's regions: each piece's outline with its holes joined by bridges, and a cut
+    // sheet's pieces between its tips' splits (no region holds both lips of a cut).
     const auto& T = shown_tree(a);
-    std::vector<std::array<int, 2>> outlines{{0, T.contour_points}};  // (first point, count) per piece
-    for (const auto& p : T.pieces) outlines.push_back({p.first_point, p.outline_points});
-    for (const auto& [first, n] : outlines) {
-      if (first < 0 || n < 3 || first + n > int(T.pattern.size())) continue;
+    for (const int r : regions_at_level(T, 0)) {
+      const std::vector<int>& loop = T.regions[r].boundary;
+      const int n = int(loop.size());
+      if (n < 3) continue;
       std::vector<Vec2> corner;
       for (int i = 0; i < n; ++i) {
-        const Vec2 prev = T.pattern[first + (i + n - 1) % n], here = T.pattern[first + i], next = T.pattern[first + (i + 1) % n];
+        const Vec2 prev = T.pattern[loop[(i + n - 1) % n]], here = T.pattern[loop[i]], next = T.pattern[loop[(i + 1) % n]];
         const Vec2 d0 = here - prev, d1 = next - here;
         const double c = d0.x() * d1.y() - d0.y() * d1.x();
-        if (std::abs(c) > 1e-9 * d0.norm() * d1.norm()) corner.push_back(here);
+        // A corner, or the far end of a bridge (the loop turns back there).
+        if (std::abs(c) > 1e-9 * d0.norm() * d1.norm() || d0.dot(d1) < 0) corner.push_back(here);
       }
       std::vector<int> outline(corner.size());
       for (size_t i = 0; i < corner.size(); ++i) outline[i] = int(i);

@@ -118,6 +118,7 @@ void validate_cuts(const Scene& scene, double diag, double stretch_tolerance, Va
 
 std::vector<CutPoints> cut_points(const Scene& scene) {
   std::vector<CutPoints> out;
+  if (scene.cuts.empty()) return out;  // asked on every fold and drag frame
   int next = int(scene.pattern.size());
   for (const Hole& h : scene.holes) next += int(h.pattern.size());
   Eigen::AlignedBox2d box;

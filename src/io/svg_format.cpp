@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/creases/crease_sheet.h"
 #include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
 #include "io/svg_paths.h"
@@ -439,7 +440,6 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
                               (border.spurs == 1 ? " black stroke leads" : " black strokes lead") +
                               " from the border to a loose end; left out (they bound no paper)",
                           -1});
-  int cuts = 0;
   for (const Shape& sh : R.shapes_) {
     char a = 0;
     switch (sh.role) {
@@ -448,7 +448,6 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
       case StrokeRole::Undriven: a = 'U'; break;
       case StrokeRole::Facet: a = 'F'; break;
       case StrokeRole::Cut:
-        ++cuts;
         for (const Polyline& l : sh.lines) {
           std::vector<Vec2> c;
           for (const Vec2& p : l.points) c.emplace_back(p.x(), -p.y());
@@ -505,13 +504,6 @@ SvgCreasePattern parse_svg_crease_pattern(const std::string& text, const std::st
       << eps << " units, " << 100 * vertex_tolerance << " % of the diagonal) moved onto the border";
     L.warnings.push_back({Message::Severity::Warning, "vertex_tolerance", t.str(), -1});
   }
-  // A sheet with creases folds by the crease solver, which does not cut yet: its cuts are left out.
-  if (cuts > 0 && !out.creases.empty()) {
-    L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
-                          source + ": " + std::to_string(cuts) + " green cut stroke" + (cuts == 1 ? " was" : "s were") +
-                              " ignored: a sheet with creases is not cut yet", -1});
-    out.cuts.clear();
-  }
   return out;
 }
 
@@ -525,13 +517,35 @@ SceneLoad parse_svg_scene(const std::string& text, const std::string& source, do
       if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
       P.load.scene->creases.push_back(std::move(k));
     }
-  if (P.load.ok())  // flat: both lips of each cut lie where its pattern is
+  if (P.load.ok() && !P.cuts.empty()) {  // flat: both lips of each cut lie where its pattern is
+    Scene& S = *P.load.scene;
     for (const auto& c : P.cuts) {
       Cut k{c, {}, {}};
       for (const Vec2& p : c) k.left.emplace_back(p.x(), p.y(), 0.0);
       k.right = k.left;
-      P.load.scene->cuts.push_back(std::move(k));
+      S.cuts.push_back(std::move(k));
     }
+    // Cuts the sheet cannot take (from border to border, crossing each other, on a sheet of several
+    // pieces) are left out, so that the sheet still folds uncut, and the reason is said.
+    const Validation v = validate_scene(S, S.settings);
+    std::string why;
+    for (const Message& m : v.errors)
+      if (why.empty() && (m.code.rfind("cut", 0) == 0 || m.text.find("cuts[") != std::string::npos)) why = m.text;
+    if (why.empty() && v.ok() && !S.creases.empty()) {  // the crease solver's sheet must hang together
+      Eigen::AlignedBox2d box;
+      for (const Vec2& p : S.pattern) box.extend(p);
+      const CreaseSheet C = build_crease_sheet(S, S.settings.crease_vertex_tolerance * box.diagonal().norm());
+      for (const Message& m : C.messages)
+        if (why.empty() && m.severity == Message::Severity::Error) why = m.text;
+    }
+    if (!why.empty()) {
+      P.load.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
+                                 source + ": " + std::to_string(S.cuts.size()) + " green cut stroke" +
+                                     (S.cuts.size() == 1 ? " was" : "s were") + " left out: " + why,
+                                 -1});
+      S.cuts.clear();
+    }
+  }
   // No 3D positions: the sheet stays flat here, and the fold folds it by its crease angles to the
   // scene's fold amount (core/creases/crease_pattern).
   return std::move(P.load);

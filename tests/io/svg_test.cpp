@@ -228,9 +228,22 @@ TEST(SvgCreasePattern, GreenStrokesCutASheetWithoutCreases) {
   ASSERT_TRUE(R.ok) << R.errors[0].text;
   EXPECT_LT(R.stats.max_rel_edge_error, 1e-12);
   EXPECT_NEAR(R.stats.area_pattern, 100, 1e-9);
-  // With creases the sheet folds by the crease solver, which does not cut: the cuts are left out, and said.
+  // With creases the sheet folds by the crease solver, which opens the cuts: the flap below the slit
+  // turns on the crease, and the lips part.
   L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
-      <line stroke="#0f0" x1="0" y1="5" x2="4" y2="5"/><line stroke="#f00" x1="7" y1="0" x2="7" y2="10"/></svg>)", "cut.svg");
+      <line stroke="#0f0" x1="0" y1="5" x2="6" y2="5"/><line stroke="#00f" x1="6" y1="5" x2="6" y2="10"/></svg>)", "cut.svg");
+  ASSERT_TRUE(L.ok());
+  ASSERT_EQ(L.scene->cuts.size(), 1u);
+  FoldOptions half;
+  half.fold_amount = 0.5;
+  const FoldResult C = fold(*L.scene, half);
+  ASSERT_TRUE(C.ok) << C.errors[0].text;
+  EXPECT_LT(C.stats.max_rel_edge_error, 1e-9);
+  const Cut& lips = C.crease_pattern.folded_frame.cuts.at(0);
+  EXPECT_GT((lips.left[0] - lips.right[0]).norm(), 1.0);  // the mouth opens
+  // A cut from border to border would cut the crease pattern in two: it is left out, and said.
+  L = io::parse_svg_scene(R"(<svg><rect stroke="#000" x="0" y="0" width="10" height="10"/>
+      <line stroke="#0f0" x1="0" y1="5" x2="10" y2="5"/><line stroke="#f00" x1="7" y1="0" x2="7" y2="10"/></svg>)", "cut.svg");
   ASSERT_TRUE(L.ok());
   EXPECT_TRUE(L.scene->cuts.empty());
   bool said = false;

@@ -10,25 +10,60 @@
 
 #include "core/mesh/mesh_edges.h"
 #include "core/sheet/geometry.h"
+#include "core/sheet/holes.h"
 #include "core/sheet/polygon.h"  // signed_area
 
 namespace paperfold {
 
-bool is_unfolded_crease_pattern(const Scene& s) {
-  if (s.creases.empty() || !s.anchors.empty() || s.pattern.size() < 3 || s.contour.size() != s.pattern.size())
-    return false;
-  Eigen::AlignedBox2d box;
-  for (const Vec2& p : s.pattern) box.extend(p);
-  const double diag = box.diagonal().norm(), tol = 1e-9 * diag;
-  for (size_t i = 0; i < s.pattern.size(); ++i)
-    if ((s.contour[i] - Vec3(s.pattern[i].x(), s.pattern[i].y(), 0)).norm() > tol) return false;
-  return true;
+bool is_unfolded_crease_pattern(const Scene& s) { return !s.creases.empty() && lies_flat(s); }
+
+namespace {
+// Per vertex: whether it lies on a cut (either lip).
+std::vector<char> on_cut(const CreaseSheet& C) {
+  std::vector<char> on(C.pattern.size(), 0);
+  for (const CutLips& L : C.cuts)
+    for (const auto* lip : {&L.left, &L.right})
+      for (int v : *lip) on[v] = 1;
+  return on;
 }
 
-std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& C) {
-  std::vector<int> loop = C.border;
-  if (signed_area(scene.pattern) < 0) std::reverse(loop.begin() + 1, loop.end());
+// A hole's loop in the scene hole's own orientation, from the vertex at its first point.
+std::vector<int> hole_loop(const Hole& H, const CreaseSheet& C, int k) {
+  std::vector<int> loop = k < int(C.holes.size()) ? C.holes[k] : std::vector<int>{};
+  if (loop.empty()) return loop;
+  if (signed_area(H.pattern) > 0) std::reverse(loop.begin(), loop.end());  // the sheet's loop runs clockwise
+  size_t first = 0;
+  for (size_t i = 1; i < loop.size(); ++i)
+    if ((C.pattern[loop[i]] - H.pattern[0]).squaredNorm() < (C.pattern[loop[first]] - H.pattern[0]).squaredNorm()) first = i;
+  std::rotate(loop.begin(), loop.begin() + first, loop.end());
   return loop;
+}
+}  // namespace
+
+std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& C) {
+  // The outer border without the cuts' lips (they are the frame's cuts).
+  const std::vector<char> cut = on_cut(C);
+  std::vector<int> loop;
+  for (int v : C.border)
+    if (!cut[v]) loop.push_back(v);
+  if (signed_area(scene.pattern) < 0 && !loop.empty()) std::reverse(loop.begin() + 1, loop.end());
+  return loop;
+}
+
+std::vector<int> frame_points(const Scene& scene, const CreaseSheet& C) {
+  std::vector<int> order = frame_loop(scene, C);
+  for (size_t k = 0; k < scene.holes.size(); ++k) {
+    const std::vector<int> loop = hole_loop(scene.holes[k], C, int(k));
+    order.insert(order.end(), loop.begin(), loop.end());
+  }
+  // Cuts that meet share their points there: each vertex once.
+  std::vector<char> seen(C.pattern.size(), 0);
+  for (int v : order) seen[v] = 1;
+  for (const CutLips& L : C.cuts)
+    for (const auto* lip : {&L.left, &L.right})
+      for (int v : *lip)
+        if (!seen[v]) seen[v] = 1, order.push_back(v);
+  return order;
 }
 
 Scene folded_frame(const Scene& scene, const CreaseSheet& C, const CreaseState& state) {
@@ -38,6 +73,20 @@ Scene folded_frame(const Scene& scene, const CreaseSheet& C, const CreaseState& 
   for (int v : frame_loop(scene, C)) {
     S.pattern.push_back(C.pattern[v]);
     S.contour.push_back(state.position[v]);
+  }
+  for (size_t k = 0; k < scene.holes.size(); ++k) {
+    Hole H;
+    for (int v : hole_loop(scene.holes[k], C, int(k))) H.pattern.push_back(C.pattern[v]), H.contour.push_back(state.position[v]);
+    S.holes.push_back(std::move(H));
+  }
+  for (const CutLips& L : C.cuts) {
+    Cut K;
+    for (size_t i = 0; i < L.left.size(); ++i) {
+      K.pattern.push_back(C.pattern[L.left[i]]);
+      K.left.push_back(state.position[L.left[i]]);
+      K.right.push_back(state.position[L.right[i]]);
+    }
+    S.cuts.push_back(std::move(K));
   }
   for (size_t v = 0; v < C.pattern.size(); ++v)
     if (!C.on_border[v]) S.anchors.push_back({C.pattern[v], state.position[v]});
@@ -62,12 +111,27 @@ bool state_of_frame(const Scene& frame, const CreaseSheet& C, double tolerance, 
   state.position.assign(C.pattern.size(), Vec3::Zero());
   state.angle.clear();
   const double tol2 = tolerance * tolerance;
+  // The frame's holes and cuts place their points too (a cut's lips told apart by the sheet's own).
+  std::vector<char> placed(C.pattern.size(), 0);
+  for (size_t k = 0; k < frame.holes.size() && k < C.holes.size(); ++k)
+    for (int v : C.holes[k])
+      for (size_t i = 0; i < frame.holes[k].pattern.size(); ++i)
+        if ((frame.holes[k].pattern[i] - C.pattern[v]).squaredNorm() <= tol2) state.position[v] = frame.holes[k].contour[i], placed[v] = 1;
+  for (size_t c = 0; c < frame.cuts.size() && c < C.cuts.size(); ++c)
+    for (size_t j = 0; j < C.cuts[c].left.size(); ++j)
+      for (size_t i = 0; i < frame.cuts[c].pattern.size(); ++i)
+        if ((frame.cuts[c].pattern[i] - C.pattern[C.cuts[c].left[j]]).squaredNorm() <= tol2) {
+          state.position[C.cuts[c].left[j]] = frame.cuts[c].left[i], placed[C.cuts[c].left[j]] = 1;
+          if (C.cuts[c].right[j] != C.cuts[c].left[j])
+            state.position[C.cuts[c].right[j]] = frame.cuts[c].right[i], placed[C.cuts[c].right[j]] = 1;
+        }
   for (size_t v = 0; v < C.pattern.size(); ++v) {
     const int p = C.scene_point[v];
     if (p >= 0 && p < int(frame.contour.size())) {
       state.position[v] = frame.contour[p];
       continue;
     }
+    if (placed[v]) continue;
     int best = -1;
     double d2 = tol2;
     for (size_t k = 0; k < frame.anchors.size(); ++k) {
@@ -121,9 +185,10 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
                           -1});
   // The folded frame, with the scene's own orientation and its point 0 first.
   F.scene = folded_frame(scene, C, F.state);
-  std::vector<int> loop = frame_loop(scene, C);
-  // The mesh: the border loop first (the folded frame's contour order), then the inside points.
-  std::vector<int> vertex_of(C.pattern.size(), -1), order = loop;
+  const std::vector<int> loop = frame_loop(scene, C);
+  // The mesh: the folded frame's points in its own numbering (the outline, the holes, the cuts' lips:
+  // all_pattern_points), then the inside points.
+  std::vector<int> vertex_of(C.pattern.size(), -1), order = frame_points(scene, C);
   for (size_t v = 0; v < C.pattern.size(); ++v)
     if (!C.on_border[v]) order.push_back(int(v));
   for (size_t k = 0; k < order.size(); ++k) vertex_of[order[k]] = int(k);
@@ -154,7 +219,20 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
   T.point_split.assign(M.pattern.size(), -1);
   T.contour_points = int(loop.size());
   Region root;
-  for (size_t k = 0; k < loop.size(); ++k) root.boundary.push_back(int(k)), root.on_contour.push_back(1);
+  if (C.loops.empty()) {
+    for (size_t k = 0; k < loop.size(); ++k) root.boundary.push_back(int(k)), root.on_contour.push_back(1);
+  } else {  // holes and cuts inside the sheet joined to the outer border by bridges (core/sheet/holes.h)
+    auto ids = [&](const std::vector<int>& l) {
+      std::vector<int> out;
+      for (int v : l) out.push_back(vertex_of[v]);
+      return out;
+    };
+    std::vector<std::vector<int>> inner;
+    for (const std::vector<int>& l : C.loops) inner.push_back(ids(l));
+    JoinedBorder J = join_loops(T.pattern, T.position, ids(C.border), inner, std::vector<char>(inner.size(), 0), options.length_tolerance);
+    root.boundary = std::move(J.loop);
+    root.on_contour = std::move(J.on_contour);
+  }
   root.stop = StopReason::NoGain;  // not one rigid piece: the self-intersection check searches it whole
   T.regions.push_back(std::move(root));
   for (const Hinge& H : C.hinges)

@@ -1,7 +1,7 @@
 // A crease pattern folded by its angles: a flat scene with creases has no folded positions to fold
 // from, so the crease solver (core/creases/crease_solver) finds its folded
 // state, and that state becomes the scene's folded frame. The contour is the solved border (crease
-// ends on border edges become contour points), the anchors are the solved crease points inside the
+// ends on border edges become contour points), the holes and the cuts' lips are solved likewise, the anchors are the solved crease points inside the
 // sheet, and the creases are the arrangement's edges with their assignments and angles: the scene a
 // two-frame FOLD file gives. The fold's mesh is the solved sheet itself, exact where it is rigid.
 #pragma once
@@ -34,8 +34,13 @@ struct CreasePatternFold {
   std::vector<Message> errors, warnings;
 };
 
-// The border loop of `sheet` in the folded frame's order: the scene's orientation, its point 0 first.
+// The outer border of `sheet` in the folded frame's order, without the cuts' lips: the scene's
+// orientation, its point 0 first.
 std::vector<int> frame_loop(const Scene& scene, const CreaseSheet& sheet);
+// The sheet's vertices that are the folded frame's points, in the frame's numbering (all_pattern_points:
+// frame_loop, then each hole's loop from its first point, then each cut's left lip and the rest of its
+// right, each vertex once where cuts meet).
+std::vector<int> frame_points(const Scene& scene, const CreaseSheet& sheet);
 // The folded frame of `scene`'s crease sheet in `state`: contour = the solved border in frame_loop's
 // order, anchors = the solved points inside, creases = the sheet's crease edges with the angles they
 // have in `state`.

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <map>
+#include <set>
 #include <numbers>
 #include <unordered_map>
 #include <unordered_set>
@@ -16,11 +18,13 @@
 namespace paperfold {
 namespace {
 
-// What a segment of the arrangement is: the border, or a piece of scene crease `crease`.
+// What a segment of the arrangement is: the border (a hole's too), a piece of scene cut `cut`, or a
+// piece of scene crease `crease`.
 struct ArrangementLabel {
-  char assignment = 'B';  // 'B', 'M', 'V', 'U', 'F'
+  char assignment = 'B';  // 'B', 'C', 'M', 'V', 'U', 'F'
   double angle = 0;       // degrees, NaN when not given
   int crease = -1;
+  int cut = -1;
 };
 
 struct ArrangementSegment {
@@ -71,6 +75,21 @@ class SheetBuilder {
     const int n = int(S_.pattern.size());
     for (int i = 0; i < n; ++i) point(S_.pattern[i], i);
     for (int i = 0; i < n; ++i) segs_.push_back({i, (i + 1) % n, ArrangementLabel{}, {}});
+    for (const Hole& H : S_.holes) {
+      std::vector<int> ids;
+      for (const Vec2& p : H.pattern) ids.push_back(point(p));
+      for (size_t i = 0; i < ids.size(); ++i) segs_.push_back({ids[i], ids[(i + 1) % ids.size()], ArrangementLabel{}, {}});
+      hole_points_.push_back(std::move(ids));
+    }
+    cut_segments_.resize(S_.cuts.size());
+    for (size_t c = 0; c < S_.cuts.size(); ++c) {
+      const Cut& K = S_.cuts[c];
+      for (size_t k = 0; k + 1 < K.pattern.size(); ++k) {
+        const int a = point(K.pattern[k]), b = point(K.pattern[k + 1]);
+        cut_segments_[c].push_back(int(segs_.size()));
+        segs_.push_back({a, b, ArrangementLabel{'C', 0, -1, int(c)}, {}});
+      }
+    }
     for (size_t c = 0; c < S_.creases.size(); ++c) {
       const Crease& K = S_.creases[c];
       const ArrangementLabel L{K.assignment, K.angle, int(c)};
@@ -84,6 +103,7 @@ class SheetBuilder {
     collect_edges();
     label_dangling(C);
     triangulate(C);
+    if (C.ok()) find_loops(C);
     return C;
   }
 
@@ -95,6 +115,13 @@ class SheetBuilder {
   CellGrid points_grid_;
   std::vector<ArrangementSegment> segs_;
   std::map<std::pair<int, int>, ArrangementLabel> edges_;
+  std::vector<std::vector<int>> hole_points_;  // per scene hole: its points
+  std::vector<std::vector<int>> cut_segments_;  // per scene cut: its segments, in order
+  std::vector<std::vector<int>> cut_chain_;     // per scene cut: its points in order, crease ends included
+  std::vector<int> original_;                   // per vertex: the point it copies (itself but on a cut's right lip)
+  std::vector<std::pair<int, int>> border_edges_;  // counter-clockwise around the sheet
+
+  static bool parts_sheet(char assignment) { return assignment == 'B' || assignment == 'C'; }
 
   // The point at p: an existing one within the snap, or a new one.
   int point(const Vec2& p, int scene_point = -1) {
@@ -147,7 +174,6 @@ class SheetBuilder {
   void split_at_points() {
     double cell = 0;
     const CellGrid g = segment_grid(cell);
-    const int border_segments = int(S_.pattern.size());
     for (int v = 0; v < int(P_.size()); ++v) {
       const Vec2 p = P_[v];
       int on_border = -1;
@@ -160,7 +186,7 @@ class SheetBuilder {
         for (const auto& [t2, w] : S.on)
           if (w == v) return;
         S.on.push_back({t, v});
-        if (s < border_segments) on_border = s, border_t = t;
+        if (S.label.assignment == 'B') on_border = s, border_t = t;
       });
       if (on_border >= 0 && scene_point_[v] < 0) {
         const ArrangementSegment& S = segs_[on_border];
@@ -170,6 +196,7 @@ class SheetBuilder {
   }
 
   void collect_edges() {
+    cut_chain_.assign(S_.cuts.size(), {});
     for (ArrangementSegment& S : segs_) {
       std::sort(S.on.begin(), S.on.end());
       std::vector<int> chain{S.a};
@@ -179,7 +206,13 @@ class SheetBuilder {
         if (chain[k] == chain[k + 1]) continue;
         const auto key = std::minmax(chain[k], chain[k + 1]);
         auto [it, fresh] = edges_.emplace(key, S.label);
-        if (!fresh && S.label.assignment == 'B') it->second = S.label;  // the border wins over a crease along it
+        // The border and the cuts win over a crease along them.
+        if (!fresh && parts_sheet(S.label.assignment) && it->second.assignment != 'B') it->second = S.label;
+      }
+      if (S.label.cut >= 0) {
+        std::vector<int>& to = cut_chain_[S.label.cut];
+        for (int v : chain)
+          if (to.empty() || to.back() != v) to.push_back(v);
       }
     }
   }
@@ -192,13 +225,13 @@ class SheetBuilder {
     for (const auto& [k, L] : edges_) {
       if (L.assignment == 'F') continue;
       ++degree[k.first], ++degree[k.second];
-      if (L.assignment == 'B') border[k.first] = border[k.second] = 1;
+      if (parts_sheet(L.assignment)) border[k.first] = border[k.second] = 1;
     }
     bool changed = true;
     while (changed) {
       changed = false;
       for (auto& [k, L] : edges_) {
-        if (L.assignment == 'B' || L.assignment == 'F') continue;
+        if (parts_sheet(L.assignment) || L.assignment == 'F') continue;
         const bool loose = (!border[k.first] && degree[k.first] == 1) || (!border[k.second] && degree[k.second] == 1);
         if (!loose) continue;
         L.assignment = 'F';
@@ -215,9 +248,10 @@ class SheetBuilder {
                             -1});
   }
 
-  // The triangles inside the border: those not reached from the outside (the hull's edges) without
-  // crossing a border edge. Robust where a centroid test is not: slivers along the border, between a
-  // border point and a crease end put onto it, are told apart by the border edges themselves.
+  // The triangles inside the border: those behind an odd number of border edges from the outside
+  // (the hull's edges), a hole's inside behind two. Robust where a centroid test is not: slivers along
+  // the border, between a border point and a crease end put onto it, are told apart by the border
+  // edges themselves. Cuts and creases do not count: paper lies on both sides of them.
   std::vector<Tri> inside_triangles(const std::vector<Tri>& all) const {
     std::unordered_map<long long, std::vector<int>> by_edge;
     for (int t = 0; t < int(all.size()); ++t)
@@ -226,35 +260,187 @@ class SheetBuilder {
       const auto it = edges_.find(std::minmax(u, v));
       return it != edges_.end() && it->second.assignment == 'B';
     };
-    std::vector<char> outside(all.size(), 0);
-    std::vector<int> stack;
-    for (const auto& [key, ts] : by_edge) {
-      const int u = int(key >> 32), v = int(key & 0xffffffff);
-      if (ts.size() == 1 && !border_edge(u, v) && !outside[ts[0]]) outside[ts[0]] = 1, stack.push_back(ts[0]);
-    }
-    while (!stack.empty()) {
-      const int t = stack.back();
-      stack.pop_back();
+    // Breadth first by depth: across a plain edge at the same depth, across a border edge one deeper.
+    std::vector<int> depth(all.size(), -1);
+    std::deque<std::pair<int, int>> queue;  // (triangle, depth)
+    for (const auto& [key, ts] : by_edge)
+      if (ts.size() == 1) {
+        const int u = int(key >> 32), v = int(key & 0xffffffff);
+        if (border_edge(u, v)) queue.push_back({ts[0], 1});
+        else queue.push_front({ts[0], 0});
+      }
+    while (!queue.empty()) {
+      const auto [t, d] = queue.front();
+      queue.pop_front();
+      if (depth[t] >= 0) continue;
+      depth[t] = d;
       for (int k = 0; k < 3; ++k) {
         const int u = all[t][k], v = all[t][(k + 1) % 3];
-        if (border_edge(u, v)) continue;
+        const bool cross = border_edge(u, v);
         for (int w : by_edge[edge_key(u, v)])
-          if (!outside[w]) outside[w] = 1, stack.push_back(w);
+          if (depth[w] < 0) {
+            if (cross) queue.push_back({w, d + 1});
+            else queue.push_front({w, d});
+          }
       }
     }
     std::vector<Tri> in;
     for (size_t t = 0; t < all.size(); ++t)
-      if (!outside[t]) in.push_back(all[t]);
+      if (depth[t] % 2 == 1) in.push_back(all[t]);
     return in;
+  }
+
+  // Each point on a cut, but its tips, becomes a vertex per side: the triangles around it fall into
+  // fans between the cuts through it (two along one cut, three where cuts meet), and each fan but the
+  // first gets a copy of the point. Records each scene cut's lips.
+  void open_cuts(CreaseSheet& C) {
+    original_.resize(P_.size());
+    for (size_t v = 0; v < P_.size(); ++v) original_[v] = int(v);
+    C.cuts.assign(S_.cuts.size(), {});
+    if (S_.cuts.empty()) return;
+    auto is_cut = [&](int u, int v) {
+      const auto it = edges_.find(std::minmax(u, v));
+      return it != edges_.end() && it->second.assignment == 'C';
+    };
+    const std::vector<Tri> before = C.triangles;
+    std::unordered_map<long long, int> left_of;  // directed edge (u, v) -> the triangle that runs from u to v
+    std::unordered_map<int, std::vector<int>> around;  // point -> triangles that use it
+    for (int t = 0; t < int(before.size()); ++t)
+      for (int k = 0; k < 3; ++k) {
+        left_of[(static_cast<long long>(before[t][k]) << 32) | before[t][(k + 1) % 3]] = t;
+        around[before[t][k]].push_back(t);
+      }
+    std::set<int> on_cuts;
+    for (const auto& [e, L] : edges_)
+      if (L.assignment == 'C') on_cuts.insert(e.first), on_cuts.insert(e.second);
+    for (int v : on_cuts) {
+      const std::vector<int>& ts = around[v];
+      // Two triangles around v are in one fan when they share an edge at v that is not a cut.
+      std::vector<int> fan(ts.size(), -1);
+      int fans = 0;
+      for (size_t i = 0; i < ts.size(); ++i) {
+        if (fan[i] >= 0) continue;
+        std::vector<size_t> stack{i};
+        fan[i] = fans;
+        while (!stack.empty()) {
+          const size_t a = stack.back();
+          stack.pop_back();
+          for (int w : before[ts[a]]) {
+            if (w == v || is_cut(v, w)) continue;
+            for (size_t b = 0; b < ts.size(); ++b)
+              if (fan[b] < 0 && std::find(before[ts[b]].begin(), before[ts[b]].end(), w) != before[ts[b]].end())
+                fan[b] = fans, stack.push_back(b);
+          }
+        }
+        ++fans;
+      }
+      for (int f = 1; f < fans; ++f) {
+        const int copy = int(P_.size());
+        P_.push_back(P_[v]);
+        scene_point_.push_back(-1);
+        original_.push_back(v);
+        for (size_t i = 0; i < ts.size(); ++i)
+          if (fan[i] == f)
+            for (int& w : C.triangles[ts[i]])
+              if (w == v) w = copy;
+      }
+    }
+    // Each lip point: the vertex that the triangle on that side of the cut's walk has there.
+    auto vertex_in = [&](int u, int v, int at) {
+      const auto it = left_of.find((static_cast<long long>(u) << 32) | v);
+      if (it == left_of.end()) return at;
+      for (int k = 0; k < 3; ++k)
+        if (before[it->second][k] == at) return C.triangles[it->second][k];
+      return at;
+    };
+    for (size_t c = 0; c < cut_chain_.size(); ++c) {
+      const std::vector<int>& chain = cut_chain_[c];
+      for (size_t k = 0; k < chain.size(); ++k) {
+        const int u = k + 1 < chain.size() ? chain[k] : chain[k - 1], w = k + 1 < chain.size() ? chain[k + 1] : chain[k];
+        C.cuts[c].left.push_back(vertex_in(u, w, chain[k]));
+        C.cuts[c].right.push_back(vertex_in(w, u, chain[k]));
+      }
+    }
+  }
+
+  // The border loops: the outer one from scene point 0, the others (holes, cuts inside the sheet)
+  // after it, and which is each scene hole's.
+  void find_loops(CreaseSheet& C) {
+    std::unordered_map<int, int> next;
+    for (size_t h = 0; h < border_edges_.size(); ++h) next[border_edges_[h].first] = border_edges_[h].second;
+    std::vector<char> walked(P_.size(), 0);
+    auto walk = [&](int start) {
+      std::vector<int> loop;
+      for (int v = start; !walked[v];) {
+        walked[v] = 1;
+        loop.push_back(v);
+        const auto it = next.find(v);
+        if (it == next.end()) break;
+        v = it->second;
+      }
+      return loop;
+    };
+    C.border = walk(0);
+    size_t count = C.border.size();
+    for (const auto& [u, v] : border_edges_)
+      if (!walked[u]) {
+        C.loops.push_back(walk(u));
+        count += C.loops.back().size();
+      }
+    if (count != border_edges_.size() || next.size() != border_edges_.size()) {
+      C.messages.push_back({Message::Severity::Error, "crease_arrangement",
+                            "the creases cut the sheet apart: its border does not run in loops around it", -1});
+      return;
+    }
+    for (const std::vector<int>& ids : hole_points_) {
+      std::vector<int> of;
+      for (const std::vector<int>& loop : C.loops)
+        if (std::find(loop.begin(), loop.end(), ids[0]) != loop.end()) of = loop;
+      C.holes.push_back(std::move(of));
+    }
+    if (S_.cuts.empty() && C.loops.size() != S_.holes.size()) {
+      C.messages.push_back({Message::Severity::Error, "crease_arrangement",
+                            "the creases cut the sheet apart or leave a hole: its border has " +
+                                std::to_string(C.loops.size() + 1) + " loops",
+                            -1});
+      return;
+    }
+    // The facets must hang together across their hinges: cuts from border to border, or closed
+    // around a part, would leave pieces with nothing to hold them.
+    std::vector<std::vector<int>> by_vertex(P_.size());
+    for (int t = 0; t < int(C.triangles.size()); ++t)
+      for (int v : C.triangles[t]) by_vertex[v].push_back(t);
+    std::vector<char> reached(C.triangles.size(), 0);
+    std::vector<int> stack{0};
+    reached[0] = 1;
+    size_t held = 1;
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int u = C.triangles[t][k], v = C.triangles[t][(k + 1) % 3];
+        for (int w : by_vertex[u])
+          if (!reached[w] && std::find(C.triangles[w].begin(), C.triangles[w].end(), v) != C.triangles[w].end())
+            reached[w] = 1, ++held, stack.push_back(w);
+      }
+    }
+    if (held != C.triangles.size())
+      C.messages.push_back({Message::Severity::Error, "cuts_part_sheet",
+                            "the cuts part the sheet: " + std::to_string(C.triangles.size() - held) + " of its " +
+                                std::to_string(C.triangles.size()) + " facets hang on nothing (a cut from border to "
+                                "border, or one closed around a part, cuts a piece off)",
+                            -1});
   }
 
   void triangulate(CreaseSheet& C) {
     std::vector<EdgeIds> segments;
     segments.reserve(edges_.size());
     for (const auto& [k, L] : edges_) segments.push_back({k.first, k.second});
+    C.triangles = inside_triangles(constrained_triangulation(P_, segments));
+    if (!C.triangles.empty()) open_cuts(C);
+    else original_.clear();
     C.pattern = P_;
     C.scene_point = scene_point_;
-    C.triangles = inside_triangles(constrained_triangulation(P_, segments));
     if (C.triangles.empty()) {
       C.messages.push_back({Message::Severity::Error, "crease_arrangement",
                             "the creases could not be triangulated: two of them overlap or cross where no point was "
@@ -288,8 +474,8 @@ class SheetBuilder {
       Hinge H;
       H.a = lo, H.b = hi;
       H.left = third(tri[0], lo, hi), H.right = third(tri[1], lo, hi);
-      const auto it = edges_.find({lo, hi});
-      if (it != edges_.end() && it->second.assignment != 'B') {
+      const auto it = edges_.find(std::minmax(original_[lo], original_[hi]));
+      if (it != edges_.end() && !parts_sheet(it->second.assignment)) {
         const ArrangementLabel& L = it->second;
         H.assignment = L.assignment;
         H.crease = L.crease;
@@ -311,19 +497,7 @@ class SheetBuilder {
       return std::pair(x.a, x.b) < std::pair(y.a, y.b);
     });
     for (const EdgeIds& e : C.edges) C.rest_length.push_back((P_[e[0]] - P_[e[1]]).norm());
-    // The border loop, from scene point 0 on.
-    std::unordered_map<int, int> next;
-    for (const auto& [u, v] : border_edges) next[u] = v;
-    int start = 0;
-    for (int v = start;;) {
-      C.border.push_back(v);
-      auto it = next.find(v);
-      if (it == next.end() || it->second == start || C.border.size() > border_edges.size()) break;
-      v = it->second;
-    }
-    if (C.border.size() != border_edges.size())
-      C.messages.push_back({Message::Severity::Error, "crease_arrangement",
-                            "the creases cut the sheet apart or leave a hole: its border is not one loop", -1});
+    border_edges_ = std::move(border_edges);
     std::vector<char> creased(P_.size(), 0);
     for (const Hinge& H : C.hinges)
       if (H.kind != Hinge::Kind::Facet) creased[H.a] = creased[H.b] = 1;
@@ -352,6 +526,16 @@ std::uint64_t crease_sheet_source(const Scene& scene, double snap) {
   mix_double(snap);
   mix(scene.pattern.size());
   for (const Vec2& p : scene.pattern) mix_double(p.x()), mix_double(p.y());
+  mix(scene.holes.size());
+  for (const Hole& H : scene.holes) {
+    mix(H.pattern.size());
+    for (const Vec2& p : H.pattern) mix_double(p.x()), mix_double(p.y());
+  }
+  mix(scene.cuts.size());
+  for (const Cut& K : scene.cuts) {
+    mix(K.pattern.size());
+    for (const Vec2& p : K.pattern) mix_double(p.x()), mix_double(p.y());
+  }
   mix(scene.creases.size());
   for (const Crease& c : scene.creases) {
     mix(std::uint64_t(c.assignment));

@@ -1,9 +1,10 @@
-// A crease pattern as a triangulated sheet of rigid facets and hinges: the scene's border and
-// creases become one planar straight-line graph (points closer than the snap merged, creases split
+// A crease pattern as a triangulated sheet of rigid facets and hinges: the scene's border (its holes
+// included), its cuts and its creases become one planar straight-line graph (points closer than the snap merged, creases split
 // where they cross or touch, crease ends near the border put on it), whose faces are triangulated
 // (CGAL's constrained Delaunay). Every interior edge of that triangulation is a hinge: a driven
 // crease (M or V, toward its angle), a free crease (U), or a facet edge that stays flat (F creases
-// and the triangulation's diagonals). This is the sheet the crease-pattern solver folds.
+// and the triangulation's diagonals). Along a cut the sheet has two vertices at each point, one per
+// lip, so the lips part as the facets turn. This is the sheet the crease-pattern solver folds.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -24,10 +25,19 @@ struct Hinge {
   int crease = -1;            // the scene crease it lies on, -1 for a diagonal
 };
 
+// A cut's two lips in the sheet: per point along the cut (its points and the crease ends on it), the
+// vertex on its left and the one on its right (the same vertex at a tip).
+struct CutLips {
+  std::vector<int> left, right;
+};
+
 struct CreaseSheet {
   std::vector<Vec2> pattern;   // per vertex
-  std::vector<int> border;     // the border loop, counter-clockwise, as vertex ids
-  std::vector<int> scene_point;  // per vertex: its scene pattern point, -1 for a crease point
+  std::vector<int> border;     // the outer border loop, counter-clockwise, as vertex ids (into a cut at its mouth)
+  std::vector<std::vector<int>> loops;  // the other border loops (holes, cuts inside the sheet), the sheet on their left
+  std::vector<std::vector<int>> holes;  // per scene hole: its loop (one of `loops`)
+  std::vector<CutLips> cuts;            // per scene cut
+  std::vector<int> scene_point;  // per vertex: its scene outline point, -1 for a crease, hole or cut point
   std::vector<char> on_border;   // per vertex
   std::vector<Tri> triangles;    // counter-clockwise in the pattern
   std::vector<EdgeIds> edges;    // every triangulation edge {low, high}
@@ -45,13 +55,13 @@ struct CreaseSheet {
   }
 };
 
-// Builds the sheet of a validated scene's pattern and creases. `snap` is a length (points closer
+// Builds the sheet of a validated scene's pattern, holes, cuts and creases. `snap` is a length (points closer
 // merge, a crease end this close to a segment lies on it); <= 0 uses 1e-6 of the pattern's diagonal.
 // A mountain or valley crease without an angle is driven toward 180°.
 CreaseSheet build_crease_sheet(const Scene& scene, double snap = 0);
 
-// A hash of what a crease sheet is built from (the pattern, the creases with their assignments and
-// angles, and the snap): two scenes with the same one build the same sheet.
+// A hash of what a crease sheet is built from (the pattern, holes and cuts, the creases with their
+// assignments and angles, and the snap): two scenes with the same one build the same sheet.
 std::uint64_t crease_sheet_source(const Scene& scene, double snap);
 
 }  // namespace paperfold

@@ -2,8 +2,10 @@
 // angles. Every triangle is rigid, so every edge keeps its pattern length by construction; the
 // unknowns are the hinges' angles, and the hard constraint is that the sheet closes up around every
 // interior vertex: the rotations about its hinges, taken in turn around it, compose to the identity.
-// (Around a vertex every hinge passes through it, so the rotations alone close the loop; on a sheet
-// without holes the loops around the interior vertices are all the loops there are.) Facet hinges
+// (Around a vertex every hinge passes through it, so the rotations alone close the loop. Around a
+// hole, or a cut inside the sheet, the hinges pass through different points: there the rigid
+// motions, rotation and translation, compose to the identity. The loops around the interior
+// vertices and around the inner borders are all the loops there are.) Facet hinges
 // stay flat where a rigid state lies near that does not hold the creases flat; otherwise they bend,
 // as little as they must or, where that still holds the creases flat, as freely as Origami
 // Simulator lets them (FacetMode). Driven creases turn toward their share of their angles (soft),
@@ -63,10 +65,19 @@ struct VertexLoop {
   std::vector<Vec3> axis;
 };
 
-// The sheet's layout: loops around the interior vertices, and a spanning tree of its triangles
+// The hinges crossed going once around an inner border loop (a hole, a cut inside the sheet), through
+// the triangles along it, each with the turn's sign, its axis and a point of it in the flat sheet.
+struct BorderCycle {
+  std::vector<int> hinge;
+  std::vector<double> sign;
+  std::vector<Vec3> axis, point;
+};
+
+// The sheet's layout: loops around the interior vertices and the inner borders, and a spanning tree of its triangles
 // from the held one (per triangle in tree order: its parent, the hinge crossed, and the sign).
 struct SheetLayout {
   std::vector<VertexLoop> loops;
+  std::vector<BorderCycle> cycles;
   std::vector<int> order;         // triangles, the held one first
   std::vector<int> parent, via;   // per triangle: the one it is laid out from, and the hinge between
   std::vector<double> sign;       // per triangle: the turn's sign crossing from its parent
@@ -122,6 +133,47 @@ SheetLayout layout_of(const CreaseSheet& S, int held) {
     }
     if (ok) L.loops.push_back(std::move(loop));
   }
+  // Around each inner border loop (the sheet on its left): at each of its vertices, the fan from the
+  // triangle on the edge that comes in to the one on the edge that goes on.
+  std::unordered_map<long long, int> running;  // directed edge u -> v: the triangle that runs from u to v
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) running[(static_cast<long long>(S.triangles[t][k]) << 32) | S.triangles[t][(k + 1) % 3]] = t;
+  auto triangle_of = [&](int u, int v) {
+    const auto it = running.find((static_cast<long long>(u) << 32) | v);
+    return it == running.end() ? -1 : it->second;
+  };
+  for (const std::vector<int>& loop : S.loops) {
+    BorderCycle C;
+    bool ok = loop.size() >= 2;
+    const int m = int(loop.size());
+    for (int i = 0; i < m && ok; ++i) {
+      const int u = loop[(i + m - 1) % m], v = loop[i], w = loop[(i + 1) % m];
+      int t = triangle_of(u, v), p = u;
+      const int end = triangle_of(v, w);
+      ok = t >= 0 && end >= 0;
+      for (int steps = 0; ok && t != end; ++steps) {
+        int q = -1;
+        for (int x : S.triangles[t])
+          if (x != v && x != p) q = x;
+        const auto it = hinge_of.find(edge_key(v, q));
+        ok = q >= 0 && it != hinge_of.end() && steps <= int(around[v].size());
+        if (!ok) break;
+        const int h = it->second;
+        int to = -1;
+        for (int s : around[v])
+          if (s != t && has(s, q)) to = s;
+        ok = to >= 0;
+        if (!ok) break;
+        C.hinge.push_back(h);
+        C.sign.push_back(turn_sign(h, to));
+        C.axis.push_back(L.hinge_axis[h]);
+        const Vec2& a = S.pattern[S.hinges[h].a];
+        C.point.emplace_back(a.x(), a.y(), 0.0);
+        t = to, p = q;
+      }
+    }
+    if (ok && !C.hinge.empty()) L.cycles.push_back(std::move(C));
+  }
   // The spanning tree, breadth first across hinges.
   std::vector<std::vector<std::pair<int, int>>> next(nt);  // per triangle: (hinge, neighbour)
   for (int h = 0; h < nh; ++h) {
@@ -156,6 +208,9 @@ class AngleProblem {
  public:
   AngleProblem(const CreaseSheet& S, const SheetLayout& L, std::vector<double>& angle)
       : S_(S), L_(L), rho_(angle) {
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : S.pattern) box.extend(p);
+    length_ = std::max(1e-300, box.diagonal().norm());
     for (int h = 0; h < int(S.hinges.size()); ++h)
       if (S.hinges[h].kind != Hinge::Kind::Free) rows_hinge_.push_back(h);
   }
@@ -181,12 +236,15 @@ class AngleProblem {
   std::vector<int> rows_hinge_;
   const std::vector<double>* target_ = nullptr;
   AngleWeights w_;
+  double length_ = 1;  // the sheet's diagonal: an inner border's opening in it counts as radians do
   mutable std::vector<Mat3> rotation_, turn_, prefix_;  // scratch of residuals()
+  mutable std::vector<Eigen::Matrix4d> motion_, motion_prefix_;
 
-  // Nine rows per loop (the composed rotation minus the identity), then one per non-free hinge. A
+  // Nine rows per loop (the composed rotation minus the identity), twelve per inner border (the
+  // composed motion's rotation and translation, against the identity), then one per non-free hinge. A
   // zero weight keeps its entries, so the sparsity pattern stays the same through every phase.
   void residuals(const std::vector<double>& rho, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* J) const {
-    r.setZero(9 * int(L_.loops.size()) + int(rows_hinge_.size()));
+    r.setZero(9 * int(L_.loops.size()) + 12 * int(L_.cycles.size()) + int(rows_hinge_.size()));
     if (J) J->clear();
     // Each hinge's turn, once (a loop crossing it the other way takes the transpose).
     rotation_.resize(rho.size());
@@ -215,7 +273,8 @@ class AngleProblem {
         for (int e = 0; e < 9; ++e) J->emplace_back(9 * int(l) + e, V.hinge[i], w_.closure * d(e % 3, e / 3));
       }
     }
-    const int base = 9 * int(L_.loops.size());
+    cycle_residuals(r, J);
+    const int base = 9 * int(L_.loops.size()) + 12 * int(L_.cycles.size());
     for (size_t k = 0; k < rows_hinge_.size(); ++k) {
       const int h = rows_hinge_[k];
       const bool facet = S_.hinges[h].kind == Hinge::Kind::Facet;
@@ -224,9 +283,50 @@ class AngleProblem {
       if (J) J->emplace_back(base + int(k), h, wk);
     }
   }
+
+  // Around an inner border: each crossing a rotation about its hinge's line, x -> R (x - A) + A, as
+  // a 4×4 motion T; their product minus the identity, its translation over the sheet's diagonal.
+  // The derivative of T by its angle is sign · G T, G the line's twist [Ω, -Ω A; 0, 0].
+  void cycle_residuals(Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* J) const {
+    const int base = 9 * int(L_.loops.size());
+    for (size_t l = 0; l < L_.cycles.size(); ++l) {
+      const BorderCycle& C = L_.cycles[l];
+      const int k = int(C.hinge.size());
+      motion_.resize(k), motion_prefix_.resize(k + 1);
+      motion_prefix_[0].setIdentity();
+      for (int i = 0; i < k; ++i) {
+        const Mat3& R0 = rotation_[C.hinge[i]];
+        const Mat3 R = C.sign[i] > 0 ? R0 : Mat3(R0.transpose());
+        Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+        T.topLeftCorner<3, 3>() = R;
+        T.topRightCorner<3, 1>() = C.point[i] - R * C.point[i];
+        motion_[i] = T;
+        motion_prefix_[i + 1] = motion_prefix_[i] * T;
+      }
+      const Eigen::Matrix4d F = motion_prefix_[k] - Eigen::Matrix4d::Identity();
+      const int row = base + 12 * int(l);
+      // Rows: the rotation's nine entries, then the translation's three over the diagonal.
+      auto entry = [&](const Eigen::Matrix4d& D, int e) { return e < 9 ? D(e % 3, e / 3) : D(e - 9, 3) / length_; };
+      for (int e = 0; e < 12; ++e) r[row + e] = w_.closure * entry(F, e);
+      if (!J) continue;
+      Eigen::Matrix4d suffix = Eigen::Matrix4d::Identity();  // T[i] ... T[k-1]
+      for (int i = k - 1; i >= 0; --i) {
+        suffix = motion_[i] * suffix;
+        const Vec3& a = C.axis[i];
+        Mat3 omega;
+        omega << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+        Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+        G.topLeftCorner<3, 3>() = omega;
+        G.topRightCorner<3, 1>() = -omega * C.point[i];
+        const Eigen::Matrix4d D = C.sign[i] * motion_prefix_[i] * G * suffix;
+        for (int e = 0; e < 12; ++e) J->emplace_back(row + e, C.hinge[i], w_.closure * entry(D, e));
+      }
+    }
+  }
 };
 
 // The rigid motion of triangle t at `position` against the flat sheet: X = R q + c.
+// (AngleProblem::cycle_residuals is defined below it.)
 void triangle_motion(const CreaseSheet& S, int t, const std::vector<Vec3>& position, Mat3& R, Vec3& c) {
   const Tri& T = S.triangles[t];
   auto frame = [](const Vec3& a, const Vec3& b, const Vec3& d) {

@@ -24,14 +24,34 @@ bool mouth_on_border(const Scene& scene, const Cut& c, double tol) {
   return !c.pattern.empty() && on_outline(scene.pattern, c.pattern[0], tol, t) >= 0;
 }
 
+// For a crease pattern's cut, which may run to the border anywhere and meet other cuts: where it
+// leaves the paper (a point or a segment's middle outside the outline or inside a hole), or "".
+std::string off_paper(const Scene& scene, const BorderIndex& outline, const Cut& c, double tol) {
+  auto off = [&](const Vec2& p) {
+    if (outline.point_in_polygon(p, tol) < 0) return true;
+    for (const Hole& h : scene.holes)
+      if (point_in_polygon(h.pattern, p, tol) > 0) return true;
+    return false;
+  };
+  for (size_t i = 0; i < c.pattern.size(); ++i)
+    if (off(c.pattern[i])) return " point " + std::to_string(i) + " at " + point_text(c.pattern[i]) + " is off the paper";
+  for (size_t i = 0; i + 1 < c.pattern.size(); ++i)
+    if (off(0.5 * (c.pattern[i] + c.pattern[i + 1])))
+      return " segment " + std::to_string(i) + "-" + std::to_string(i + 1) + " leaves the paper";
+  return "";
+}
+
 }  // namespace
 
 void validate_cuts(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
                    std::vector<std::pair<double, std::string>>& stretched) {
   if (scene.cuts.empty()) return;
-  if (!scene.creases.empty() || !scene.anchors.empty() || !scene.keyframes.empty()) {
-    v.errors.push_back(cut_error("cuts_unsupported", "a sheet with cuts is folded from its borders alone: creases, anchors "
-                                                     "and keyframes on it are not folded yet"));
+  // A flat crease pattern with cuts is the crease solver's, which opens the cuts' lips.
+  const bool crease_pattern = !scene.creases.empty() && lies_flat(scene);
+  if ((!scene.creases.empty() && !crease_pattern) || !scene.anchors.empty() || !scene.keyframes.empty()) {
+    v.errors.push_back(cut_error("cuts_unsupported", "a sheet with cuts is folded from its borders alone, or as a flat "
+                                                     "crease pattern: placed creases, anchors and keyframes on it are not "
+                                                     "folded yet"));
     return;
   }
   const double tol = 1e-6 * diag;
@@ -62,6 +82,13 @@ void validate_cuts(const Scene& scene, double diag, double stretch_tolerance, Va
                                                            " are the same point"));
         return;
       }
+    }
+    if (crease_pattern) {  // the crease solver's sheet takes any cuts on the paper (core/creases/crease_sheet.h)
+      if (const std::string out = off_paper(scene, outline, C, tol); !out.empty()) {
+        v.errors.push_back(cut_error("cut_outside", at + out));
+        return;
+      }
+      continue;
     }
     const bool opens = mouth_on_border(scene, C, tol);
     if (opens)

@@ -66,9 +66,12 @@ std::vector<Vec3> all_contour_points(const Scene& scene) {
 void validate_holes(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
                     std::vector<std::pair<double, std::string>>& stretched) {
   if (scene.holes.empty()) return;
-  if (!scene.creases.empty() || !scene.anchors.empty() || !scene.keyframes.empty()) {
-    v.errors.push_back(hole_error("holes_unsupported", "a sheet with holes is folded from its borders alone: creases, "
-                                                  "anchors and keyframes on it are not folded yet"));
+  // A flat crease pattern with holes is the crease solver's, which triangulates around them.
+  const bool crease_pattern = !scene.creases.empty() && lies_flat(scene);
+  if ((!scene.creases.empty() && !crease_pattern) || !scene.anchors.empty() || !scene.keyframes.empty()) {
+    v.errors.push_back(hole_error("holes_unsupported", "a sheet with holes is folded from its borders alone, or as a flat "
+                                                  "crease pattern: placed creases, anchors and keyframes on it are not "
+                                                  "folded yet"));
     return;
   }
   const double on_tol = 1e-6 * diag;

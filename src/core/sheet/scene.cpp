@@ -66,6 +66,25 @@ bool same_geometry(const Scene& a, const Scene& b) {
          same_creases(a.creases, b.creases) && same_anchors(a.anchors, b.anchors);
 }
 
+bool lies_flat(const Scene& s) {
+  if (!s.anchors.empty() || s.pattern.size() < 3 || s.contour.size() != s.pattern.size()) return false;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : s.pattern) box.extend(p);
+  const double tol = 1e-9 * box.diagonal().norm();
+  auto flat = [&](const std::vector<Vec2>& P, const std::vector<Vec3>& X) {
+    if (P.size() != X.size()) return false;
+    for (size_t i = 0; i < P.size(); ++i)
+      if (!((X[i] - Vec3(P[i].x(), P[i].y(), 0)).norm() <= tol)) return false;
+    return true;
+  };
+  if (!flat(s.pattern, s.contour)) return false;
+  for (const Hole& h : s.holes)
+    if (!flat(h.pattern, h.contour)) return false;
+  for (const Cut& c : s.cuts)
+    if (!flat(c.pattern, c.left) || !flat(c.pattern, c.right)) return false;
+  return true;
+}
+
 double signed_area(const std::vector<Vec2>& p) {
   double a = 0;
   for (size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);

@@ -99,6 +99,11 @@ bool same_cuts(const std::vector<Cut>& a, const std::vector<Cut>& b);
 // What a fold reads of a scene besides its settings: pattern, contour, holes, cuts, pieces, creases and anchors.
 bool same_geometry(const Scene& a, const Scene& b);
 
+// True when every placed point lies where the pattern has it, at z = 0: the contour, the holes'
+// contours and both lips of every cut, with no anchor giving a folded position. A flat sheet with
+// creases is a crease pattern for the crease solver (core/creases/crease_pattern.h).
+bool lies_flat(const Scene& scene);
+
 // Signed area of the pattern polygon (positive when counter-clockwise).
 double signed_area(const std::vector<Vec2>& polygon);
 

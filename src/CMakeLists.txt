@@ -25,7 +25,7 @@ pf_core_room(core_sheet SOURCES core/sheet/options.cpp core/sheet/geometry.cpp c
 pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp core/mesh/occlusion_cgal.cpp
   DEPENDS paperfold_core_sheet PRIVATE pf_cgal)
 pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
-pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_sheet.cpp
+pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_bridges.cpp core/creases/crease_sheet.cpp
   core/creases/crease_solver.cpp core/creases/fold_angle_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_mesh paperfold_core_sheet)
 pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
   core/method/sharp_crease.cpp core/method/curved_crease.cpp core/method/cut_tips.cpp core/method/min_error_triangulation.cpp

@@ -7,8 +7,10 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 
+#include "core/creases/crease_bridges.h"
 #include "core/sheet/geometry.h"
 #include "core/sheet/polygon.h"
 #include "core/sheet/scene.h"
@@ -22,7 +24,7 @@ constexpr double kContradicted = 1e-3;  // relative length change above which th
 struct Node {
   Vec2 p = Vec2::Zero();
   int id = -1;          // tree point
-  int edge = -1;        // contour edge it lies inside (a border point to insert), -1 if none
+  int loop = -1, edge = -1;  // the border loop and its edge it lies inside (a border point to insert), -1 if none
   double t = 0;
   bool known = false;   // 3D position given (contour, anchor)
   Vec3 x = Vec3::Zero();
@@ -43,11 +45,20 @@ std::vector<Vec2> region_polygon(const SubdivisionTree& T, int r) {
 
 class Prescriber {
  public:
-  Prescriber(SubdivisionTree& T, const Scene& s) : T_(T), S_(s) {
+  Prescriber(SubdivisionTree& T, const Scene& s, double length_tolerance) : T_(T), S_(s), length_tolerance_(length_tolerance) {
     Eigen::AlignedBox2d box;
     for (const Vec2& p : s.pattern) box.extend(p);
     diag_ = box.diagonal().norm();
     snap_ = 1e-6 * diag_;
+    // The border loops in tree points: the outline's, then each hole's (core/sheet/holes.h).
+    int first = 0;
+    for (size_t l = 0; l <= s.holes.size(); ++l) {
+      const int size = int(l == 0 ? s.pattern.size() : s.holes[l - 1].pattern.size());
+      std::vector<int> ids(size);
+      for (int i = 0; i < size; ++i) ids[i] = first + i;
+      first += size;
+      loops_.push_back(std::move(ids));
+    }
   }
 
   std::vector<int> run() {
@@ -64,7 +75,10 @@ class Prescriber {
  private:
   SubdivisionTree& T_;
   const Scene& S_;
+  double length_tolerance_ = 0;
   double diag_ = 1, snap_ = 1e-6;
+  std::vector<std::vector<int>> loops_;  // the border loops' tree points, in the scene's order
+  std::set<std::pair<int, int>> bridges_;  // crease edges (tree points) that join a hole to the border
   std::vector<Node> node_;
   std::map<std::pair<int, int>, EdgeInfo> edges_;  // node pairs (low, high)
   struct Line {
@@ -134,19 +148,24 @@ class Prescriber {
   // Contour points and anchors are known; border points take the contour's interpolation; the rest
   // the harmonic average of their neighbours along the creases.
   void place_nodes() {
-    const int n = T_.contour_points;
     for (size_t k = 0; k < S_.anchors.size(); ++k) {
       const int v = node_at(S_.anchors[k].pattern);  // a free anchor becomes a node too, placed later
       node_[v].anchor = int(k);
     }
     for (Node& N : node_) {
-      for (int i = 0; i < n && N.id < 0; ++i)
-        if ((S_.pattern[i] - N.p).norm() <= snap_) N.id = i, N.known = true, N.x = S_.contour[i];
-      for (int i = 0; i < n && N.id < 0 && N.edge < 0; ++i) {
-        double t = 0;
-        if (segment_distance(N.p, S_.pattern[i], S_.pattern[(i + 1) % n], &t) <= snap_ && t > 0 && t < 1) {
-          N.edge = i, N.t = t, N.known = true;
-          N.x = (1 - t) * S_.contour[i] + t * S_.contour[(i + 1) % n];
+      for (const std::vector<int>& L : loops_)
+        for (size_t i = 0; i < L.size() && N.id < 0; ++i)
+          if ((T_.pattern[L[i]] - N.p).norm() <= snap_) N.id = L[i], N.known = true, N.x = T_.position[L[i]];
+      for (int l = 0; l < int(loops_.size()) && N.id < 0 && N.edge < 0; ++l) {
+        const std::vector<int>& L = loops_[l];
+        const int n = int(L.size());
+        for (int i = 0; i < n && N.edge < 0; ++i) {
+          double t = 0;
+          const int a = L[i], b = L[(i + 1) % n];
+          if (segment_distance(N.p, T_.pattern[a], T_.pattern[b], &t) <= snap_ && t > 0 && t < 1) {
+            N.loop = l, N.edge = i, N.t = t, N.known = true;
+            N.x = (1 - t) * T_.position[a] + t * T_.position[b];
+          }
         }
       }
       if (!N.known && N.anchor >= 0) N.known = true, N.x = S_.anchors[N.anchor].position;
@@ -201,10 +220,11 @@ class Prescriber {
     }
   }
 
-  // Creases that end inside a contour edge split it: new points of the root's boundary.
+  // Creases that end inside a border edge split it: new points of the root's boundary. A sheet with
+  // holes joins them to the border along the creases where it can (core/creases/crease_bridges.h).
   void insert_border_points() {
-    const int n = T_.contour_points;
-    std::vector<std::vector<std::pair<double, int>>> on_edge(n);
+    std::vector<std::vector<std::vector<std::pair<double, int>>>> on_edge(loops_.size());
+    for (size_t l = 0; l < loops_.size(); ++l) on_edge[l].resize(loops_[l].size());
     for (int v = 0; v < int(node_.size()); ++v) {
       Node& N = node_[v];
       if (N.id >= 0) continue;
@@ -214,18 +234,56 @@ class Prescriber {
       T_.point_split.push_back(-1);
       N.id = int(T_.pattern.size()) - 1;
       if (N.anchor >= 0) T_.anchor_point[N.anchor] = N.id;
-      if (N.edge >= 0) on_edge[N.edge].push_back({N.t, N.id});
+      if (N.edge >= 0) on_edge[N.loop][N.edge].push_back({N.t, N.id});
     }
-    std::vector<int> loop;
-    for (int i = 0; i < n; ++i) {
-      loop.push_back(i);
-      std::sort(on_edge[i].begin(), on_edge[i].end());
-      for (const auto& [t, id] : on_edge[i]) loop.push_back(id);
+    std::vector<std::vector<int>> loops;
+    for (size_t l = 0; l < loops_.size(); ++l) {
+      std::vector<int> loop;
+      for (size_t i = 0; i < loops_[l].size(); ++i) {
+        loop.push_back(loops_[l][i]);
+        std::sort(on_edge[l][i].begin(), on_edge[l][i].end());
+        for (const auto& [t, id] : on_edge[l][i]) loop.push_back(id);
+      }
+      // The outline counter-clockwise, the holes clockwise: the sheet on the left of each.
+      const double area = signed_area(l == 0 ? S_.pattern : S_.holes[l - 1].pattern);
+      if ((l == 0) == (area < 0)) std::reverse(loop.begin(), loop.end());
+      loops.push_back(std::move(loop));
     }
     Region& root = T_.regions[0];
-    if (signed_area(S_.pattern) < 0) std::reverse(loop.begin(), loop.end());  // clockwise input: the root runs backwards
-    root.boundary = loop;
-    root.on_contour.assign(loop.size(), 1);
+    if (loops.size() == 1) {
+      root.boundary = loops[0];
+      root.on_contour.assign(root.boundary.size(), 1);
+      return;
+    }
+    std::map<std::pair<int, int>, EdgeInfo> info;
+    std::vector<std::pair<int, int>> creases;
+    for (const auto& [e, i] : edges_) {
+      const auto key = std::minmax(node_[e.first].id, node_[e.second].id);
+      info[key] = i;
+      creases.push_back(key);
+    }
+    CreaseBridges B = join_along_creases(T_.pattern, T_.position, loops[0], {loops.begin() + 1, loops.end()}, creases,
+                                         length_tolerance_);
+    root.boundary = std::move(B.loop);
+    root.on_contour = std::move(B.on_contour);
+    T_.hole_bridges = std::move(B.hole_bridges);
+    // Each crease bridge is a fold of the creases' own: a split of no region, there from level 1 on
+    // as the root's prescribed splits are.
+    for (const std::vector<int>& path : B.paths) {
+      Split S;
+      S.kind = SplitKind::Prescribed;
+      S.region = -1;
+      S.polyline = path;
+      const double l2 = (T_.pattern[path.front()] - T_.pattern[path.back()]).norm();
+      S.chord_error = l2 > 0 ? ((T_.position[path.front()] - T_.position[path.back()]).norm() - l2) / l2 : 0;
+      T_.splits.push_back(std::move(S));
+      for (size_t k = 0; k + 1 < path.size(); ++k) {
+        const auto key = std::minmax(path[k], path[k + 1]);
+        bridges_.insert(key);
+        const EdgeInfo& i = info[key];
+        T_.prescribed.push_back({key.first, key.second, i.assignment, i.angle, i.crease});
+      }
+    }
   }
 
   bool has_edges(int v) const {
@@ -243,7 +301,7 @@ class Prescriber {
     for (const auto& [e, i] : edges_) {
       const auto key = std::minmax(node_[e.first].id, node_[e.second].id);
       info[key] = i;
-      all.push_back(key);
+      if (!bridges_.count(key)) all.push_back(key);  // a bridge is a fold already
     }
     work.push_back({0, all});
     const double tol = 1e-7 * diag_;
@@ -289,7 +347,10 @@ class Prescriber {
       const double l2 = (T_.pattern[a] - T_.pattern[b]).norm();
       S.chord_error = l2 > 0 ? ((T_.position[a] - T_.position[b]).norm() - l2) / l2 : 0;
       const std::vector<int> interior(path.begin() + 1, path.end() - 1);
-      split_region(T_, r, {at[a], 0}, {at[b], 0}, interior, S);
+      // A point the boundary walks twice (a bridge's end): the corner the path leaves into.
+      const int ia = corner_toward(T_.pattern, boundary, a, T_.pattern[path[1]]);
+      const int ib = corner_toward(T_.pattern, boundary, b, T_.pattern[path[path.size() - 2]]);
+      split_region(T_, r, {ia, 0}, {ib, 0}, interior, S);
       for (const auto& e : used) {
         const EdgeInfo& i = info[e];
         T_.prescribed.push_back({e.first, e.second, i.assignment, i.angle, i.crease});
@@ -461,8 +522,7 @@ class Prescriber {
 
 std::vector<int> apply_prescribed(SubdivisionTree& T, const Scene& scene, const FoldOptions& options) {
   if (scene.creases.empty() && scene.anchors.empty()) return {0};
-  (void)options;
-  return Prescriber(T, scene).run();
+  return Prescriber(T, scene, options.length_tolerance).run();
 }
 
 }  // namespace paperfold

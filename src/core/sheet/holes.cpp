@@ -66,12 +66,11 @@ std::vector<Vec3> all_contour_points(const Scene& scene) {
 void validate_holes(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
                     std::vector<std::pair<double, std::string>>& stretched) {
   if (scene.holes.empty()) return;
-  // A flat crease pattern with holes is the crease solver's, which triangulates around them.
-  const bool crease_pattern = !scene.creases.empty() && lies_flat(scene);
-  if ((!scene.creases.empty() && !crease_pattern) || !scene.anchors.empty() || !scene.keyframes.empty()) {
-    v.errors.push_back(hole_error("holes_unsupported", "a sheet with holes is folded from its borders alone, or as a flat "
-                                                  "crease pattern: placed creases, anchors and keyframes on it are not "
-                                                  "folded yet"));
+  // Creases and anchors take their splits first, the holes joined to the border along the creases
+  // (core/creases/crease_bridges.h); a flat crease pattern is the crease solver's.
+  if (!scene.keyframes.empty()) {
+    v.errors.push_back(hole_error("holes_unsupported", "a sheet with holes is not animated yet: its keyframes would move "
+                                                       "the outline alone"));
     return;
   }
   const double on_tol = 1e-6 * diag;

@@ -35,7 +35,7 @@ struct Region {
 };
 
 struct Split {
-  int region = -1;               // the region it divides
+  int region = -1;               // the region it divides (-1: a crease joining a hole to the border, core/creases/crease_bridges.h)
   int level = 1;                 // region level + 1 (0 for a cut's first splits): the fold appears in meshes of level >= this
   SplitKind kind = SplitKind::Straight;
   std::vector<int> polyline;     // point ids from Γ(t1) to Γ(t2); 2 for straight, more for curved

@@ -1,12 +1,14 @@
-// Crease patterns with holes and cuts folded by the crease solver, against rigid folded states in
-// closed form: a frame folded across its hole, pop-up cards whose strips stand between the card's
+// Creases on sheets with holes and cuts: crease patterns folded by the crease solver, and placed
+// creases folded by their splits (a hole joined to the border along them), against rigid folded
+// states in closed form: a frame folded across its hole, pop-up cards whose strips stand between the card's
 // halves (a rhombus in section, and a kite where the strip's sides differ), and a flap cut from the
 // border. Each truth maps every part of the sheet rigidly; the fold's mesh is compared triangle by
 // triangle, each vertex by the map of the part that holds the triangle (so a cut's two lips are each
 // measured on their own side), after the best rigid motion.
 //
 // The frame with one hole and the symmetric pop-up were the cases looked at while the solver learnt
-// its inner-border closure; the frame with two holes, the kite pop-ups and the random flaps were
+// its inner-border closure, and the placed frame while the prescribed splits learnt their bridges;
+// the frame with two holes, the kite pop-ups, the random flaps and the placed frames' refolds were
 // written afterwards and changed nothing.
 #include <gtest/gtest.h>
 
@@ -19,7 +21,7 @@
 #include "core/fold.h"
 #include "core/sheet/geometry.h"
 
-namespace paperfold::cut_crease_truths {
+namespace paperfold::holes_and_cuts_truths {
 
 using Map = std::function<Vec3(const Vec2&, double side)>;  // side ±1 mirrors z (either handedness)
 
@@ -191,7 +193,7 @@ void expect_exact(const Truth& T, const char* what) {
   EXPECT_EQ(R.self_intersections, 0) << what;
 }
 
-TEST(CutCreasePatterns, AFrameFoldsAcrossItsHole) {
+TEST(HolesAndCuts, AFrameFoldsAcrossItsHole) {
   for (double deg : {60.0, 120.0, 175.0}) {
     Truth T = frame_truth(3, 3, {{{1, 1}, {2, 2}}}, {0, 1.5}, {3, 1.5}, deg * std::numbers::pi / 180);
     expect_exact(T, "frame");
@@ -204,12 +206,12 @@ TEST(CutCreasePatterns, AFrameFoldsAcrossItsHole) {
   }
 }
 
-TEST(CutCreasePatterns, AFrameWithTwoHolesFoldsAlongAnObliqueLine) {  // held out
+TEST(HolesAndCuts, AFrameWithTwoHolesFoldsAlongAnObliqueLine) {  // held out
   Truth T = frame_truth(4, 2, {{{0.7, 0.6}, {1.3, 1.4}}, {{2.6, 0.6}, {3.4, 1.4}}}, {0, 0.8}, {4, 1.3}, 1.9);
   expect_exact(T, "two holes");
 }
 
-TEST(CutCreasePatterns, APopUpCardStandsItsStripBetweenTheHalves) {
+TEST(HolesAndCuts, APopUpCardStandsItsStripBetweenTheHalves) {
   for (double amount : {0.25, 0.5, 1.0}) {
     Truth T = popup_truth({{0.3, 0.3, 0.4, 0.6}}, std::numbers::pi / 2);
     // A rhombus in section: every crease turns by the same share, so every fold amount is rigid.
@@ -228,12 +230,12 @@ TEST(CutCreasePatterns, APopUpCardStandsItsStripBetweenTheHalves) {
   }
 }
 
-TEST(CutCreasePatterns, KitePopUpsOfUnequalSidesFoldExactly) {  // held out
+TEST(HolesAndCuts, KitePopUpsOfUnequalSidesFoldExactly) {  // held out
   expect_exact(popup_truth({{0.35, 0.2, 0.15, 0.35}, {0.25, 0.4, 0.55, 0.85}}, 1.7), "two kites");
   expect_exact(popup_truth({{0.5, 0.3, 0.3, 0.7}}, 1.2), "one kite");
 }
 
-TEST(CutCreasePatterns, RandomFlapsCutFromTheBorderTurnAboutTheirCrease) {  // held out
+TEST(HolesAndCuts, RandomFlapsCutFromTheBorderTurnAboutTheirCrease) {  // held out
   std::mt19937 rng(20261218);
   std::uniform_real_distribution<double> height(0.5, 1.5), depth(0.5, 1.5), angle(0.5, 2.8);
   for (int k = 0; k < 6; ++k) {
@@ -242,7 +244,7 @@ TEST(CutCreasePatterns, RandomFlapsCutFromTheBorderTurnAboutTheirCrease) {  // h
   }
 }
 
-TEST(CutCreasePatterns, CutsThatPartTheSheetAreNamed) {
+TEST(HolesAndCuts, CutsThatPartTheSheetAreNamed) {
   Truth T = flap_truth(1, 1, 1.0);
   T.scene.cuts[0].pattern[1] = {2, 1};  // the cut runs on to the far edge
   T.scene.cuts[0].left = T.scene.cuts[0].right = flat(T.scene.cuts[0].pattern);
@@ -251,4 +253,81 @@ TEST(CutCreasePatterns, CutsThatPartTheSheetAreNamed) {
   EXPECT_EQ(R.errors[0].code, "cuts_part_sheet");
 }
 
-}  // namespace paperfold::cut_crease_truths
+// The truth's scene placed as its truth has it (contour, holes, creases on the fold line): folded by
+// prescribed splits, not by the solver.
+Scene placed(const Truth& T, const Scene& frame) {
+  Scene s = frame;
+  s.anchors.clear();
+  auto at = [&](const Vec2& p) { return T.maps[T.part(p)](p, 1.0); };
+  for (size_t i = 0; i < s.pattern.size(); ++i) s.contour[i] = at(s.pattern[i]);
+  for (Hole& h : s.holes)
+    for (size_t i = 0; i < h.pattern.size(); ++i) h.contour[i] = at(h.pattern[i]);
+  return s;
+}
+
+TEST(HolesAndCuts, PlacedCreasesFoldAFrameAcrossItsHole) {
+  const Truth T = frame_truth(3, 3, {{{1, 1}, {2, 2}}}, {0, 1.5}, {3, 1.5}, 1.7);
+  // The frame with the crease's ends on the borders, placed by the truth (a two-frame FOLD file's
+  // folded frame, or a crease drag's). A point on the crease belongs to either side: both agree.
+  const FoldResult solved = fold_truth(T);
+  ASSERT_TRUE(solved.ok);
+  const Scene s = placed(T, solved.crease_pattern.folded_frame);
+  ASSERT_FALSE(s.holes.empty());
+  const FoldResult R = fold(s, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+  EXPECT_LT(distance_to_truth(T, R), 1e-9);
+  EXPECT_EQ(R.self_intersections, 0);
+  // Both pieces of the crease are valley folds of the mesh: the one the hole is bridged along too.
+  int valleys[2] = {0, 0};
+  for (size_t e = 0; e < R.mesh.edges.size(); ++e) {
+    const Vec2 a = R.mesh.pattern[R.mesh.edges[e][0]], b = R.mesh.pattern[R.mesh.edges[e][1]];
+    if (std::abs(a.y() - 1.5) > 1e-12 || std::abs(b.y() - 1.5) > 1e-12) continue;
+    EXPECT_EQ(R.mesh.edge_class[e], EdgeClass::Valley) << a.transpose() << " - " << b.transpose();
+    ++valleys[a.x() + b.x() < 3 ? 0 : 1];
+  }
+  EXPECT_GT(valleys[0], 0);
+  EXPECT_GT(valleys[1], 0);
+}
+
+TEST(HolesAndCuts, SolvedHoledFramesRefoldFromTheirFoldedFrames) {  // held out
+  const std::vector<Truth> truths = {
+      frame_truth(4, 2, {{{0.7, 0.6}, {1.3, 1.4}}, {{2.6, 0.6}, {3.4, 1.4}}}, {0, 0.8}, {4, 1.3}, 1.9),
+      frame_truth(4, 2, {{{0.5, 0.3}, {1.1, 1.6}}}, {0, 1.1}, {4, 0.7}, -2.4),
+  };
+  for (const Truth& T : truths) {
+    const FoldResult solved = fold_truth(T);
+    ASSERT_TRUE(solved.ok);
+    const Scene& frame = solved.crease_pattern.folded_frame;
+    const FoldResult R = fold(frame, FoldOptions{});
+    ASSERT_TRUE(R.ok) << R.errors[0].text;
+    EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+    // Every point lands where the solver put it.
+    for (size_t v = 0; v < R.mesh.pattern.size(); ++v) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (size_t w = 0; w < solved.mesh.pattern.size(); ++w)
+        if ((solved.mesh.pattern[w] - R.mesh.pattern[v]).norm() < 1e-9)
+          nearest = std::min(nearest, (solved.mesh.position[w] - R.mesh.position[v]).norm());
+      if (std::isfinite(nearest)) EXPECT_LT(nearest, 1e-9) << v;
+    }
+    EXPECT_EQ(R.self_intersections, 0);
+  }
+}
+
+TEST(HolesAndCuts, AHoleNoCreaseReachesIsBridgedInsideTheSheet) {  // held out
+  // A crease across the top half only: the hole below is joined by the shortest bridge.
+  Truth T = frame_truth(3, 3, {}, {0, 2.2}, {3, 2.2}, 1.2);
+  Hole h;
+  h.pattern = {{1, 0.5}, {2, 0.5}, {2, 1.3}, {1, 1.3}};
+  h.contour = flat(h.pattern);
+  T.scene.holes.push_back(h);
+  const FoldResult solved = fold_truth(T);
+  ASSERT_TRUE(solved.ok) << solved.errors[0].text;
+  EXPECT_LT(distance_to_truth(T, solved), 1e-8);
+  const FoldResult R = fold(placed(T, solved.crease_pattern.folded_frame), FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+  EXPECT_LT(distance_to_truth(T, R), 1e-9);
+}
+
+}  // namespace paperfold::holes_and_cuts_truths

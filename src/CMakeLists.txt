@@ -49,7 +49,7 @@ pf_embed_files(TARGET paperfold_assets NAMESPACE paperfold::assets FILES ${PF_AS
 
 # The order makes the unity batches: the JSON and glTF readers together, the SVG and image ones after.
 add_library(paperfold_io STATIC io/files.cpp io/scene_json.cpp io/obj.cpp io/report.cpp io/fold_format.cpp io/fold_unfold.cpp
-  io/mesh_formats.cpp io/animation_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/image.cpp io/fold_border.cpp)
+  io/mesh_formats.cpp io/animation_formats.cpp io/svg_paths.cpp io/svg_format.cpp io/sheet_cuts.cpp io/image.cpp io/fold_border.cpp)
 target_include_directories(paperfold_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(paperfold_io PUBLIC paperfold_core PRIVATE pf_json pf_stb pf_tinygltf pf_pugixml paperfold_assets)
 

@@ -3,6 +3,7 @@
 #include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
 #include "io/fold_border.h"
+#include "io/sheet_cuts.h"
 #include "io/fold_unfold.h"
 #include "io/json_read.h"
 
@@ -302,6 +303,7 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   std::map<int, std::vector<int>> border;  // vertex -> border neighbours
   int border_edges = 0;
   std::vector<std::array<int, 3>> crease_edges;  // u, v, edge index: the interior M, V, F, U (and J) edges
+  std::map<int, std::vector<int>> cut_next;       // vertex -> its neighbours along C edges
   for (size_t e = 0; e < E.size(); ++e) {
     const json& ev = E[e];
     if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_integer() || !ev[1].is_number_integer()) {
@@ -337,6 +339,9 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       ++border_edges;
     } else if (A[e] != "C" && A[e] != "c") {
       crease_edges.push_back({ru, rv, int(e)});
+    } else {
+      cut_next[ru].push_back(rv);
+      cut_next[rv].push_back(ru);
     }
   }
   if (merged > 0)
@@ -461,6 +466,53 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
                           -1});
     s.creases.clear();
     s.anchors.clear();
+  }
+  // `C` edges are cuts: chains of them from an end (on the border, or where other than two meet) to
+  // the next, the border end first; their lips lie at the shared vertices, flat or folded.
+  if (!cut_next.empty()) {
+    std::vector<std::vector<Vec2>> cut_patterns;
+    std::vector<std::vector<Vec3>> cut_lips;
+    std::set<std::pair<int, int>> walked;
+    auto is_end = [&](int v) { return on_border.count(v) || cut_next[v].size() != 2; };
+    std::vector<int> starts;
+    for (const auto& [v, nb] : cut_next)
+      if (on_border.count(v)) starts.push_back(v);
+    for (const auto& [v, nb] : cut_next)
+      if (!on_border.count(v) && nb.size() != 2) starts.push_back(v);
+    for (int start : starts)
+      for (int first : cut_next[start]) {
+        if (walked.count(std::minmax(start, first))) continue;
+        std::vector<int> chain{start};
+        for (int prev = start, cur = first;;) {
+          walked.insert(std::minmax(prev, cur));
+          chain.push_back(cur);
+          if (is_end(cur)) break;
+          const int next = cut_next[cur][0] == prev ? cut_next[cur][1] : cut_next[cur][0];
+          prev = cur, cur = next;
+        }
+        cut_patterns.emplace_back(), cut_lips.emplace_back();
+        for (int w : chain) {
+          cut_patterns.back().emplace_back(flat_coords[w].x(), flat_coords[w].y());
+          cut_lips.back().push_back(folded >= 0 ? folded_coords[w] : flat_coords[w]);
+        }
+      }
+    size_t closed = 0;
+    for (const auto& [v, nb] : cut_next)
+      for (int w : nb) closed += v < w && !walked.count({v, w});
+    if (closed > 0)
+      L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
+                            source + ": " + std::to_string(closed) + " C edges close around a part of the sheet, which "
+                                "would fall out; they are left out", -1});
+    if (folded >= 0 && (!s.creases.empty() || !s.anchors.empty())) {
+      // Placed creases on a cut sheet do not fold yet; the lips meet in the folded frame (one vertex
+      // for both), so the sheet has the same shape uncut.
+      L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
+                            source + ": " + std::to_string(cut_patterns.size()) + " cuts (C edges) were left out: placed "
+                                "creases on a cut sheet are not folded yet, and its folded frame keeps their lips together",
+                            -1});
+    } else {
+      add_cuts_if_taken(s, cut_patterns, cut_lips, source, "C-edge cut", L.warnings);
+    }
   }
   if (form) {
     form->flat.clear();

@@ -9,9 +9,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "core/creases/crease_sheet.h"
 #include "core/sheet/pieces.h"
 #include "core/sheet/polygon.h"
+#include "io/sheet_cuts.h"
 #include "io/svg_paths.h"
 
 namespace paperfold::io {
@@ -517,34 +517,13 @@ SceneLoad parse_svg_scene(const std::string& text, const std::string& source, do
       if (c.assignment == 'M' || c.assignment == 'V') k.angle = c.angle_degrees;
       P.load.scene->creases.push_back(std::move(k));
     }
-  if (P.load.ok() && !P.cuts.empty()) {  // flat: both lips of each cut lie where its pattern is
-    Scene& S = *P.load.scene;
+  if (P.load.ok()) {  // flat: both lips of each cut lie where its pattern is
+    std::vector<std::vector<Vec3>> lips;
     for (const auto& c : P.cuts) {
-      Cut k{c, {}, {}};
-      for (const Vec2& p : c) k.left.emplace_back(p.x(), p.y(), 0.0);
-      k.right = k.left;
-      S.cuts.push_back(std::move(k));
+      lips.emplace_back();
+      for (const Vec2& p : c) lips.back().emplace_back(p.x(), p.y(), 0.0);
     }
-    // Cuts the sheet cannot take (from border to border, crossing each other, on a sheet of several
-    // pieces) are left out, so that the sheet still folds uncut, and the reason is said.
-    const Validation v = validate_scene(S, S.settings);
-    std::string why;
-    for (const Message& m : v.errors)
-      if (why.empty() && (m.code.rfind("cut", 0) == 0 || m.text.find("cuts[") != std::string::npos)) why = m.text;
-    if (why.empty() && v.ok() && !S.creases.empty()) {  // the crease solver's sheet must hang together
-      Eigen::AlignedBox2d box;
-      for (const Vec2& p : S.pattern) box.extend(p);
-      const CreaseSheet C = build_crease_sheet(S, S.settings.crease_vertex_tolerance * box.diagonal().norm());
-      for (const Message& m : C.messages)
-        if (why.empty() && m.severity == Message::Severity::Error) why = m.text;
-    }
-    if (!why.empty()) {
-      P.load.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
-                                 source + ": " + std::to_string(S.cuts.size()) + " green cut stroke" +
-                                     (S.cuts.size() == 1 ? " was" : "s were") + " left out: " + why,
-                                 -1});
-      S.cuts.clear();
-    }
+    add_cuts_if_taken(*P.load.scene, P.cuts, lips, source, "green cut stroke", P.load.warnings);
   }
   // No 3D positions: the sheet stays flat here, and the fold folds it by its crease angles to the
   // scene's fold amount (core/creases/crease_pattern).

@@ -176,3 +176,43 @@ TEST(FoldCreases, FlatFoldedLayersAreStackedNotCrossing) {
     EXPECT_EQ(R.triangle_layer.size(), R.mesh.triangles.size()) << name << ": every triangle has a layer";
   }
 }
+
+TEST(FoldCreases, CEdgesAreCutsWhoseLipsPart) {
+  // A slit of C edges from the left edge, and a valley crease from its tip to the top: the flap
+  // above the slit turns and the slit opens.
+  const std::string text = R"({"vertices_coords": [[0,0],[10,0],[10,10],[0,10],[0,5],[3,5],[6,5],[6,10]],
+      "edges_vertices": [[0,1],[1,2],[2,7],[7,3],[3,4],[4,0],[4,5],[5,6],[6,7],[6,1]],
+      "edges_assignment": ["B","B","B","B","B","B","C","C","V","F"],
+      "edges_foldAngle": [0,0,0,0,0,0,0,0,120,0]})";
+  const io::SceneLoad L = io::parse_fold(text, "slit.fold");
+  ASSERT_TRUE(L.ok()) << L.errors[0].text;
+  ASSERT_EQ(L.scene->cuts.size(), 1u);
+  EXPECT_EQ(L.scene->cuts[0].pattern.size(), 3u);  // one cut through the chain's middle vertex
+  EXPECT_EQ(L.scene->cuts[0].pattern[0], Vec2(0, 5));  // from the border in
+  FoldOptions all;
+  all.fold_amount = 1;
+  const FoldResult R = fold(*L.scene, all);
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+  EXPECT_LT(R.crease_pattern.report.crease_angle_rms_error, 1e-6);
+  const Cut& lips = R.crease_pattern.folded_frame.cuts.at(0);
+  // The flap turns by 120° about x = 6: the mouth's upper lip rises 6 sin 120° off the sheet.
+  EXPECT_NEAR((lips.left[0] - lips.right[0]).norm(), 2 * 6 * std::sin(M_PI / 3), 1e-9);
+
+  // C edges closed around a part of the sheet (it would fall out), and C edges from border to
+  // border of a crease pattern (they part it): both left out, and said.
+  const std::string closed = R"({"vertices_coords": [[0,0],[10,0],[10,10],[0,10],[2,2],[4,2],[3,4],[8,8]],
+      "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,7],[4,5],[5,6],[6,4]],
+      "edges_assignment": ["B","B","B","B","V","C","C","C"]})";
+  const std::string parting = R"({"vertices_coords": [[0,0],[10,0],[10,10],[0,10],[3,4],[8,8]],
+      "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,5],[3,4],[4,1]],
+      "edges_assignment": ["B","B","B","B","V","C","C"]})";
+  for (const std::string& fixed : {closed, parting}) {
+    const io::SceneLoad K = io::parse_fold(fixed, "cut.fold");
+    ASSERT_TRUE(K.ok()) << K.errors[0].text << "\n" << fixed;
+    EXPECT_TRUE(K.scene->cuts.empty()) << fixed;
+    bool said = false;
+    for (const Message& m : K.warnings) said |= m.code == "cuts_ignored";
+    EXPECT_TRUE(said) << fixed;
+  }
+}

@@ -64,7 +64,9 @@ CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, doub
   best.error = std::numeric_limits<double>::infinity();
   CreaseFunctor F(P);
   Eigen::NumericalDiff<CreaseFunctor> diff(F);
-  for (double shift : {0.0, bulge, -bulge}) {
+  // From the start, and shifted to either side when a bulge is given (without one the three are the same).
+  const std::vector<double> shifts = bulge != 0.0 ? std::vector<double>{0.0, bulge, -bulge} : std::vector<double>{0.0};
+  for (double shift : shifts) {
     Eigen::VectorXd x(8);
     x << start.alpha + shift, start.beta, start.a, start.b;
     Eigen::LevenbergMarquardt<Eigen::NumericalDiff<CreaseFunctor>> lm(diff);

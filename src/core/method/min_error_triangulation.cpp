@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/sheet/geometry.h"
 #include "core/sheet/polygon.h"
@@ -11,6 +12,7 @@ namespace paperfold {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kIndexedPolygon = 24;  // non-convex polygons larger than this test their diagonals by an edge index
 
 struct Table {
   int m = 0;
@@ -27,6 +29,10 @@ bool solve(const std::vector<Vec2>& p2, const std::vector<Vec3>& p3, Table& T) {
   const double diag = box.diagonal().norm();
   const double tol = 1e-9 * diag;
   const bool convex = is_convex_polygon(p2, tol);
+  // A non-convex polygon's m² diagonals are each tested against its border: by the edge index (the
+  // same answers) once the polygon is large enough for it to pay.
+  std::optional<BorderIndex> index;
+  if (!convex && m > kIndexedPolygon) index.emplace(p2);
   // Per pair: the diagonal's weight (+inf when it leaves the polygon); border edges weigh nothing.
   std::vector<double> w(size_t(m) * m, kInf);
   for (int i = 0; i < m; ++i) {
@@ -36,7 +42,7 @@ bool solve(const std::vector<Vec2>& p2, const std::vector<Vec3>& p3, Table& T) {
         wij = 0;
         continue;
       }
-      if (!convex && !segment_inside(p2, p2[i], p2[j], tol)) continue;
+      if (!convex && !(index ? index->segment_inside(p2[i], p2[j], tol) : segment_inside(p2, p2[i], p2[j], tol))) continue;
       const double e = (p3[i] - p3[j]).norm() - (p2[i] - p2[j]).norm();
       // A hair of the pattern length breaks ties (flat parts) toward short diagonals.
       wij = e * e + 1e-14 * (p2[i] - p2[j]).squaredNorm();

@@ -168,6 +168,9 @@ void handle_mouse(App& a) {
     a.scene.contour = g.scene().contour;
     a.scene.anchors = g.scene().anchors;
     a.scene.creases = g.scene().creases;  // a crease drag's frame has the sheet's own creases
+    a.scene.holes = g.scene().holes;      // holes and lips turn with their piece (a paper or crease drag)
+    a.scene.cuts = g.scene().cuts;
+    a.scene.pieces = g.scene().pieces;
     const auto& idx = g.index_of_start();
     a.selection.points.clear();
     for (int i : a.drag.start_selection) a.selection.points.insert(idx[i]);

@@ -245,9 +245,13 @@ void measure_crease_state(const CreaseSheet& sheet, const CreaseState& state, co
   R.facet_bending_max = 0;
   for (size_t h = 0; h < sheet.hinges.size(); ++h) {
     const Hinge& H = sheet.hinges[h];
-    if (H.kind == Hinge::Kind::Facet) R.facet_bending_max = std::max(R.facet_bending_max, std::abs(state.angle[h]));
+    // Angles are tracked continuously, so a solve that fails can wind one past a full turn: the
+    // sheet has it modulo 2π, and so do the misses measured here.
+    if (H.kind == Hinge::Kind::Facet)
+      R.facet_bending_max = std::max(R.facet_bending_max, std::abs(std::remainder(state.angle[h], 2 * std::numbers::pi)));
     if (H.kind != Hinge::Kind::Driven) continue;
-    s += (state.angle[h] - target[h]) * (state.angle[h] - target[h]), ++k;
+    const double miss = std::remainder(state.angle[h] - target[h], 2 * std::numbers::pi);
+    s += miss * miss, ++k;
     if (H.target != 0) {
       const double turn = state.angle[h] / (fold_amount > 0 ? target[h] : H.target);
       R.crease_turn_min = std::min(R.crease_turn_min, turn);

@@ -155,9 +155,11 @@ void upload_mesh(App& a) {
     }
     // A crease pattern's creases (mesh edges with the scene's assignment, on no split of the method),
     // and the creases on no split (a hole's or a cut's bridge that folds) in the first level's colour.
+    // A crease pattern's facet diagonals that bend are not folds (its panel says how far they bend).
+    const bool solved = a.have_result && a.result.crease_pattern.solved;
     if (a.show_folds2d && s < 0 && is_crease && M.edge_assignment[e])
       push_line(l2, pu, pv, vec4(c == EdgeClass::Mountain ? kMountain : kValley, 1));
-    else if (a.show_folds2d && s < 0 && is_crease && c != EdgeClass::Boundary)
+    else if (a.show_folds2d && s < 0 && is_crease && c != EdgeClass::Boundary && !solved)
       push_line(l2, pu, pv, vec4(level_color(0), 1));
     if (a.show_folds2d && s >= 0 && s < int(splits.size())) {
       // The scene's own creases in their mountain and valley colours; the method's folds by level.

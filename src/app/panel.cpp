@@ -411,7 +411,7 @@ void panel(App& a) {
     if (ImGui::Button("Frame all")) frame_all(a);
     for (const char* v : {"front", "top", "right", "iso"}) {
       ImGui::SameLine();
-      if (ImGui::Button(v)) set_camera(a, v);
+      if (ImGui::Button(v)) set_camera(a, v), frame_all(a);  // the sheet framed from the new side
     }
     if (ch) a.mesh_dirty = true;
   }

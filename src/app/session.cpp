@@ -77,6 +77,7 @@ void set_scene(App& a, const Scene& s, const std::string& path) {
   a.saved_cursor = 0;
   update_unsaved(a);
   a.scene_first_job = request_fold(a);
+  a.frame_first_fold = true;
 }
 
 // Moves the result of the worker onto the screen; a failed fold keeps the last good mesh.
@@ -98,6 +99,10 @@ void collect(App& a) {
   a.shown_job = out->id;
   a.stepper.set_depth(a.result.depth);
   a.mesh_dirty = true;  // a new mesh arrived: the sheet buffers are rebuilt once, here only
+  if (a.frame_first_fold) {  // the sheet as folded, not as its flat contour framed it on opening
+    a.frame_first_fold = false;
+    frame_all(a);
+  }
 }
 
 void commit_edit(App& a, const Scene& before, const std::string& label) {

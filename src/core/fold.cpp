@@ -412,11 +412,13 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
   // Several sheets: each folds on its own (and says its own warnings again, with its name).
   if (!scene.pieces.empty()) return fold_pieces(scene, options, warm);
   std::optional<SelfIntersections> kept_si;  // of the kept greedy mesh, when the comparison found it
-  if (!options.ignore_creases && is_unfolded_crease_pattern(scene)) {
-    // A crease pattern: the crease solver folds it, and its solved sheet is the mesh.
+  const bool placed_cut_frame = !options.ignore_creases && !scene.cuts.empty() && !scene.creases.empty() && !lies_flat(scene);
+  if (!options.ignore_creases && (is_unfolded_crease_pattern(scene) || placed_cut_frame)) {
+    // A crease pattern: the crease solver folds it, and its solved sheet is the mesh. A cut sheet's
+    // folded frame (a crease drag's) is that sheet laid out as the frame places it.
     CreasePatternFold F;
     try {
-      F = fold_crease_pattern(scene, options, warm);
+      F = placed_cut_frame ? fold_placed_crease_pattern(scene, options) : fold_crease_pattern(scene, options, warm);
     } catch (const std::exception& e) {
       R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
       return R;

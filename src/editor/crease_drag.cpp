@@ -18,13 +18,17 @@ CreaseSheet sheet_of(const Scene& scene) {
   return build_crease_sheet(scene, scene.settings.crease_vertex_tolerance * pattern_diagonal(scene));
 }
 
-bool places_its_points(const Scene& scene) { return is_unfolded_crease_pattern(scene) || !scene.anchors.empty(); }
+// A cut sheet's folded frame places every point by its contour, lips and anchors (a crease drag's
+// frame): its creases fold only as the crease sheet, so it drags as one too.
+bool places_its_points(const Scene& scene) {
+  return is_unfolded_crease_pattern(scene) || !scene.anchors.empty() || !scene.cuts.empty();
+}
 
 // An unfolded crease pattern is the crease solver's whatever its creases (the fold on screen is its
 // state); a placed scene is a crease drag's only where creases meet inside (border-to-border creases
 // alone are the hinge drag's).
 bool drags_as_creases(const Scene& scene, const CreaseSheet& sheet) {
-  return sheet.ok() && (is_unfolded_crease_pattern(scene) || sheet.interior_vertices > 0);
+  return sheet.ok() && (is_unfolded_crease_pattern(scene) || sheet.interior_vertices > 0 || !scene.cuts.empty());
 }
 
 }  // namespace

@@ -5,9 +5,9 @@
 namespace paperfold::editor {
 
 Message drag_refusal(const Scene& scene, bool crease_pattern) {
-  if (!scene.cuts.empty())
+  if (!scene.cuts.empty() && !crease_pattern)
     return {Message::Severity::Error, "cuts_unsupported",
-            "a sheet with cuts is not dragged yet: its lips would not follow the outline", -1};
+            "a sheet with cuts and no creases is not dragged yet: its lips would not follow the outline", -1};
   if (!scene.pieces.empty() && crease_pattern)
     return {Message::Severity::Error, "pieces_unsupported",
             "a crease pattern of several pieces is not dragged yet: the crease drag moves one sheet", -1};

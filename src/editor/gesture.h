@@ -15,8 +15,9 @@
 
 namespace paperfold::editor {
 
-// Why a drag in the sheet view cannot move this scene yet (empty when it can): a sheet with cuts (its
-// lips would not follow the outline: `cuts_unsupported`), or a crease pattern of several pieces (the
+// Why a drag in the sheet view cannot move this scene yet (empty when it can): a sheet with cuts and
+// no creases (its lips would not follow the outline: `cuts_unsupported`; with creases the crease drag
+// moves the lips with their facets), or a crease pattern of several pieces (the
 // crease drag moves one sheet: `pieces_unsupported`). `crease_pattern`: the scene folds by the crease
 // solver.
 Message drag_refusal(const Scene& scene, bool crease_pattern);

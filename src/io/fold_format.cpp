@@ -503,16 +503,9 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
       L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
                             source + ": " + std::to_string(closed) + " C edges close around a part of the sheet, which "
                                 "would fall out; they are left out", -1});
-    if (folded >= 0 && (!s.creases.empty() || !s.anchors.empty())) {
-      // Placed creases on a cut sheet do not fold yet; the lips meet in the folded frame (one vertex
-      // for both), so the sheet has the same shape uncut.
-      L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
-                            source + ": " + std::to_string(cut_patterns.size()) + " cuts (C edges) were left out: placed "
-                                "creases on a cut sheet are not folded yet, and its folded frame keeps their lips together",
-                            -1});
-    } else {
-      add_cuts_if_taken(s, cut_patterns, cut_lips, source, "C-edge cut", L.warnings);
-    }
+    // With creases and a folded frame, the frame folds as its crease sheet, laid out as it places
+    // every point (core/creases/crease_pattern.h); the lips meet there, one vertex for both.
+    add_cuts_if_taken(s, cut_patterns, cut_lips, source, "C-edge cut", L.warnings);
   }
   if (form) {
     form->flat.clear();

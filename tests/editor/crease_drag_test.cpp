@@ -11,6 +11,7 @@
 #include "core/creases/crease_sheet.h"
 #include "core/fold.h"
 #include "editor/crease_drag.h"
+#include "editor/drag_run.h"
 #include "editor/gesture.h"
 #include "support/crease_truths.h"
 
@@ -227,6 +228,52 @@ TEST(CreaseDrag, AFlatPatternWithAHingeIsACreaseDragAndAPlacedOneIsTheHingeDrags
   Scene placed = base.crease_pattern.folded_frame;
   EXPECT_FALSE(is_crease_drag_scene(placed));
   EXPECT_FALSE(DragGesture::press_sheet(placed, nullptr, {1}, 1, {}, DragMode::Paper).crease_drag());
+}
+
+// A pop-up card: a 2 × 1 card with a valley spine, two cuts across it and the strip between them
+// creased to stand as a step (editor-side twin of tests/core/creases/holes_and_cuts_test.cpp).
+Scene popup_card() {
+  Scene s;
+  s.pattern = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  for (double y : {0.4, 0.6}) {
+    Cut c;
+    c.pattern = {{0.7, y}, {1.3, y}};
+    for (const Vec2& p : c.pattern) c.left.emplace_back(p.x(), p.y(), 0);
+    c.right = c.left;
+    s.cuts.push_back(c);
+  }
+  s.creases = {{{{1, 0}, {1, 0.4}}, 'V', 90}, {{{1, 0.6}, {1, 1}}, 'V', 90}, {{{1, 0.4}, {1, 0.6}}, 'M', 90},
+               {{{0.7, 0.4}, {0.7, 0.6}}, 'V', 90}, {{{1.3, 0.4}, {1.3, 0.6}}, 'V', 90}};
+  return s;
+}
+
+TEST(CreaseDrag, ACutCreasePatternDragsAsRigidOrigamiAndItsFramesRefold) {
+  const Scene card = popup_card();
+  ASSERT_TRUE(is_crease_drag_scene(card));
+  DragRequest r;
+  r.points = {2};
+  r.by = Vec3(0, 0, 0.3);
+  const DragRun first = run_drag(card, r);
+  ASSERT_TRUE(first.ok()) << first.errors[0].text;
+  EXPECT_TRUE(first.crease_drag);
+  EXPECT_LT(first.max_edge_error, 1e-9);
+  ASSERT_EQ(first.scene.cuts.size(), 2u);
+  // The frame places every point, lips included: it folds as laid out, exactly, and drags on.
+  const FoldResult R = fold(first.scene, FoldOptions{});
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-9);
+  EXPECT_EQ(R.self_intersections, 0);
+  const DragRun again = run_drag(first.scene, r);
+  ASSERT_TRUE(again.ok()) << again.errors[0].text;
+  EXPECT_TRUE(again.crease_drag);
+  EXPECT_LT(again.max_edge_error, 1e-9);
+  // The corner went up; the strip's lips parted from the card's.
+  EXPECT_GT(again.scene.contour[2].z(), first.scene.contour[2].z() - 1e-9);
+  const Cut& c = again.scene.cuts[0];
+  double gap = 0;
+  for (size_t i = 0; i < c.left.size(); ++i) gap = std::max(gap, (c.left[i] - c.right[i]).norm());
+  EXPECT_GT(gap, 0.05);
 }
 
 }  // namespace crease_drag_test

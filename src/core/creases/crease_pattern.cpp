@@ -145,44 +145,10 @@ bool state_of_frame(const Scene& frame, const CreaseSheet& C, double tolerance, 
   return true;
 }
 
-CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
-  CreasePatternFold F;
-  Eigen::AlignedBox2d box;
-  for (const Vec2& p : scene.pattern) box.extend(p);
-  const double snap = options.crease_vertex_tolerance * box.diagonal().norm();
-  // A warm start from a fold of the same crease pattern brings its sheet along.
-  const bool same_sheet = warm && warm->sheet && warm->sheet->source == crease_sheet_source(scene, snap);
-  F.sheet = same_sheet ? *warm->sheet : build_crease_sheet(scene, snap);
-  for (const Message& m : F.sheet.messages) (m.severity == Message::Severity::Error ? F.errors : F.warnings).push_back(m);
-  if (!F.sheet.ok()) {
-    if (F.errors.empty())
-      F.errors.push_back({Message::Severity::Error, "crease_arrangement", "the crease pattern has no facets", -1});
-    return F;
-  }
+namespace {
+// The fold's outputs from a sheet's state (F.sheet, F.state): the folded frame, the mesh and the tree.
+void lay_out_fold(const Scene& scene, const FoldOptions& options, CreasePatternFold& F) {
   const CreaseSheet& C = F.sheet;
-  CreaseSolveOptions so;
-  so.fold_amount = options.fold_amount;
-  const bool fits = warm && warm->position.size() == C.pattern.size() && warm->angle.size() == C.hinges.size();
-  if (fits && (same_sheet || !warm->sheet)) F.state = *warm;
-  else F.state = flat_state(C);
-  F.state.sheet = same_sheet ? warm->sheet : std::make_shared<const CreaseSheet>(C);
-  F.report = solve_crease_sheet(C, F.state, so);
-  if (!F.report.converged)
-    F.warnings.push_back({Message::Severity::Warning, "crease_solve_not_converged",
-                          "the crease solver stopped before the edge lengths and flat facets were met (largest edge "
-                          "error " + std::to_string(F.report.max_edge_error * 100) + " %)",
-                          -1});
-  if (options.fold_amount > 0 && C.driven > 0 && F.report.converged && F.report.crease_turn_max < 0.25)
-    F.warnings.push_back({Message::Severity::Warning, "creases_held_flat",
-                          "no crease turned by a quarter of its goal: the exact folded state found near the targets is "
-                          "nearly flat (curved creases and other patterns whose facets must bend far may fold only "
-                          "with stretched edges)",
-                          -1});
-  if (!F.report.rigid)
-    F.warnings.push_back({Message::Severity::Warning, "facets_bend",
-                          "the crease pattern has no rigid state at this fold amount: facets bend by up to " +
-                              std::to_string(F.report.facet_bending_max) + " degrees",
-                          -1});
   // The folded frame, with the scene's own orientation and its point 0 first.
   F.scene = folded_frame(scene, C, F.state);
   const std::vector<int> loop = frame_loop(scene, C);
@@ -241,6 +207,76 @@ CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& opt
                               H.kind == Hinge::Kind::Driven ? std::abs(H.target) * 180 / std::numbers::pi
                                                             : std::numeric_limits<double>::quiet_NaN(),
                               H.crease});
+}
+}  // namespace
+
+CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm) {
+  CreasePatternFold F;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : scene.pattern) box.extend(p);
+  const double snap = options.crease_vertex_tolerance * box.diagonal().norm();
+  // A warm start from a fold of the same crease pattern brings its sheet along.
+  const bool same_sheet = warm && warm->sheet && warm->sheet->source == crease_sheet_source(scene, snap);
+  F.sheet = same_sheet ? *warm->sheet : build_crease_sheet(scene, snap);
+  for (const Message& m : F.sheet.messages) (m.severity == Message::Severity::Error ? F.errors : F.warnings).push_back(m);
+  if (!F.sheet.ok()) {
+    if (F.errors.empty())
+      F.errors.push_back({Message::Severity::Error, "crease_arrangement", "the crease pattern has no facets", -1});
+    return F;
+  }
+  const CreaseSheet& C = F.sheet;
+  CreaseSolveOptions so;
+  so.fold_amount = options.fold_amount;
+  const bool fits = warm && warm->position.size() == C.pattern.size() && warm->angle.size() == C.hinges.size();
+  if (fits && (same_sheet || !warm->sheet)) F.state = *warm;
+  else F.state = flat_state(C);
+  F.state.sheet = same_sheet ? warm->sheet : std::make_shared<const CreaseSheet>(C);
+  F.report = solve_crease_sheet(C, F.state, so);
+  if (!F.report.converged)
+    F.warnings.push_back({Message::Severity::Warning, "crease_solve_not_converged",
+                          "the crease solver stopped before the edge lengths and flat facets were met (largest edge "
+                          "error " + std::to_string(F.report.max_edge_error * 100) + " %)",
+                          -1});
+  if (options.fold_amount > 0 && C.driven > 0 && F.report.converged && F.report.crease_turn_max < 0.25)
+    F.warnings.push_back({Message::Severity::Warning, "creases_held_flat",
+                          "no crease turned by a quarter of its goal: the exact folded state found near the targets is "
+                          "nearly flat (curved creases and other patterns whose facets must bend far may fold only "
+                          "with stretched edges)",
+                          -1});
+  if (!F.report.rigid)
+    F.warnings.push_back({Message::Severity::Warning, "facets_bend",
+                          "the crease pattern has no rigid state at this fold amount: facets bend by up to " +
+                              std::to_string(F.report.facet_bending_max) + " degrees",
+                          -1});
+  lay_out_fold(scene, options, F);
+  return F;
+}
+
+CreasePatternFold fold_placed_crease_pattern(const Scene& scene, const FoldOptions& options) {
+  CreasePatternFold F;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : scene.pattern) box.extend(p);
+  const double diag = box.diagonal().norm();
+  F.sheet = build_crease_sheet(scene, options.crease_vertex_tolerance * diag);
+  for (const Message& m : F.sheet.messages) (m.severity == Message::Severity::Error ? F.errors : F.warnings).push_back(m);
+  if (!F.sheet.ok()) {
+    if (F.errors.empty())
+      F.errors.push_back({Message::Severity::Error, "crease_arrangement", "the crease pattern has no facets", -1});
+    return F;
+  }
+  if (!state_of_frame(scene, F.sheet, 1e-9 * diag, F.state)) {
+    F.errors.push_back({Message::Severity::Error, "cuts_unsupported",
+                        "a cut sheet with placed creases folds only as a whole folded frame: every point where creases "
+                        "meet inside the sheet needs an anchor (a crease drag's frame, or a two-frame FOLD file's)",
+                        -1});
+    return F;
+  }
+  F.state.sheet = std::make_shared<const CreaseSheet>(F.sheet);
+  // The frame as it is: each crease's goal is the angle it has, so the report measures the sheet alone.
+  std::vector<double> target = F.state.angle;
+  measure_crease_state(F.sheet, F.state, target, 1.0, F.report);
+  F.report.converged = F.report.max_edge_error <= 1e-6;
+  lay_out_fold(scene, options, F);
   return F;
 }
 

@@ -55,4 +55,9 @@ bool state_of_frame(const Scene& frame, const CreaseSheet& sheet, double toleran
 // options.flat_angle_degrees.
 CreasePatternFold fold_crease_pattern(const Scene& scene, const FoldOptions& options, const CreaseState* warm = nullptr);
 
+// A folded frame with cuts (a crease drag's, or a two-frame FOLD file's): every point of its crease
+// sheet placed by the contour, the holes, the cuts' lips and the anchors, and the sheet laid out as
+// it is, unsolved. Refused (`cuts_unsupported`) when a crease point inside the sheet has no anchor.
+CreasePatternFold fold_placed_crease_pattern(const Scene& scene, const FoldOptions& options);
+
 }  // namespace paperfold

@@ -46,12 +46,12 @@ std::string off_paper(const Scene& scene, const BorderIndex& outline, const Cut&
 void validate_cuts(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
                    std::vector<std::pair<double, std::string>>& stretched) {
   if (scene.cuts.empty()) return;
-  // A flat crease pattern with cuts is the crease solver's, which opens the cuts' lips.
-  const bool crease_pattern = !scene.creases.empty() && lies_flat(scene);
-  if ((!scene.creases.empty() && !crease_pattern) || !scene.anchors.empty() || !scene.keyframes.empty()) {
-    v.errors.push_back(cut_error("cuts_unsupported", "a sheet with cuts is folded from its borders alone, or as a flat "
-                                                     "crease pattern: placed creases, anchors and keyframes on it are not "
-                                                     "folded yet"));
+  // With creases the crease solver's sheet opens the cuts (core/creases/crease_sheet.h): a flat
+  // crease pattern is solved, a folded frame laid out as it places every point.
+  const bool crease_pattern = !scene.creases.empty();
+  if (!scene.keyframes.empty() || (!scene.anchors.empty() && scene.creases.empty())) {
+    v.errors.push_back(cut_error("cuts_unsupported", "a sheet with cuts is not animated yet, and anchors on it need "
+                                                     "creases (a folded frame's)"));
     return;
   }
   const double tol = 1e-6 * diag;

@@ -127,7 +127,17 @@ TEST(Cuts, ValidationNamesTheCutAndWhatIsWrong) {
   EXPECT_EQ(cuts_test::code_of(validate_scene(lips, o)), "count_mismatch");
   Scene creased = flap_scene(10);
   creased.creases.push_back({{{0.8, 0}, {0.8, 1}}, 'V', 90});
-  EXPECT_EQ(cuts_test::code_of(validate_scene(creased, o)), "cuts_unsupported");
+  // Placed creases on a cut sheet fold as a crease sheet laid out where the scene places its points
+  // (a folded frame's): this crease runs between two contour points, so every point is placed.
+  EXPECT_EQ(cuts_test::code_of(validate_scene(creased, o)), "");
+  FoldResult R = fold(creased, o);
+  ASSERT_TRUE(R.ok) << R.errors[0].text;
+  for (size_t i = 0; i < creased.contour.size(); ++i) EXPECT_EQ(R.mesh.position[i], creased.contour[i]) << i;
+  // A crease point inside the sheet with no anchor is placed nowhere: refused.
+  creased.creases.back().pattern = {{0.8, 0}, {0.8, 0.4}};
+  R = fold(creased, o);
+  ASSERT_FALSE(R.ok);
+  EXPECT_EQ(R.errors[0].code, "cuts_unsupported");
 }
 
 TEST(Cuts, AFlapCutFromTheBorderTurnsUpAndItsLipsPart) {

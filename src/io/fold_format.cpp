@@ -472,33 +472,15 @@ SceneLoad parse_fold_unguarded(const std::string& text, const std::string& sourc
   if (!cut_next.empty()) {
     std::vector<std::vector<Vec2>> cut_patterns;
     std::vector<std::vector<Vec3>> cut_lips;
-    std::set<std::pair<int, int>> walked;
-    auto is_end = [&](int v) { return on_border.count(v) || cut_next[v].size() != 2; };
-    std::vector<int> starts;
-    for (const auto& [v, nb] : cut_next)
-      if (on_border.count(v)) starts.push_back(v);
-    for (const auto& [v, nb] : cut_next)
-      if (!on_border.count(v) && nb.size() != 2) starts.push_back(v);
-    for (int start : starts)
-      for (int first : cut_next[start]) {
-        if (walked.count(std::minmax(start, first))) continue;
-        std::vector<int> chain{start};
-        for (int prev = start, cur = first;;) {
-          walked.insert(std::minmax(prev, cur));
-          chain.push_back(cur);
-          if (is_end(cur)) break;
-          const int next = cut_next[cur][0] == prev ? cut_next[cur][1] : cut_next[cur][0];
-          prev = cur, cur = next;
-        }
-        cut_patterns.emplace_back(), cut_lips.emplace_back();
-        for (int w : chain) {
-          cut_patterns.back().emplace_back(flat_coords[w].x(), flat_coords[w].y());
-          cut_lips.back().push_back(folded >= 0 ? folded_coords[w] : flat_coords[w]);
-        }
+    const CutChains chains = chain_cut_edges(cut_next, on_border);
+    for (const std::vector<int>& chain : chains.chains) {
+      cut_patterns.emplace_back(), cut_lips.emplace_back();
+      for (int w : chain) {
+        cut_patterns.back().emplace_back(flat_coords[w].x(), flat_coords[w].y());
+        cut_lips.back().push_back(folded >= 0 ? folded_coords[w] : flat_coords[w]);
       }
-    size_t closed = 0;
-    for (const auto& [v, nb] : cut_next)
-      for (int w : nb) closed += v < w && !walked.count({v, w});
+    }
+    const int closed = chains.closed;
     if (closed > 0)
       L.warnings.push_back({Message::Severity::Warning, "cuts_ignored",
                             source + ": " + std::to_string(closed) + " C edges close around a part of the sheet, which "

@@ -28,4 +28,32 @@ void add_cuts_if_taken(Scene& S, const std::vector<std::vector<Vec2>>& patterns,
   S.cuts.clear();
 }
 
+CutChains chain_cut_edges(const std::map<int, std::vector<int>>& next, const std::set<int>& border) {
+  CutChains out;
+  std::set<std::pair<int, int>> walked;
+  auto is_end = [&](int v) { return border.count(v) || next.at(v).size() != 2; };
+  std::vector<int> starts;
+  for (const auto& [v, nb] : next)
+    if (border.count(v)) starts.push_back(v);
+  for (const auto& [v, nb] : next)
+    if (!border.count(v) && nb.size() != 2) starts.push_back(v);
+  for (int start : starts)
+    for (int first : next.at(start)) {
+      if (walked.count(std::minmax(start, first))) continue;
+      std::vector<int> chain{start};
+      for (int prev = start, cur = first;;) {
+        walked.insert(std::minmax(prev, cur));
+        chain.push_back(cur);
+        if (is_end(cur)) break;
+        const std::vector<int>& nb = next.at(cur);
+        const int after = nb[0] == prev ? nb[1] : nb[0];
+        prev = cur, cur = after;
+      }
+      out.chains.push_back(std::move(chain));
+    }
+  for (const auto& [v, nb] : next)
+    for (int w : nb) out.closed += v < w && !walked.count({v, w});
+  return out;
+}
+
 }  // namespace paperfold::io

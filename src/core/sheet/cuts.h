@@ -17,7 +17,8 @@ namespace paperfold {
 // points), `count_mismatch` (lips of another count), `non_finite`, `repeated_point`, `cut_at_corner`
 // (a mouth on an outline corner), `cut_outside` (a point off the sheet or in a hole, or a piece of it
 // leaving the sheet), `cuts_cross` (two cuts that meet, or one that meets itself), and
-// `cuts_unsupported` (cuts with creases, anchors or keyframes, which are not folded yet). Lip edges
+// `cuts_unsupported` (keyframes, or anchors without creases). With creases the sheet is the crease
+// solver's (core/creases/crease_sheet.h): its cuts need only lie on the paper, and may meet. Lip edges
 // longer in 3D than in the pattern go to `stretched`. `diag` is the outline's diagonal.
 void validate_cuts(const Scene& scene, double diag, double stretch_tolerance, Validation& v,
                    std::vector<std::pair<double, std::string>>& stretched);

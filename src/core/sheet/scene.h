@@ -82,7 +82,7 @@ struct Validation {
 // creases or anchors outside the sheet, with too few points or an unknown assignment (index named),
 // keyframes that are fewer than 2, out of order, of the wrong point count or not finite (the keyframe
 // and point named); holes validated as the outline is, and refused when they leave the sheet, cross
-// or hold one another (the hole named), or come with creases, anchors or keyframes (not folded yet);
+// or hold one another (the hole named), or come with keyframes (not animated yet);
 // cuts validated against the sheet, its holes and each other (core/sheet/cuts.h); further pieces
 // validated each as a scene of its own (core/sheet/pieces.h).
 // Warnings: contour edges longer than their pattern edge by more than options.stretch_tolerance,

@@ -248,12 +248,17 @@ void panel(App& a) {
       ImGui::CollapsingHeader("Crease pattern", ImGuiTreeNodeFlags_DefaultOpen)) {
     float amount = float(a.options.fold_amount);
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::SliderFloat("##fold_amount", &amount, 0.0f, 1.0f, "fold amount %.2f")) {
+    const bool moved = ImGui::SliderFloat("##fold_amount", &amount, 0.0f, 1.0f, "fold amount %.2f");
+    if (ImGui::IsItemActivated()) a.fold_amount_at_press = a.options.fold_amount;
+    if (moved) {
       a.options.fold_amount = std::clamp(double(amount), 0.0, 1.0);
       a.scene.settings = a.options;
-      a.settings_changed = true;
-      update_unsaved(a);
       request_fold(a);
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) {  // one undoable edit per slide
+      Scene before = a.scene;
+      before.settings.fold_amount = a.fold_amount_at_press;
+      commit_edit(a, before, "fold amount");
     }
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("How far every mountain and valley turns toward its angle (0 flat, 1 fully),\n"

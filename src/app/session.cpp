@@ -207,6 +207,7 @@ void step_history(App& a, bool redo) {
   const size_t before = a.scene.pattern.size();
   const std::vector<Keyframe> keys = a.scene.keyframes;
   if (!(redo ? a.history.redo(a.scene) : a.history.undo(a.scene))) return;
+  a.options.fold_amount = a.scene.settings.fold_amount;  // a crease pattern's slide is an edit too
   if (!same_keyframes(keys, a.scene.keyframes)) {
     a.timeline.animation.reset();
     a.timeline.key_pattern.clear();

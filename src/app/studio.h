@@ -175,6 +175,7 @@ struct App {
   Timeline timeline;
   std::uint64_t shown_job = 0;  // worker job id of the mesh on screen
   std::uint64_t scene_first_job = 0;  // the first fold asked for the open scene (older ones are not shown)
+  double fold_amount_at_press = 0;  // the fold amount when its slider was grabbed (its edit's before)
   bool frame_first_fold = false;  // the open scene's first fold frames the views (a crease pattern folds out of its flat frame)
   bool fold_requested = false;  // a fold was asked for since the last frame was drawn
   std::string scene_path;      // where Save writes

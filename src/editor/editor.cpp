@@ -116,6 +116,11 @@ EditCommand diff_command(const std::string& label, const Scene& before, const Sc
     c.creases_before = before.creases;
     c.creases_after = after.creases;
   }
+  if (before.settings.fold_amount != after.settings.fold_amount) {
+    c.fold_amount = true;
+    c.fold_amount_before = before.settings.fold_amount;
+    c.fold_amount_after = after.settings.fold_amount;
+  }
   if (!same_keyframes(before.keyframes, after.keyframes)) {
     c.keyframes = true;
     c.keyframes_before = before.keyframes;
@@ -178,6 +183,7 @@ bool History::undo(Scene& s) {
   if (c.cuts) s.cuts = c.cuts_before;
   if (c.creases) s.creases = c.creases_before;
   if (c.keyframes) s.keyframes = c.keyframes_before;
+  if (c.fold_amount) s.settings.fold_amount = c.fold_amount_before;
   if (c.whole) {
     s.pattern = c.pattern_before;
     s.contour = c.contour_before;
@@ -199,6 +205,7 @@ bool History::redo(Scene& s) {
   if (c.cuts) s.cuts = c.cuts_after;
   if (c.creases) s.creases = c.creases_after;
   if (c.keyframes) s.keyframes = c.keyframes_after;
+  if (c.fold_amount) s.settings.fold_amount = c.fold_amount_after;
   if (c.whole) {
     s.pattern = c.pattern_after;
     s.contour = c.contour_after;

@@ -60,7 +60,11 @@ struct EditCommand {
   std::vector<Crease> creases_before, creases_after;
   bool keyframes = false;  // a key was set, replaced or deleted
   std::vector<Keyframe> keyframes_before, keyframes_after;
-  bool empty() const { return !whole && ids.empty() && !anchors && !holes && !cuts && !pieces && !creases && !keyframes; }
+  bool fold_amount = false;  // a crease pattern's fold amount moved (settings.fold_amount)
+  double fold_amount_before = 0, fold_amount_after = 0;
+  bool empty() const {
+    return !whole && ids.empty() && !anchors && !holes && !cuts && !pieces && !creases && !keyframes && !fold_amount;
+  }
 };
 
 // Builds the command that turns `before` into `after` (points that differ only, or whole lists when the

@@ -88,3 +88,21 @@ TEST(LevelStepper, StepsClampsAndPlays) {
   L.set_depth(1);
   EXPECT_EQ(L.level, 0);
 }
+
+TEST(History, AFoldAmountMoveIsAnEditThatUndoes) {
+  Scene s;
+  s.pattern = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const Vec2& p : s.pattern) s.contour.emplace_back(p.x(), p.y(), 0);
+  Scene after = s;
+  after.settings.fold_amount = 0.9;
+  editor::EditCommand c = editor::diff_command("fold amount", s, after);
+  ASSERT_FALSE(c.empty());
+  EXPECT_TRUE(c.ids.empty());
+  editor::History h;
+  h.push(c);
+  Scene now = after;
+  ASSERT_TRUE(h.undo(now));
+  EXPECT_EQ(now.settings.fold_amount, s.settings.fold_amount);
+  ASSERT_TRUE(h.redo(now));
+  EXPECT_EQ(now.settings.fold_amount, 0.9);
+}

@@ -166,13 +166,19 @@ std::string panel_text(const std::string& text) {
   return std::filesystem::path(text.substr(0, colon)).filename().string() + text.substr(colon);
 }
 
-// Warnings and errors of the sheet on screen (each with "show" when it names a point or an edge), then
-// the last action's result: in a bounded area that scrolls, so the panel keeps its size whatever a
-// file says.
+// The last action's result, then the warnings and errors of the sheet on screen (each with "show"
+// when it names a point or an edge): in a bounded area that scrolls, so the panel keeps its size
+// whatever a file says.
 void message_area(App& a) {
   if (a.messages.empty() && a.status.empty()) return;
   const float line = ImGui::GetTextLineHeightWithSpacing();
   ImGui::BeginChild("##messages", ImVec2(0, 4.4f * line), false);
+  // The last action's result first: it answers what the user just did, so it is never scrolled away.
+  if (!a.status.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, a.status_error ? ImVec4(0.85f, 0.1f, 0.1f, 1) : ImGui::GetStyle().Colors[ImGuiCol_Text]);
+    ImGui::TextWrapped("%s", a.status.c_str());
+    ImGui::PopStyleColor();
+  }
   for (size_t k = 0; k < a.messages.size(); ++k) {
     const Message& m = a.messages[k];
     if (m.index >= 0 && m.index < int(a.scene.contour.size())) {
@@ -185,11 +191,6 @@ void message_area(App& a) {
     ImGui::PushStyleColor(ImGuiCol_Text, m.severity == Message::Severity::Error ? ImVec4(0.85f, 0.1f, 0.1f, 1)
                                                                                 : ImVec4(0.7f, 0.45f, 0, 1));
     ImGui::TextWrapped("%s", panel_text(m.text).c_str());
-    ImGui::PopStyleColor();
-  }
-  if (!a.status.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, a.status_error ? ImVec4(0.85f, 0.1f, 0.1f, 1) : ImGui::GetStyle().Colors[ImGuiCol_Text]);
-    ImGui::TextWrapped("%s", a.status.c_str());
     ImGui::PopStyleColor();
   }
   ImGui::EndChild();

@@ -149,7 +149,11 @@ void save_scene(App& a) {
 void open_scene(App& a, const std::string& path) {
   io::SceneLoad L = io::load_any_scene(path);  // .json scene, .fold or .svg crease pattern
   if (!L.ok()) {  // the current scene stays, and so do its warnings: the sheet still has them
-    set_status(a, "could not open " + shown_path(path) + ": " + L.errors[0].text, true);
+    // The reader's message may start with the file's name (as the CLI prints it): said once, in full.
+    std::string why = L.errors[0].text;
+    for (const std::string& name : {path, shown_path(path)})
+      if (why.rfind(name + ": ", 0) == 0) why = why.substr(name.size() + 2);
+    set_status(a, "could not open " + shown_path(path) + ": " + why, true);
     return;
   }
   set_scene(a, *L.scene, save_path_for(path));

@@ -64,6 +64,7 @@ TEST(Session, AFailedOpenKeepsTheSheetsWarningsAndSaysWhereItLooked) {
   EXPECT_TRUE(a.status_error);
   const std::string where = (std::filesystem::current_path() / "no/such/scene.json").lexically_normal().string();
   EXPECT_EQ(a.status.rfind("could not open " + where + ": ", 0), 0u) << a.status;
+  EXPECT_EQ(a.status.find("scene.json"), a.status.rfind("scene.json")) << "the path said once: " << a.status;
   settle(a);
 }
 

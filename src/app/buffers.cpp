@@ -116,6 +116,7 @@ void upload_mesh(App& a) {
   std::vector<char> crease(splits.size(), 0);  // per split: drawn as a crease somewhere along it
   for (size_t e = 0; e < M.edges.size(); ++e)
     if (crease_edge[e] && M.edge_split[e] >= 0 && M.edge_split[e] < int(splits.size())) crease[M.edge_split[e]] = 1;
+  const bool solved = a.have_result && a.result.crease_pattern.solved;  // the crease solver's sheet
   for (size_t e = 0; e < M.edges.size(); ++e) {
     const auto [u, v] = M.edges[e];
     vec3 pu(float(M.pattern[u].x()), float(M.pattern[u].y()), 0), pv(float(M.pattern[v].x()), float(M.pattern[v].y()), 0);
@@ -156,7 +157,6 @@ void upload_mesh(App& a) {
     // A crease pattern's creases (mesh edges with the scene's assignment, on no split of the method),
     // and the creases on no split (a hole's or a cut's bridge that folds) in the first level's colour.
     // A crease pattern's facet diagonals that bend are not folds (its panel says how far they bend).
-    const bool solved = a.have_result && a.result.crease_pattern.solved;
     if (a.show_folds2d && s < 0 && is_crease && M.edge_assignment[e])
       push_line(l2, pu, pv, vec4(c == EdgeClass::Mountain ? kMountain : kValley, 1));
     else if (a.show_folds2d && s < 0 && is_crease && c != EdgeClass::Boundary && !solved)

@@ -79,6 +79,7 @@ class Prescriber {
   double diag_ = 1, snap_ = 1e-6;
   std::vector<std::vector<int>> loops_;  // the border loops' tree points, in the scene's order
   std::set<std::pair<int, int>> bridges_;  // crease edges (tree points) that join a hole to the border
+  std::map<std::pair<int, int>, EdgeInfo> tree_edges_;  // edges_ by tree points (tree_edges())
   std::vector<Node> node_;
   std::map<std::pair<int, int>, EdgeInfo> edges_;  // node pairs (low, high)
   struct Line {
@@ -255,13 +256,8 @@ class Prescriber {
       root.on_contour.assign(root.boundary.size(), 1);
       return;
     }
-    std::map<std::pair<int, int>, EdgeInfo> info;
     std::vector<std::pair<int, int>> creases;
-    for (const auto& [e, i] : edges_) {
-      const auto key = std::minmax(node_[e.first].id, node_[e.second].id);
-      info[key] = i;
-      creases.push_back(key);
-    }
+    for (const auto& [key, i] : tree_edges()) creases.push_back(key);
     CreaseBridges B = join_along_creases(T_.pattern, T_.position, loops[0], {loops.begin() + 1, loops.end()}, creases,
                                          length_tolerance_);
     root.boundary = std::move(B.loop);
@@ -280,10 +276,17 @@ class Prescriber {
       for (size_t k = 0; k + 1 < path.size(); ++k) {
         const auto key = std::minmax(path[k], path[k + 1]);
         bridges_.insert(key);
-        const EdgeInfo& i = info[key];
+        const EdgeInfo& i = tree_edges().at(key);
         T_.prescribed.push_back({key.first, key.second, i.assignment, i.angle, i.crease});
       }
     }
+  }
+
+  // The crease graph's edges by tree points (every node has its point once insert_border_points ran).
+  const std::map<std::pair<int, int>, EdgeInfo>& tree_edges() {
+    if (tree_edges_.empty())
+      for (const auto& [e, i] : edges_) tree_edges_[std::minmax(node_[e.first].id, node_[e.second].id)] = i;
+    return tree_edges_;
   }
 
   bool has_edges(int v) const {
@@ -296,11 +299,10 @@ class Prescriber {
   std::vector<int> split_faces() {
     std::vector<int> leaves;
     std::vector<std::pair<int, std::vector<std::pair<int, int>>>> work;  // region, its crease edges (tree ids)
-    std::map<std::pair<int, int>, EdgeInfo> info;
+    const std::map<std::pair<int, int>, EdgeInfo>& info = tree_edges();
     std::vector<std::pair<int, int>> all;
-    for (const auto& [e, i] : edges_) {
+    for (const auto& [e, i] : edges_) {  // in the graph's order, as the paths are sought
       const auto key = std::minmax(node_[e.first].id, node_[e.second].id);
-      info[key] = i;
       if (!bridges_.count(key)) all.push_back(key);  // a bridge is a fold already
     }
     work.push_back({0, all});
@@ -352,7 +354,7 @@ class Prescriber {
       const int ib = corner_toward(T_.pattern, boundary, b, T_.pattern[path[path.size() - 2]]);
       split_region(T_, r, {ia, 0}, {ib, 0}, interior, S);
       for (const auto& e : used) {
-        const EdgeInfo& i = info[e];
+        const EdgeInfo& i = info.at(e);
         T_.prescribed.push_back({e.first, e.second, i.assignment, i.angle, i.crease});
       }
       std::vector<std::pair<int, int>> rest = drop(used);

@@ -47,9 +47,10 @@ if(PAPERFOLD_BUILD_BENCH)
   target_include_directories(paperfold_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench)
   target_link_libraries(paperfold_baselines PUBLIC paperfold_core PRIVATE pf_cgal pf_eigen)
   target_compile_definitions(paperfold_baselines PRIVATE CGAL_EIGEN3_ENABLED)
+  # The baselines' own tests (each baseline meets its contour and stays a sheet) are built with the
+  # benchmarks and run as `build/tests/baselines_tests` before a comparison is published.
   add_executable(baselines_tests bench/baselines_test.cpp)
   target_link_libraries(baselines_tests PRIVATE paperfold_baselines GTest::gtest_main)
-  gtest_discover_tests(baselines_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
   add_executable(compare_methods bench/compare_methods.cpp)
   target_link_libraries(compare_methods PRIVATE paperfold_baselines)
   target_compile_definitions(compare_methods PRIVATE PAPERFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -64,10 +65,10 @@ if(PAPERFOLD_BUILD_BENCH)
   add_executable(crease_table bench/crease_table.cpp)
   target_link_libraries(crease_table PRIVATE paperfold_testing paperfold_io)
   # The benchmark programs are built on request (`cmake --build --preset default --target benchmarks`):
-  # no test runs them, and CI's build is shorter without them. The baselines' tests stay in the suite.
+  # no test runs them, and CI's build is shorter without them (CGAL's hole filling alone is a minute).
   set(PF_BENCHMARKS fold_bench drag_battery crease_slider fold_files compare_methods quality_table curved_truths
-    curved_where polish_table crease_table)
-  set_target_properties(${PF_BENCHMARKS} PROPERTIES EXCLUDE_FROM_ALL ON)
+    curved_where polish_table crease_table baselines_tests)
+  set_target_properties(${PF_BENCHMARKS} paperfold_baselines PROPERTIES EXCLUDE_FROM_ALL ON)
   add_custom_target(benchmarks DEPENDS ${PF_BENCHMARKS})
 endif()
 

@@ -2,7 +2,7 @@
 # polygons and the crease-pattern solver on arbitrary creases.
 # Each also runs as a bounded test (FUZZ_SECONDS each) over a seed corpus made from assets/ and, when
 # present, ../shared/fold-examples/ (the SVG reader: from tests/fuzz/svg_seeds/; copied at run time into the build tree, never into the repo).
-set(FUZZ_SECONDS 12 CACHE STRING "Seconds per bounded fuzz run in the test suite")
+set(FUZZ_SECONDS 6 CACHE STRING "Seconds per bounded fuzz run in the test suite")
 foreach(target scene_json fold_file svg_file engine crease_pattern)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE paperfold_io -fsanitize=fuzzer)

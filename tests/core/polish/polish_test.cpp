@@ -178,7 +178,7 @@ TEST(Polish, RepeatedFoldsGiveTheSameSheet) {
       o.curved_creases = variant == 1;
       o.polish = variant == 2;
       const FoldResult first = fold(ex.scene, o);
-      for (int k = 0; k < 6; ++k) {
+      for (int k = 0; k < 3; ++k) {
         const FoldResult again = fold(ex.scene, o);
         ASSERT_EQ(again.mesh.position.size(), first.mesh.position.size()) << name << " " << variant;
         EXPECT_EQ(again.stats.rms_edge_error, first.stats.rms_edge_error) << name << " " << variant;

@@ -1,12 +1,12 @@
 include(GoogleTest)
-add_library(paperfold_testing STATIC support/truth.cpp support/crease_truths.cpp support/curved_truths.cpp)
+add_library(paperfold_testing STATIC support/truth.cpp support/crease_truths.cpp support/curved_truths.cpp support/crumpled_truths.cpp)
 target_include_directories(paperfold_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
 add_executable(core_tests core/fold_test.cpp core/mesh_invariants_test.cpp core/sheet/scene_test.cpp core/sheet/polygon_test.cpp core/sheet/holes_test.cpp core/sheet/pieces_test.cpp core/sheet/cuts_test.cpp
   core/mesh/mesh_edges_test.cpp core/mesh/occlusion_test.cpp core/creases/prescribed_test.cpp core/creases/crease_angles_test.cpp core/creases/crease_solver_test.cpp core/creases/holes_and_cuts_test.cpp core/creases/levenberg_marquardt_test.cpp
   core/method/curved_fold_test.cpp core/method/sharp_crease_test.cpp core/method/min_error_triangulation_test.cpp core/checks/self_intersection_test.cpp
-  core/polish/polish_test.cpp core/animation/animation_test.cpp support/curved_truths_test.cpp)
+  core/polish/polish_test.cpp core/animation/animation_test.cpp support/curved_truths_test.cpp support/crumpled_truths_test.cpp)
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The core's rooms include only downwards (src/CMakeLists.txt draws the direction).
@@ -60,6 +60,8 @@ if(PAPERFOLD_BUILD_BENCH)
   target_link_libraries(curved_truths PRIVATE paperfold_baselines paperfold_testing)
   add_executable(curved_where bench/curved_where.cpp)
   target_link_libraries(curved_where PRIVATE paperfold_testing)
+  add_executable(crumpled_outlines bench/crumpled_outlines.cpp)
+  target_link_libraries(crumpled_outlines PRIVATE paperfold_baselines paperfold_testing)
   add_executable(polish_table bench/polish_table.cpp)
   target_link_libraries(polish_table PRIVATE paperfold_testing)
   add_executable(crease_table bench/crease_table.cpp)
@@ -67,7 +69,7 @@ if(PAPERFOLD_BUILD_BENCH)
   # The benchmark programs are built on request (`cmake --build --preset default --target benchmarks`):
   # no test runs them, and CI's build is shorter without them (CGAL's hole filling alone is a minute).
   set(PF_BENCHMARKS fold_bench drag_battery crease_slider fold_files compare_methods quality_table curved_truths
-    curved_where polish_table crease_table baselines_tests)
+    curved_where crumpled_outlines polish_table crease_table baselines_tests)
   set_target_properties(${PF_BENCHMARKS} paperfold_baselines PROPERTIES EXCLUDE_FROM_ALL ON)
   add_custom_target(benchmarks DEPENDS ${PF_BENCHMARKS})
 endif()

@@ -70,27 +70,32 @@ Surface helix_tangent(double a, double b) {
   };
 }
 
-Vec3 apply(const std::vector<Mirror>& mirrors, const Vec3& x0, int* branch) {
+Vec3 apply(const std::vector<Mirror>& mirrors, bool nested, const Vec3& x0, int* branch) {
   Vec3 x = x0;
-  int k = 0;
-  for (const Mirror& m : mirrors) {  // nested: each mirror acts on what the previous one reflected
+  int k = 0, set = 0;
+  for (size_t i = 0; i < mirrors.size(); ++i) {
+    const Mirror& m = mirrors[i];
     const double d = m.normal.dot(x) - m.offset;
-    if (d <= 0) break;
+    if (d <= 0) {
+      if (nested) break;  // nested: each mirror acts on what the previous one reflected
+      continue;
+    }
     x -= 2 * d * m.normal;
     ++k;
+    set |= 1 << i;
   }
-  if (branch) *branch = k;
+  if (branch) *branch = nested ? k : set;
   return x;
 }
 
 // The mirror through the folded sheet's point at pattern p0 whose crease leaves p0 along the
 // pattern direction `dir`, folding the part on the left of `dir` by `fold_deg` degrees (the angle
 // between the two sides' normals; 180 would fold it flat onto the rest). The sign picks the side.
-Mirror mirror_at(const Surface& g, const std::vector<Mirror>& before, Vec2 p0, Vec2 dir, double fold_deg) {
+Mirror mirror_at(const Surface& g, const std::vector<Mirror>& before, bool nested, Vec2 p0, Vec2 dir, double fold_deg) {
   dir.normalize();
   const Vec2 left(-dir.y(), dir.x());
   const double h = 1e-6;
-  auto at = [&](const Vec2& p) { return apply(before, g(p), nullptr); };
+  auto at = [&](const Vec2& p) { return apply(before, nested, g(p), nullptr); };
   const Vec3 x0 = at(p0);
   const Vec3 T = ((at(p0 + h * dir) - at(p0 - h * dir)) / (2 * h)).normalized();
   const Vec3 B = ((at(p0 + h * left) - at(p0 - h * left)) / (2 * h)).normalized();
@@ -116,14 +121,14 @@ CurvedTruth make(std::string name, std::string kind, bool held_out, std::vector<
   return t;
 }
 
+}  // namespace
+
 CurvedTruth& fold_at(CurvedTruth& t, Vec2 p0, Vec2 dir, double fold_deg) {
-  t.mirrors.push_back(mirror_at(t.surface, t.mirrors, p0, dir, fold_deg));
+  t.mirrors.push_back(mirror_at(t.surface, t.mirrors, t.nested, p0, dir, fold_deg));
   return t;
 }
 
-}  // namespace
-
-Vec3 fold_point(const CurvedTruth& t, const Vec2& p, int* branch) { return apply(t.mirrors, t.surface(p), branch); }
+Vec3 fold_point(const CurvedTruth& t, const Vec2& p, int* branch) { return apply(t.mirrors, t.nested, t.surface(p), branch); }
 
 std::vector<CurvedTruth> curved_truths() {
   std::vector<CurvedTruth> all;

@@ -28,10 +28,20 @@ struct CurvedTruth {
   std::vector<Vec2> corners;                 // the sheet's outline (counter-clockwise)
   std::function<Vec3(const Vec2&)> surface;  // the developable's isometry, before the mirrors
   std::vector<Mirror> mirrors;
+  // Nested mirrors each act on what the previous one reflected (concentric creases). Otherwise each
+  // acts on the whole sheet as the previous ones left it, as a sheet crumpled fold after fold: its
+  // crease is wherever the plane meets the sheet, and it bends where it crosses earlier creases.
+  bool nested = true;
 };
 
-// The folded sheet's isometry g and, for each pattern point, how many mirrors it went through.
+// The folded sheet's isometry g and, for each pattern point, its branch: how many nested mirrors it
+// went through, or for mirrors in turn the set of those that reflected it (bit k for mirror k).
 Vec3 fold_point(const CurvedTruth& t, const Vec2& p, int* branch = nullptr);
+
+// Adds the mirror through the folded sheet's point at pattern p0 whose crease leaves p0 along the
+// pattern direction `dir`, folding the part on the left of `dir` by `fold_deg` degrees (the angle
+// between the two sides' normals; negative folds the other way).
+CurvedTruth& fold_at(CurvedTruth& t, Vec2 p0, Vec2 dir, double fold_deg);
 
 // The scene: about n contour points along the outline, with each crease's ends on the border
 // included (found by bisection to 1e-12), and the truth g.

@@ -393,6 +393,34 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
   return R;
 }
 
+// A sheet shaped by sharp creases that passes through itself is folded again without them (the
+// curved folds and their cubics stay). The other sheet is kept when it does not pass through itself
+// and its edges keep their lengths nearly as well: two near-isometric sheets on one contour, and only
+// one of them can be paper. `kept_si` holds the kept sheet's crossings once they are found.
+void prefer_without_sharp_creases(const Scene& scene, const FoldOptions& options, FoldResult& R,
+                                  std::optional<SelfIntersections>& kept_si) {
+  if (!options.sharp_creases || !options.check_self_intersections || options.intersection_free_ratio <= 1) return;
+  if (std::none_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }))
+    return;
+  if (!kept_si) kept_si = find_self_intersections(R.mesh, &R.tree);
+  if (kept_si->pairs == 0) return;
+  FoldOptions plain = options;
+  plain.sharp_creases = false;
+  SubdivisionTree t = build_subdivision(scene, plain);
+  FoldMesh m = mesh_at_level(t, -1, plain);
+  // Near-isometric both: within the ratio of the kept sheet's rms and largest edge error, or within
+  // stretch_tolerance (paper, by the measure that warns of a stretched contour).
+  const MeshStats a = compute_stats(m), b = compute_stats(R.mesh);
+  const double ratio = options.intersection_free_ratio, paper = options.stretch_tolerance;
+  if (a.rms_edge_error > std::max(ratio * b.rms_edge_error, paper) || a.max_rel_edge_error > std::max(ratio * b.max_rel_edge_error, paper))
+    return;
+  if (find_self_intersections(m, &t).pairs > 0) return;
+  R.tree = std::move(t);
+  R.mesh = std::move(m);
+  R.preferred_intersection_free = true;
+  kept_si.reset();
+}
+
 }  // namespace
 
 
@@ -466,6 +494,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
           R.mesh = std::move(m);
         }
       }
+      prefer_without_sharp_creases(scene, options, R, kept_si);
     } catch (const std::exception& e) {
       R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
       return R;

@@ -28,7 +28,7 @@ struct FoldResult {
   std::vector<int> self_intersecting_triangles;
   int stacked_layer_pairs = 0;     // overlapping triangles in one plane: a flat fold's layers, not crossings
   std::vector<int> triangle_layer;  // per triangle, its layer among stacked ones (empty: none stacked)
-  bool preferred_intersection_free = false;  // the straight-only fold was taken for having none
+  bool preferred_intersection_free = false;  // a plainer fold (straight folds only, or no sharp creases) was taken for not passing through itself
   // The polish (FoldOptions::polish): the greedy mesh's rms edge error (what the fold gives without
   // it; equal to stats.rms_edge_error when there was no polish), and how it went.
   bool polished = false;

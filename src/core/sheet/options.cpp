@@ -50,7 +50,7 @@ const OptionField kFields[] = {
      OptionField::Type::Double, 0, 0.05, PF_D(crease_vertex_tolerance)},
     {"check_self_intersections", "Look for triangles where the folded sheet passes through itself (report and warning).",
      OptionField::Type::Bool, 0, 1, PF_B(check_self_intersections)},
-    {"intersection_free_ratio", "Keep the straight-only fold when the bent one passes through itself and it does not, if its rms error is at most this many times the other's (1: never).",
+    {"intersection_free_ratio", "Keep a plainer fold (straight-only, or without sharp creases) when the fold passes through itself and it does not, if its rms error is at most this many times the other's (1: never).",
      OptionField::Type::Double, 1, 1e6, PF_D(intersection_free_ratio)},
     {"polish", "After the subdivision, move every vertex off the contour to lower the edge length error, then split the most compressed edges so they can buckle (polish_splits rounds; polish_max_edge > 0: add interior points first).",
      OptionField::Type::Bool, 0, 1, PF_B(polish)},

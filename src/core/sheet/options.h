@@ -61,9 +61,9 @@ struct FoldOptions {
   // Find the triangles where the folded sheet passes through itself (FoldResult::self_intersections,
   // a warning). The studio leaves it out of its drafts while a drag is in progress.
   bool check_self_intersections = true;
-  // With the check and compare_straight: when the fold with bent folds passes through itself and the
-  // straight-only fold does not, the straight-only one is kept if its rms edge error is at most this
-  // many times the other's (1: never).
+  // With the check: when the fold passes through itself and a plainer one does not (straight folds
+  // only, with compare_straight; or, when sharp creases shaped it, the fold without them), the plainer
+  // one is kept if its rms edge error is at most this many times the other's (1: never).
   double intersection_free_ratio = 1.5;
   // Global polish (after the subdivision): every vertex off the contour is moved to minimise
   // Σ (L - L̄)² plus polish_bending times a term that keeps the sheet affine across edges that are

@@ -69,3 +69,27 @@ TEST(SharpCrease, AFoldedTabWithBothEndsOnOneEdgeFolds) {
     EXPECT_LT(distance, 0.015) << name;
   }
 }
+
+// Two near-isometric sheets on one contour, and one passes through itself: the steep curved fold at
+// 257 points, shaped by sharp creases, had slivers beside its creases folded back through the sheet.
+// Folded again without sharp creases it is paper and does not, so that one is kept. The concentric
+// cone's sheet without them would not pass through itself either, but stretches edges by 96 %: it is
+// not kept.
+TEST(SharpCrease, ASheetThatPassesThroughItselfGivesWayToAPlainerOneThatIsPaperAndDoesNot) {
+  const ExampleScene steep = make_example("curved-fold-steep", 257);
+  const FoldResult R = fold(steep.scene, {});
+  ASSERT_TRUE(R.ok);
+  EXPECT_TRUE(R.preferred_intersection_free);
+  EXPECT_EQ(R.self_intersections, 0);
+  EXPECT_LT(R.stats.max_rel_edge_error, 1e-3);
+  EXPECT_LT(test_support::truth_distance(R.mesh, steep.truth).max, 0.015);
+  FoldOptions keep = {};
+  keep.intersection_free_ratio = 1;  // never: the sheet with sharp creases, and its crossings
+  EXPECT_GT(fold(steep.scene, keep).self_intersections, 0);
+
+  const ExampleScene cone = paperfold::testing::curved_truth_scene(truth_named("cone-concentric"), 256);
+  const FoldResult C = fold(cone.scene, {});
+  ASSERT_TRUE(C.ok);
+  EXPECT_FALSE(C.preferred_intersection_free);
+  EXPECT_LT(C.stats.max_rel_edge_error, 0.5);
+}

@@ -167,6 +167,14 @@ std::vector<CurvedTruth> curved_truths() {
   fold_at(add(make("cone-shallow", "cone", true, rect(-1.6, -0.9, 1.6, 0.9), cone({1.0, -3.5}, 0.85, {-0.2, 1}))), {-0.2, -0.1},
           {1, -0.5}, 95);
   fold_at(add(make("cycloid-steep", "cycloid", true, rect(-1.4, -1.2, 1.4, 1.2), cycloid(0.5))), {0.2, -0.2}, {-0.4, 1}, 125);
+  {
+    // A third held-out batch, made after the two-crease fit was walled and measured once: concentric
+    // arcs on another cone, the inner one from the bottom edge to the right, the outer across.
+    CurvedTruth& t = add(make("cone-concentric-oblique", "cone", true, rect(-1.5, -0.9, 1.5, 0.9), cone({0.3, -2.6}, 0.7, {0, 1})));
+    const double cosa = std::sqrt(1 - 0.7 * 0.7), r1 = 2.2, r2 = 3.0;
+    t.mirrors.push_back({Vec3(0, 0, -1), r1 * cosa});
+    t.mirrors.push_back({Vec3(0, 0, 1), (r2 - 2 * r1) * cosa});
+  }
   return all;
 }
 

@@ -110,7 +110,8 @@ bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::
 }
 
 bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
-                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3) {
+                           double alpha, double beta, double spacing, CreaseProblem& P, const Vec3* a3, const Vec3* b3,
+                           const std::vector<EdgeIds>& walls) {
   const int m = int(P2.size());
   const int N = int(s.size()) + 1;
   P = CreaseProblem{};
@@ -135,19 +136,50 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
   for (int k = 1; k < N; ++k) sideB.push_back(-k);
   auto pos2 = [&](int id) -> Vec2 { return id >= 0 ? P2[id] : path[-id]; };
   auto pos3 = [&](int id) -> Vec3 { return id >= 0 ? P3[id] : cubic_point(P.p0, P.p1, *a3, *b3, s[-id - 1]); };
-  std::set<std::pair<int, int>> seen;
-  for (const auto* side : {&sideA, &sideB}) {
+  // With a 3D path, a polygon's least-error triangulation (as the leaves will be); else Delaunay.
+  // Edges in the polygon's own positions.
+  const auto triangulated = [&](const std::vector<int>& ids) {
     std::vector<Vec2> pts;
-    for (int id : *side) pts.push_back(pos2(id));
-    // With a 3D path, the sides' least-error triangulations (as their leaves will be); else Delaunay.
-    std::vector<EdgeIds> side_edges;
+    for (int id : ids) pts.push_back(pos2(id));
+    std::vector<EdgeIds> edges;
     if (a3 && b3) {
       std::vector<Vec3> pts3;
-      for (int id : *side) pts3.push_back(pos3(id));
+      for (int id : ids) pts3.push_back(pos3(id));
       for (const Tri& t : min_error_triangulation(pts, pts3))
-        for (int k = 0; k < 3; ++k) side_edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+        for (int k = 0; k < 3; ++k) edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
     }
-    if (side_edges.empty()) side_edges = polygon_edges(pts);
+    if (edges.empty()) edges = polygon_edges(pts);
+    return edges;
+  };
+  std::set<std::pair<int, int>> seen;
+  for (const auto* side : {&sideA, &sideB}) {
+    std::vector<EdgeIds> side_edges;
+    // A side holding both ends of a wall (another crease's ends) whose chord runs inside it is
+    // triangulated on either side of the chord: no edge from this crease reaches across the other.
+    const int n = int(side->size());
+    int pa = -1, pb = -1;
+    for (const EdgeIds& w : walls) {
+      const auto at = [&](int id) { return int(std::find(side->begin(), side->end(), id) - side->begin()); };
+      const int x = at(w[0]), y = at(w[1]);
+      if (x >= n || y >= n || w[0] == ia || w[0] == ib || w[1] == ia || w[1] == ib) continue;
+      std::vector<Vec2> pts;
+      for (int id : *side) pts.push_back(pos2(id));
+      if (!segment_inside(pts, pts[x], pts[y], 1e-9 * spacing)) continue;
+      pa = std::min(x, y), pb = std::max(x, y);
+      break;
+    }
+    if (pa < 0) {
+      side_edges = triangulated(*side);
+    } else {
+      for (bool inner : {true, false}) {
+        std::vector<int> part, where;
+        for (int k = inner ? pa : pb;; k = (k + 1) % n) {
+          part.push_back((*side)[k]), where.push_back(k);
+          if (k == (inner ? pb : pa)) break;
+        }
+        for (const EdgeIds& e : triangulated(part)) side_edges.push_back({where[e[0]], where[e[1]]});
+      }
+    }
     for (const auto& e : side_edges) {
       const int u = (*side)[e[0]], v = (*side)[e[1]];
       if (!seen.emplace(std::min(u, v), std::max(u, v)).second) continue;  // the fold itself, once
@@ -166,14 +198,15 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
-                         CreaseProblem* final_problem, bool least_error_sides, const std::vector<double>& bulges) {
+                         CreaseProblem* final_problem, bool least_error_sides, const std::vector<double>& bulges,
+                         const std::vector<EdgeIds>& walls) {
   const double inf = std::numeric_limits<double>::infinity();
   const double d2 = (P2[ia] - P2[ib]).norm();
   // One fit of the eight coefficients on the sides' triangulation of `start`'s path, and its rms
   // strain there (infinite when the path leaves the region).
   const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P) {
     if (!region_crease_problem(P2, P3, ia, ib, s, start.alpha, start.beta, spacing, P, least_error ? &start.a : nullptr,
-                               least_error ? &start.b : nullptr))
+                               least_error ? &start.b : nullptr, walls))
       return inf;
     fit = fit_curved_crease(P, start, 0.0, max_iterations);
     std::vector<Vec2> inner;
@@ -212,7 +245,7 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
     if (rms < best_rms) best = fit;
   }
   if (!region_crease_problem(P2, P3, ia, ib, s, best.alpha, best.beta, spacing, P, least_error_sides ? &best.a : nullptr,
-                             least_error_sides ? &best.b : nullptr))
+                             least_error_sides ? &best.b : nullptr, walls))
     return inf;
   Eigen::VectorXd x(8);
   x << best.alpha, best.beta, best.a, best.b;

@@ -43,10 +43,12 @@ bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::
 // from its vertex ia to its vertex ib, with samples at shares s on the path of bulge (alpha, beta):
 // the edges of both sides' constrained Delaunay triangulations with the samples there, or, given the
 // 3D cubic (a3, b3), their least-error triangulations. False when the path leaves the region or
-// crosses its border between its ends. `spacing` is the contour spacing.
+// crosses its border between its ends. `spacing` is the contour spacing. A side holding both ends of
+// one of `walls` (vertex pairs: the ends of another crease) with its chord inside is triangulated on
+// either side of that chord, so that the fit does not read the other crease as strain of its own.
 bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                            double alpha, double beta, double spacing, CreaseProblem& problem, const Vec3* a3 = nullptr,
-                           const Vec3* b3 = nullptr);
+                           const Vec3* b3 = nullptr, const std::vector<EdgeIds>& walls = {});
 
 // Fits a crease curved in the pattern from the 3D cubic (a, b) and the straight path, in two rounds
 // (the second on the sides' triangulation of the first round's path). Returns E on the final path's
@@ -58,7 +60,7 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem = nullptr, bool least_error_sides = false,
-                         const std::vector<double>& bulges = {0.025, -0.025});
+                         const std::vector<double>& bulges = {0.025, -0.025}, const std::vector<EdgeIds>& walls = {});
 
 // The crease's points, freed from the two cubics: each interior point moves off the chord in the
 // pattern (one unknown) and in space (three), fitted by Levenberg-Marquardt to the problem's edges

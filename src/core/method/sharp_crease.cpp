@@ -14,7 +14,9 @@ namespace paperfold {
 
 namespace {
 
-// How many pairs of kinks are fitted, the likeliest first.
+// How many pairs of kinks are fitted, the likeliest first; a region with the four ends of two
+// creases fits all four of its pairs that cross no other (two right, two tabs between ends on one
+// edge).
 constexpr size_t kKinkPairs = 3;
 
 // The border's turn at vertex i in space against the pattern's: an isometry keeps the angle between
@@ -118,7 +120,8 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
       pairs.push_back({kink[i] + kink[j], i, j});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Fold& x, const Fold& y) { return x.score > y.score; });
-  if (pairs.size() > kKinkPairs) pairs.resize(kKinkPairs);
+  const bool two_creases = kinks.size() == 4;
+  if (pairs.size() > kKinkPairs && !two_creases) pairs.resize(kKinkPairs);
   for (const Fold& p : pairs)
     if (std::none_of(folds.begin(), folds.end(), [&](const Fold& f) { return f.i == p.i && f.j == p.j; })) folds.push_back(p);
   if (folds.empty()) return std::nullopt;
@@ -140,7 +143,17 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     // the sheet from the start: a folded tab is about as deep as it is wide.
     const bool along_border = point_in_polygon(P2, 0.5 * (P2[f.i] + P2[f.j]), 1e-3 * spacing) == 0;
     const std::vector<double> bulges = along_border ? std::vector<double>{0.1, -0.1, 0.4, -0.4} : std::vector<double>{0.025, -0.025};
-    c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true, bulges);
+    // With two creases' ends, the side that holds the other two holds the other crease: the fit is
+    // walled off from it.
+    std::vector<EdgeIds> walls;
+    if (two_creases) {
+      std::vector<int> other;
+      for (int k : kinks)
+        if (k != f.i && k != f.j) other.push_back(k);
+      if (other.size() == 2 && (other[0] > f.i && other[0] < f.j) == (other[1] > f.i && other[1] < f.j))
+        walls.push_back({other[0], other[1]});
+    }
+    c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true, bulges, walls);
     if (!std::isfinite(c.error)) continue;
     c.rms_strain = crease_rms_strain(CP, c.fit);
     if (!(c.rms_strain < bar)) continue;

@@ -93,3 +93,20 @@ TEST(SharpCrease, ASheetThatPassesThroughItselfGivesWayToAPlainerOneThatIsPaperA
   EXPECT_FALSE(C.preferred_intersection_free);
   EXPECT_LT(C.stats.max_rel_edge_error, 0.5);
 }
+
+// Two creases whose four ends are all on one region's border (concentric arcs on a cone): each
+// crease is fitted walled off from the other, whose ends are the side's two other kinks. At about
+// 256 points both sheets land within 3.5 % of their truths (11 % when the fit read the other crease
+// as its own strain), and neither passes through itself. `cone-concentric-oblique` was
+// made after the change and measured once.
+TEST(SharpCrease, TwoCreasesWithAllFourEndsOnOneBorderAreEachFittedWalledOffFromTheOther) {
+  for (const char* name : {"cone-concentric", "cone-concentric-oblique"}) {
+    SCOPED_TRACE(name);
+    const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named(name), 256);
+    const FoldResult R = fold(ex.scene, {});
+    ASSERT_TRUE(R.ok);
+    EXPECT_LT(test_support::truth_distance(R.mesh, ex.truth).max, 0.035);
+    EXPECT_EQ(R.self_intersections, 0);
+    EXPECT_LT(std::abs(R.stats.area_ratio - 1), 0.025);
+  }
+}

@@ -16,6 +16,7 @@
 #include "baselines/baselines.h"
 #include "core/fold.h"
 #include "core/sheet/options.h"
+#include "bench/bench_options.h"
 #include "support/crumpled_truths.h"
 
 using namespace paperfold;
@@ -25,15 +26,10 @@ int main(int argc, char** argv) {
   int only = -1;  // 0 tuning, 1 held out
   FoldOptions base;
   for (int i = 1; i < argc; ++i) {
-    const char* eq = std::strchr(argv[i], '=');
-    if (eq) {
-      const OptionField* f = find_option_field(std::string(argv[i], size_t(eq - argv[i])));
-      if (!f) { std::fprintf(stderr, "no option %s\n", argv[i]); return 2; }
-      const double v = std::atof(eq + 1);
-      if (f->type == OptionField::Type::Double) *f->as_double(base) = v;
-      else if (f->type == OptionField::Type::Int) *f->as_int(base) = int(v);
-      else *f->as_bool(base) = v != 0;
-    } else if (!std::strcmp(argv[i], "--held-out")) only = 1;
+    const int option = bench::take_option(argv[i], base);
+    if (option < 0) return 2;
+    if (option > 0) continue;
+    if (!std::strcmp(argv[i], "--held-out")) only = 1;
     else if (!std::strcmp(argv[i], "--tuning")) only = 0;
     else sizes.push_back(std::atoi(argv[i]));
   }

@@ -13,6 +13,7 @@
 
 #include "core/examples/examples.h"
 #include "core/fold.h"
+#include "bench/bench_options.h"
 #include "core/sheet/options.h"
 #include "support/curved_truths.h"
 
@@ -26,12 +27,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     const size_t eq = a.find('=');
     if (eq != std::string::npos) {  // an option: name=value
-      const OptionField* f = find_option_field(a.substr(0, eq));
-      if (!f) { std::fprintf(stderr, "no option %s\n", a.c_str()); return 2; }
-      const double v = std::atof(a.c_str() + eq + 1);
-      if (f->type == OptionField::Type::Double) *f->as_double(o) = v;
-      else if (f->type == OptionField::Type::Int) *f->as_int(o) = int(v);
-      else *f->as_bool(o) = v != 0;
+      if (bench::take_option(a, o) < 0) return 2;
     } else if (std::isdigit(a[0])) {
       sizes.push_back(std::atoi(a.c_str()));
     } else {

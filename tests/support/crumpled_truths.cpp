@@ -83,7 +83,11 @@ CurvedTruth crumple(const Spec& s) {
   std::mt19937 rng(s.seed);
   std::uniform_real_distribution<double> u(0, 1);
   for (int tries = 0; int(t.mirrors.size()) < s.folds && tries < 500; ++tries) {
-    const Vec2 p0 = lo + Vec2((0.15 + 0.7 * u(rng)) * (hi.x() - lo.x()), (0.15 + 0.7 * u(rng)) * (hi.y() - lo.y()));
+    // One draw per statement: the order of a call's arguments is the compiler's, and the truths must
+    // be the same whoever builds them.
+    const double ux = u(rng);
+    const double uy = u(rng);
+    const Vec2 p0 = lo + Vec2((0.15 + 0.7 * ux) * (hi.x() - lo.x()), (0.15 + 0.7 * uy) * (hi.y() - lo.y()));
     if (point_in_polygon(s.corners, p0, 1e-12) <= 0) continue;
     int b0 = 0;
     fold_point(t, p0, &b0);
@@ -95,7 +99,9 @@ CurvedTruth crumple(const Spec& s) {
     }
     if (on_crease) continue;
     const double dir = 2 * std::numbers::pi * u(rng);
-    const double deg = (35 + (s.max_fold_deg - 35) * u(rng)) * (u(rng) < 0.5 ? -1 : 1);
+    const double size = u(rng);
+    const double side = u(rng) < 0.5 ? -1 : 1;
+    const double deg = (35 + (s.max_fold_deg - 35) * size) * side;
     CurvedTruth next = t;
     fold_at(next, p0, Vec2(std::cos(dir), std::sin(dir)), deg);
     if (border_crossings(next, int(next.mirrors.size()) - 1) < 2) continue;  // a crease across the sheet
@@ -115,14 +121,14 @@ std::vector<CurvedTruth> crumpled_truths() {
   const std::vector<Vec2> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const std::vector<Vec2> hexagon = {{-1.2, -0.5}, {0, -1.1}, {1.2, -0.5}, {1.2, 0.6}, {0, 1.1}, {-1.2, 0.6}};
   const std::vector<Spec> specs = {
-      {"crumpled-flat-6", false, sheet, 0, 6, 11},
-      {"crumpled-flat-10", false, square, 0, 10, 12},
-      {"crumpled-rolled-6", false, sheet, 0.5, 6, 13},
+      {"crumpled-flat", false, sheet, 0, 6, 11},
+      {"crumpled-square", false, square, 0, 10, 12},
+      {"crumpled-rolled", false, sheet, 0.5, 6, 13},
       // Held out: other seeds, a hexagon, steeper folds and a tighter roll.
-      {"crumpled-flat-8", true, sheet, 0, 8, 101},
-      {"crumpled-hexagon-8", true, hexagon, 0, 8, 102},
-      {"crumpled-steep-7", true, square, 0, 7, 103, 130},
-      {"crumpled-rolled-9", true, sheet, 0.8, 9, 104},
+      {"crumpled-flat-other", true, sheet, 0, 8, 101},
+      {"crumpled-hexagon", true, hexagon, 0, 8, 102},
+      {"crumpled-steep", true, square, 0, 7, 103, 130},
+      {"crumpled-rolled-tight", true, sheet, 0.8, 9, 104},
   };
   std::vector<CurvedTruth> all;
   for (const Spec& s : specs) all.push_back(crumpled_detail::crumple(s));

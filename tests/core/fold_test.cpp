@@ -55,9 +55,12 @@ TEST(Fold, RandomRigidMotionsGiveZeroError) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
   for (int trial = 0; trial < 20; ++trial) {
-    Eigen::Quaterniond q(U(rng), U(rng), U(rng), U(rng));
+    // One draw per element, in order: a call's arguments are evaluated in the compiler's order.
+    double draw[7];
+    for (double& x : draw) x = U(rng);
+    Eigen::Quaterniond q(draw[0], draw[1], draw[2], draw[3]);
     q.normalize();
-    Vec3 t(U(rng), U(rng), U(rng));
+    Vec3 t(draw[4], draw[5], draw[6]);
     // A random convex polygon: points on an ellipse at sorted random angles.
     std::vector<double> ang;
     int n = 5 + trial * 3;

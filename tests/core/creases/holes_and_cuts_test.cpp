@@ -239,7 +239,10 @@ TEST(HolesAndCuts, RandomFlapsCutFromTheBorderTurnAboutTheirCrease) {  // held o
   std::mt19937 rng(20261218);
   std::uniform_real_distribution<double> height(0.5, 1.5), depth(0.5, 1.5), angle(0.5, 2.8);
   for (int k = 0; k < 6; ++k) {
-    const Truth T = flap_truth(height(rng), depth(rng), angle(rng));
+    const double h = height(rng);  // one draw per statement: the same flaps whichever compiler
+    const double d = depth(rng);
+    const double a = angle(rng);
+    const Truth T = flap_truth(h, d, a);
     expect_exact(T, ("flap " + std::to_string(k)).c_str());
   }
 }

@@ -158,12 +158,13 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
     // triangulated on either side of the chord: no edge from this crease reaches across the other.
     const int n = int(side->size());
     int pa = -1, pb = -1;
+    const auto at = [&](int id) { return int(std::find(side->begin(), side->end(), id) - side->begin()); };
+    std::vector<Vec2> pts;
     for (const EdgeIds& w : walls) {
-      const auto at = [&](int id) { return int(std::find(side->begin(), side->end(), id) - side->begin()); };
       const int x = at(w[0]), y = at(w[1]);
       if (x >= n || y >= n || w[0] == ia || w[0] == ib || w[1] == ia || w[1] == ib) continue;
-      std::vector<Vec2> pts;
-      for (int id : *side) pts.push_back(pos2(id));
+      if (pts.empty())
+        for (int id : *side) pts.push_back(pos2(id));
       if (!segment_inside(pts, pts[x], pts[y], 1e-9 * spacing)) continue;
       pa = std::min(x, y), pb = std::max(x, y);
       break;

@@ -467,7 +467,10 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
     R.crease_pattern.folded_frame = std::move(F.scene);
   } else {
     try {
-      R.tree = build_subdivision(scene, options);
+      // The comparison below folds again with straight folds only: until the two trees part, its
+      // sharp creases are the ones found here.
+      SharpCreaseMemo memo;
+      R.tree = build_subdivision(scene, options, &memo);
       R.mesh = mesh_at_level(R.tree, -1, options);
       const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
         return s.kind == SplitKind::Curved || s.kind == SplitKind::Kinked || s.kind == SplitKind::CurvedCrease;
@@ -477,7 +480,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
         // whose edges keep their pattern lengths better (lower rms edge error).
         FoldOptions straight = options;
         straight.curved_folds = straight.kinked_folds = false;
-        SubdivisionTree t = build_subdivision(scene, straight);
+        SubdivisionTree t = build_subdivision(scene, straight, &memo);
         FoldMesh m = mesh_at_level(t, -1, straight);
         const double bent_rms = compute_stats(R.mesh).rms_edge_error, straight_rms = compute_stats(m).rms_edge_error;
         bool take = straight_rms < bent_rms;

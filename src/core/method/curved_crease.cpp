@@ -205,10 +205,12 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   const double d2 = (P2[ia] - P2[ib]).norm();
   // One fit of the eight coefficients on the sides' triangulation of `start`'s path, and its rms
   // strain there (infinite when the path leaves the region).
-  const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P) {
-    if (!region_crease_problem(P2, P3, ia, ib, s, start.alpha, start.beta, spacing, P, least_error ? &start.a : nullptr,
-                               least_error ? &start.b : nullptr, walls))
-      return inf;
+  // `built` says whether the problem on the start's path was built.
+  const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P, bool* built = nullptr) {
+    const bool ok = region_crease_problem(P2, P3, ia, ib, s, start.alpha, start.beta, spacing, P,
+                                          least_error ? &start.a : nullptr, least_error ? &start.b : nullptr, walls);
+    if (built) *built = ok;
+    if (!ok) return inf;
     fit = fit_curved_crease(P, start, 0.0, max_iterations);
     std::vector<Vec2> inner;
     for (double t : s) inner.push_back(crease_pattern_point(P2[ia], P2[ib], fit.alpha, fit.beta, t));
@@ -240,13 +242,19 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
     if (rms < best_rms) best_rms = rms, best = fit;
   }
   if (!std::isfinite(best_rms)) return inf;
+  // The final problem: the sides' triangulation on the path kept. The least-error round builds it
+  // on the path found, and it stands when that round's own fit is not better.
+  bool have_final = false;
   if (least_error_sides) {  // the sides as their leaves will be triangulated, on the path found
     CreaseFit fit;
-    const double rms = fit_on(best, true, fit, P);
+    bool built = false;
+    const double rms = fit_on(best, true, fit, P, &built);
     if (rms < best_rms) best = fit;
+    else if (!built) return inf;  // the final problem would be this one, and it cannot be built
+    else have_final = true;
   }
-  if (!region_crease_problem(P2, P3, ia, ib, s, best.alpha, best.beta, spacing, P, least_error_sides ? &best.a : nullptr,
-                             least_error_sides ? &best.b : nullptr, walls))
+  if (!have_final && !region_crease_problem(P2, P3, ia, ib, s, best.alpha, best.beta, spacing, P,
+                                            least_error_sides ? &best.a : nullptr, least_error_sides ? &best.b : nullptr, walls))
     return inf;
   Eigen::VectorXd x(8);
   x << best.alpha, best.beta, best.a, best.b;

@@ -43,7 +43,7 @@ struct Chord {
 
 class Builder {
  public:
-  Builder(const Scene& scene, const FoldOptions& o) : scene_(scene), opt_(o) {
+  Builder(const Scene& scene, const FoldOptions& o, SharpCreaseMemo* memo) : scene_(scene), opt_(o), memo_(memo) {
     const int n = int(scene.pattern.size());
     T_.pattern = all_pattern_points(scene);
     T_.position = all_contour_points(scene);
@@ -123,6 +123,7 @@ class Builder {
  private:
   const Scene& scene_;
   const FoldOptions& opt_;
+  SharpCreaseMemo* memo_;          // answers of the sharp-crease step an earlier run found (may be null)
   SubdivisionTree T_;
   double spacing_ = 1;
   double tol_ = 0;  // lengths below this (relative to the pattern's diagonal) are zero in the chord tests
@@ -543,7 +544,10 @@ class Builder {
     };
     std::vector<double> kink(R.boundary.size());
     for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
-    const std::optional<SharpCrease> c = find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink);
+    const std::optional<SharpCrease>* known = memo_ ? memo_->find(opt_, P2_, P3_, kinks_only, kink) : nullptr;
+    const std::optional<SharpCrease> c =
+        known ? *known : find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink);
+    if (memo_ && !known) memo_->store(opt_, P2_, P3_, kinks_only, kink, c);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};
@@ -557,8 +561,8 @@ class Builder {
 
 }  // namespace
 
-SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options) {
-  return Builder(scene, options).run();
+SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options, SharpCreaseMemo* memo) {
+  return Builder(scene, options, memo).run();
 }
 
 }  // namespace paperfold

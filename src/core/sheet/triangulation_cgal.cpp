@@ -15,7 +15,6 @@
 #include <exception>
 #include <limits>
 #include <map>
-#include <set>
 #include <optional>
 #include <unordered_map>
 
@@ -52,6 +51,39 @@ double outside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   return point_in_polygon(poly, p, 0.0) > 0 ? -d : d;
 }
 
+// Labels each face of a triangulation constrained along the polygon `poly`: `inside` on the faces
+// inside it, -3 elsewhere. Outside are the faces reachable from the infinite ones without crossing
+// a constraint, and each piece the constraints close off takes the side of its first face's
+// centroid (a hole joined to the loop by a bridge is closed off, and outside by the loop's parity).
+// One centroid test per piece, not per face: every face of a piece lies on one side.
+void label_faces(CDT& cdt, const std::vector<Vec2>& poly, int inside) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().region = -1;
+  std::vector<CDT::Face_handle> stack;
+  const auto spread = [&](int value) {
+    while (!stack.empty()) {
+      auto g = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        auto h = g->neighbor(k);
+        if (g->is_constrained(k) || h->info().region != -1) continue;
+        h->info().region = value;
+        stack.push_back(h);
+      }
+    }
+  };
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+    if (cdt.is_infinite(f)) f->info().region = -3, stack.push_back(f);
+  spread(-3);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().region != -1) continue;
+    Vec2 c = Vec2::Zero();
+    for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
+    f->info().region = point_in_polygon(poly, c / 3.0, 0.0) > 0 ? inside : -3;
+    stack.push_back(f);
+    spread(f->info().region);
+  }
+}
+
 }  // namespace
 
 std::vector<EdgeIds> delaunay_edges(const std::vector<Vec2>& points) {
@@ -85,21 +117,17 @@ std::vector<EdgeIds> polygon_edges(const std::vector<Vec2>& polygon) {
   }
   for (size_t i = 0; i < n; ++i)
     if (h[i] != h[(i + 1) % n]) cdt.insert_constraint(h[i], h[(i + 1) % n]);
-  // Inside faces: the ones whose centroid is inside the polygon (constraints keep the border, so
-  // every face is wholly inside or outside).
+  label_faces(cdt, polygon, 0);
   std::vector<EdgeIds> out;
-  std::set<std::pair<int, int>> seen;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    Vec2 c = Vec2::Zero();
-    for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
-    if (point_in_polygon(polygon, c / 3.0, 0.0) <= 0) continue;
+    if (f->info().region < 0) continue;
     for (int k = 0; k < 3; ++k) {
       const int u = f->vertex(f->cw(k))->info().id, v = f->vertex(f->ccw(k))->info().id;
-      if (u < 0 || v < 0 || !seen.emplace(std::min(u, v), std::max(u, v)).second) continue;
-      out.push_back({std::min(u, v), std::max(u, v)});
+      if (u >= 0 && v >= 0) out.push_back({std::min(u, v), std::max(u, v)});
     }
   }
   std::sort(out.begin(), out.end());  // canonical, as above
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
@@ -160,37 +188,9 @@ std::optional<PlanarMesh> triangulate_each(const std::vector<Vec2>& points, cons
       return std::nullopt;
     }
     if (cdt.number_of_vertices() != handle.size()) return std::nullopt;  // a point added where borders cross
-    // Outside: the faces reachable from the infinite ones without crossing the border, and the
-    // pieces the border closes off whose centroid lies outside (a hole joined to the loop by a
-    // bridge is closed off, and outside by the loop's parity).
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().region = -1;
-    std::vector<CDT::Face_handle> stack;
-    const auto spread = [&](int value) {
-      while (!stack.empty()) {
-        auto g = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-          auto h = g->neighbor(k);
-          if (g->is_constrained(k) || h->info().region != -1) continue;
-          h->info().region = value;
-          stack.push_back(h);
-        }
-      }
-    };
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-      if (cdt.is_infinite(f)) f->info().region = -3, stack.push_back(f);
-    spread(-3);
     std::vector<Vec2> poly2;
-    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-      if (f->info().region != -1) continue;
-      if (poly2.empty())
-        for (int id : poly) poly2.push_back(points[id]);
-      Vec2 c = Vec2::Zero();
-      for (int k = 0; k < 3; ++k) c += Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
-      f->info().region = point_in_polygon(poly2, c / 3.0, 0.0) > 0 ? int(r) : -3;
-      stack.push_back(f);
-      spread(f->info().region);
-    }
+    for (int id : poly) poly2.push_back(points[id]);
+    label_faces(cdt, poly2, int(r));
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if (f->info().region == -3) continue;
       Tri t;

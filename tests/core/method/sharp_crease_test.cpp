@@ -1,9 +1,13 @@
 // The sharp-crease step on curved folds beyond the cylinder (tests/support/curved_truths): the
 // crease ends read from the outline's kinks, a cone's crease far from its chord, a long crease whose
-// bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet.
+// bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet;
+// and the memo that answers the straight comparison's run with the creases the first run found.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/method/sharp_crease.h"
+#include "core/method/subdivision.h"
 #include "support/curved_truths.h"
 #include "support/truth.h"
 
@@ -109,4 +113,37 @@ TEST(SharpCrease, TwoCreasesWithAllFourEndsOnOneBorderAreEachFittedWalledOffFrom
     EXPECT_EQ(R.self_intersections, 0);
     EXPECT_LT(std::abs(R.stats.area_ratio - 1), 0.025);
   }
+}
+
+namespace {
+
+// Whether two runs of the recursion made the same sheet: the same points and the same folds.
+void expect_same_tree(const SubdivisionTree& a, const SubdivisionTree& b) {
+  EXPECT_EQ(a.pattern, b.pattern);
+  EXPECT_EQ(a.position, b.position);
+  ASSERT_EQ(a.splits.size(), b.splits.size());
+  for (size_t k = 0; k < a.splits.size(); ++k) {
+    EXPECT_EQ(a.splits[k].kind, b.splits[k].kind);
+    EXPECT_EQ(a.splits[k].polyline, b.splits[k].polyline);
+  }
+}
+
+}  // namespace
+
+// The comparison with straight folds only asks the sharp-crease step what the first run asked, and
+// the memo answers it: the tree is the one the step itself would give. Under other sharp-crease
+// options the memo stays silent, and the step is asked again.
+TEST(SharpCrease, TheComparisonWithStraightFoldsReusesTheCreasesFoundAndFoldsTheSameTree) {
+  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cone-far"), 128);
+  FoldOptions straight;
+  straight.curved_folds = straight.kinked_folds = false;
+  SharpCreaseMemo memo;
+  const SubdivisionTree bent = build_subdivision(ex.scene, {}, &memo);
+  ASSERT_TRUE(std::any_of(bent.splits.begin(), bent.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
+  expect_same_tree(build_subdivision(ex.scene, straight, &memo), build_subdivision(ex.scene, straight));
+  FoldOptions other = straight;
+  other.sharp_crease_gain = 0.9;  // only a crease that removes nine tenths of the strain is kept
+  const SubdivisionTree asked = build_subdivision(ex.scene, other);
+  expect_same_tree(build_subdivision(ex.scene, other, &memo), asked);
+  EXPECT_TRUE(std::none_of(asked.splits.begin(), asked.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
 }

@@ -384,9 +384,16 @@ void panel(App& a) {
                           "take a colour per level; thin grey ones are no crease; a light core marks a curved fold.\n"
                           "White points are the scene's anchors: inside points held in 3D.");
     }
-    if (a.have_result && a.result.self_intersections > 0)
+    if (a.have_result && a.result.self_intersections > 0) {
       ImGui::TextColored(ImVec4(kCrossing.r, kCrossing.g, kCrossing.b, 1), "passes through itself: %d triangle pairs",
                          a.result.self_intersections);
+    } else if (a.have_result && a.result.preferred_intersection_free) {
+      ImGui::TextDisabled("kept a plainer sheet: it does not cross itself (?)");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The first fold passed through itself. A plainer one (straight folds only, or no sharp creases)\n"
+                          "keeps its edge lengths nearly as well and does not, so it is the one shown\n"
+                          "(fold option: no-crossing error ratio).");
+    }
     float flag_pct = 100 * a.flag_tolerance;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(kStretched.r, kStretched.g, kStretched.b, 1));
     if (ImGui::SliderFloat("edges flagged", &flag_pct, 0.1f, 20.0f, "off by %.1f %%", ImGuiSliderFlags_Logarithmic))

@@ -41,18 +41,20 @@ FoldOptions step_options(FoldOptions o) {
 
 const std::optional<SharpCrease>* SharpCreaseMemo::find(const FoldOptions& options, const std::vector<Vec2>& P2,
                                                         const std::vector<Vec3>& P3, bool kinks_only,
-                                                        const std::vector<double>& kink) const {
+                                                        const std::vector<double>& kink, bool below_crease) const {
   if (!options_ || !(*options_ == step_options(options))) return nullptr;
   for (const Entry& e : entries_)
-    if (e.kinks_only == kinks_only && e.P2 == P2 && e.P3 == P3 && e.kink == kink) return &e.answer;
+    if (e.kinks_only == kinks_only && e.below_crease == below_crease && e.P2 == P2 && e.P3 == P3 && e.kink == kink)
+      return &e.answer;
   return nullptr;
 }
 
 void SharpCreaseMemo::store(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3,
-                            bool kinks_only, const std::vector<double>& kink, std::optional<SharpCrease> answer) {
+                            bool kinks_only, const std::vector<double>& kink, bool below_crease,
+                            std::optional<SharpCrease> answer) {
   const FoldOptions o = step_options(options);
   if (!options_ || !(*options_ == o)) options_ = o, entries_.clear();
-  entries_.push_back({P2, P3, kinks_only, kink, std::move(answer)});
+  entries_.push_back({P2, P3, kinks_only, kink, below_crease, std::move(answer)});
 }
 
 std::vector<double> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees) {
@@ -74,7 +76,8 @@ std::vector<double> border_kinks(const std::vector<Vec2>& P2, const std::vector<
 
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& o,
-                                             const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<double>& kink) {
+                                             const CubicProblemOf& cubic_problem, bool kinks_only, const std::vector<double>& kink,
+                                             bool below_crease) {
   const int m = int(P2.size());
   // With the kinks only, a region holding fewer than two of them has no candidate: skip its O(m³)
   // triangulation.
@@ -117,7 +120,7 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     folds.push_back({angle * d2, i, j});
   }
   const double rms0 = count ? std::sqrt(sum2 / count) : 0;
-  if (!(rms0 > o.length_tolerance)) return std::nullopt;
+  if (!(rms0 > o.length_tolerance) || (below_crease && rms0 <= o.stretch_tolerance)) return std::nullopt;
   // The sharpest diagonals, then the pairs of the border's kinks, the likeliest first. A region
   // strained far more than a curved crease's sag explains has a contour no isometric sheet fits,
   // and a fit along a diagonal there costs time and mends nothing; the kinks may still be creases.

@@ -37,24 +37,28 @@ using CubicProblemOf = std::function<CubicProblem(int ia, int ib, const std::vec
 // With `kinks_only` (the sides of a crease just fitted), only the kinks. `kink` holds, per vertex,
 // its border_kinks deficit on the sheet's own border (0 where no crease ends): a region's own
 // angles do not show it, as a fold beside a crease end changes the angle there.
+// With `below_crease` (a region some ancestor of which a sharp crease split), a region whose
+// least-error triangulation is already paper (rms strain within stretch_tolerance) seeks none: the
+// crease that shaped this part of the sheet is found, and what is left is bending that the
+// recursion's own folds follow.
 std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double spacing,
                                              const Vec3& normal, const FoldOptions& options,
                                              const CubicProblemOf& cubic_problem, bool kinks_only,
-                                             const std::vector<double>& kink);
+                                             const std::vector<double>& kink, bool below_crease = false);
 
 // The answers of the sharp-crease step, by region. Two runs of the recursion on one contour whose
 // options differ only in the bent folds tried after that step (curved_folds, kinked_folds: the
 // comparison with straight folds only) ask it the same questions until their trees part, and each
-// is answered once. A question is the region's polygon, its kinks and whether only the kinks are
-// tried; the answer is find_sharp_crease's, the same whichever run asks.
+// is answered once. A question is the region's polygon, its kinks, whether only the kinks are tried
+// and whether a sharp crease lies above it; the answer is find_sharp_crease's, the same whichever run asks.
 class SharpCreaseMemo {
  public:
   // The stored answer, or nullptr when this question was not asked under these options.
   const std::optional<SharpCrease>* find(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3,
-                                         bool kinks_only, const std::vector<double>& kink) const;
+                                         bool kinks_only, const std::vector<double>& kink, bool below_crease) const;
   // Keeps an answer; answers under other options are forgotten.
   void store(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, bool kinks_only,
-             const std::vector<double>& kink, std::optional<SharpCrease> answer);
+             const std::vector<double>& kink, bool below_crease, std::optional<SharpCrease> answer);
 
  private:
   struct Entry {
@@ -62,6 +66,7 @@ class SharpCreaseMemo {
     std::vector<Vec3> P3;
     bool kinks_only = false;
     std::vector<double> kink;
+    bool below_crease = false;
     std::optional<SharpCrease> answer;
   };
   std::optional<FoldOptions> options_;  // with the options the step does not read set alike

@@ -533,21 +533,26 @@ class Builder {
   bool sharp_crease(int r, const RigidFit& fit) {
     if (!opt_.sharp_creases) return false;
     const Region& R = T_.regions[r];
-    bool kinks_only = false;  // a side of a sharp crease looks only for another crease's ends
-    if (R.parent >= 0) {
-      const size_t ps = size_t(T_.regions[R.parent].split);
-      kinks_only = ps < sharp_split_.size() && sharp_split_[ps];
-    }
+    const auto sharp = [&](int region) {
+      const size_t ps = size_t(T_.regions[region].split);
+      return ps < sharp_split_.size() && sharp_split_[ps] != 0;
+    };
+    // A side of a sharp crease looks only for another crease's ends; below one, a region that is
+    // already paper looks for none (find_sharp_crease).
+    const bool kinks_only = R.parent >= 0 && sharp(R.parent);
+    bool below_crease = false;
+    for (int q = R.parent; q >= 0 && !below_crease; q = T_.regions[q].parent) below_crease = sharp(q);
     if (int(T_.splits.size()) >= opt_.max_splits) return false;
     const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
       return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
     };
     std::vector<double> kink(R.boundary.size());
     for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
-    const std::optional<SharpCrease>* known = memo_ ? memo_->find(opt_, P2_, P3_, kinks_only, kink) : nullptr;
+    const std::optional<SharpCrease>* known = memo_ ? memo_->find(opt_, P2_, P3_, kinks_only, kink, below_crease) : nullptr;
     const std::optional<SharpCrease> c =
-        known ? *known : find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink);
-    if (memo_ && !known) memo_->store(opt_, P2_, P3_, kinks_only, kink, c);
+        known ? *known
+              : find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink, below_crease);
+    if (memo_ && !known) memo_->store(opt_, P2_, P3_, kinks_only, kink, below_crease, c);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};

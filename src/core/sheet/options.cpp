@@ -82,7 +82,9 @@ const OptionField kFields[] = {
      OptionField::Type::Double, 0, 0.125, PF_D(mesh_shape_bound)},
     {"mesh_max_edge", "Longest mesh edge / pattern diagonal; 0 for no size bound.",
      OptionField::Type::Double, 0, 1, PF_D(mesh_max_edge)},
-    {"stretch_tolerance", "Contour edges stretched beyond this share of the pattern length are warned about.",
+    {"stretch_tolerance",
+     "Contour edges stretched beyond this share of the pattern length are warned about; below a sharp crease, a region "
+     "strained less than this seeks no further crease.",
      OptionField::Type::Double, 0, 10, PF_D(stretch_tolerance)},
     {"distortion_warning", "Mesh edges off their pattern length by more than this share are warned about (0: never).",
      OptionField::Type::Double, 0, 10, PF_D(distortion_warning)},

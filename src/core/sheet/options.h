@@ -103,7 +103,9 @@ struct FoldOptions {
   double mesh_shape_bound = 0.0;
   // Longest mesh edge as a share of the pattern's bounding-box diagonal; 0 means no size bound.
   double mesh_max_edge = 0.0;
-  // Contour edges longer in 3D than in the pattern by more than this share give a warning.
+  // Contour edges longer in 3D than in the pattern by more than this share give a warning. The same
+  // share is paper elsewhere: below a sharp crease, a region whose least-error triangulation is
+  // strained less (rms) seeks no further crease (core/method/sharp_crease.h).
   double stretch_tolerance = 1e-3;
   // Mesh edges whose 3D length is off their pattern length by more than this share give a warning
   // (the contour may admit no isometric sheet); 0 turns it off.

@@ -1,7 +1,8 @@
 // The sharp-crease step on curved folds beyond the cylinder (tests/support/curved_truths): the
 // crease ends read from the outline's kinks, a cone's crease far from its chord, a long crease whose
 // bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet;
-// and the memo that answers the straight comparison's run with the creases the first run found.
+// the memo that answers the straight comparison's run with the creases the first run found; and
+// the regions below a crease that are already paper, which seek no further one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,4 +147,25 @@ TEST(SharpCrease, TheComparisonWithStraightFoldsReusesTheCreasesFoundAndFoldsThe
   const SubdivisionTree asked = build_subdivision(ex.scene, other);
   expect_same_tree(build_subdivision(ex.scene, other, &memo), asked);
   EXPECT_TRUE(std::none_of(asked.splits.begin(), asked.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
+}
+
+// Below a sharp crease, a region whose least-error triangulation is already paper (rms strain
+// within stretch_tolerance) seeks no further crease. On the near-apex cone the fold then has fewer
+// creases than with the tolerance at zero, and lands as near its truth.
+TEST(SharpCrease, BelowACreaseARegionAlreadyPaperSeeksNoFurtherCreaseAndTheSheetLandsAsNear) {
+  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cone-near"), 256);
+  const auto creases = [](const FoldResult& R) {
+    return std::count_if(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; });
+  };
+  FoldOptions o;
+  o.check_self_intersections = false;  // the same sheet kept either way, not a plainer one
+  FoldOptions every = o;
+  every.stretch_tolerance = 0;  // every region seeks its crease
+  const FoldResult R = fold(ex.scene, o), E = fold(ex.scene, every);
+  ASSERT_TRUE(R.ok && E.ok);
+  EXPECT_GE(creases(R), 1);
+  EXPECT_LT(creases(R), creases(E));
+  const double d = test_support::truth_distance(R.mesh, ex.truth).max, e = test_support::truth_distance(E.mesh, ex.truth).max;
+  EXPECT_LT(d, 0.015);
+  EXPECT_LT(d, e + 0.0005);
 }

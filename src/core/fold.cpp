@@ -398,7 +398,7 @@ FoldResult fold_pieces(const Scene& scene, const FoldOptions& options, const Cre
 // and its edges keep their lengths nearly as well: two near-isometric sheets on one contour, and only
 // one of them can be paper. `kept_si` holds the kept sheet's crossings once they are found.
 void prefer_without_sharp_creases(const Scene& scene, const FoldOptions& options, FoldResult& R,
-                                  std::optional<SelfIntersections>& kept_si) {
+                                  std::optional<SelfIntersections>& kept_si, SubdivisionMemo& memo) {
   if (!options.sharp_creases || !options.check_self_intersections || options.intersection_free_ratio <= 1) return;
   if (std::none_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }))
     return;
@@ -406,7 +406,7 @@ void prefer_without_sharp_creases(const Scene& scene, const FoldOptions& options
   if (kept_si->pairs == 0) return;
   FoldOptions plain = options;
   plain.sharp_creases = false;
-  SubdivisionTree t = build_subdivision(scene, plain);
+  SubdivisionTree t = build_subdivision(scene, plain, &memo);
   FoldMesh m = mesh_at_level(t, -1, plain);
   // Near-isometric both: within the ratio of the kept sheet's rms and largest edge error, or within
   // stretch_tolerance (paper, by the measure that warns of a stretched contour).
@@ -467,9 +467,9 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
     R.crease_pattern.folded_frame = std::move(F.scene);
   } else {
     try {
-      // The comparison below folds again with straight folds only: until the two trees part, its
-      // sharp creases are the ones found here.
-      SharpCreaseMemo memo;
+      // The comparison below folds again with straight folds only, and the preference without sharp
+      // creases: until their trees part from this one, their chords and creases are the ones found here.
+      SubdivisionMemo memo;
       R.tree = build_subdivision(scene, options, &memo);
       R.mesh = mesh_at_level(R.tree, -1, options);
       const bool bent = std::any_of(R.tree.splits.begin(), R.tree.splits.end(), [](const Split& s) {
@@ -497,7 +497,7 @@ FoldResult fold(const Scene& scene, const FoldOptions& options, const CreaseStat
           R.mesh = std::move(m);
         }
       }
-      prefer_without_sharp_creases(scene, options, R, kept_si);
+      prefer_without_sharp_creases(scene, options, R, kept_si, memo);
     } catch (const std::exception& e) {
       R.errors.push_back({Message::Severity::Error, "internal", std::string("internal failure: ") + e.what(), -1});
       return R;

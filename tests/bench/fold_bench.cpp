@@ -1,5 +1,6 @@
 // Fold time against contour size, straight-only and with curved folds; the drag solver; the two
-// cubic solvers. Run: build/tests/fold_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// cubic solvers; every curved truth. Run: build/tests/fold_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// (the truths alone: --benchmark_filter=BM_FoldTruth)
 #include <benchmark/benchmark.h>
 
 #include "core/animation/animation.h"
@@ -7,6 +8,7 @@
 #include "core/fold.h"
 #include "core/polish/polish.h"
 #include "support/crease_truths.h"
+#include "support/curved_truths.h"
 
 #include <Eigen/Geometry>
 #include "core/checks/self_intersection.h"
@@ -46,6 +48,26 @@ BENCHMARK(BM_FoldStar)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMi
 BENCHMARK(BM_FoldStarCylinder)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldLetterU)->RangeMultiplier(4)->Range(64, 1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FoldCurved)->RangeMultiplier(2)->Range(32, 1024)->Unit(benchmark::kMillisecond);
+
+// Every curved truth (tests/support/curved_truths), default options, at about 256 and 1,024
+// contour points: BM_FoldTruth/<name>/<points>. The scene is made once, outside the timing.
+static const bool kTruthBenchmarks = [] {
+  for (const paperfold::testing::CurvedTruth& t : paperfold::testing::curved_truths())
+    for (int n : {256, 1024}) {
+      const std::string name = "BM_FoldTruth/" + t.name + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(name.c_str(), [t, n](benchmark::State& st) {
+        const ExampleScene ex = paperfold::testing::curved_truth_scene(t, n);
+        FoldResult R;
+        for (auto _ : st) {
+          R = fold(ex.scene, FoldOptions{});
+          benchmark::DoNotOptimize(R.mesh.triangles.data());
+        }
+        st.counters["points"] = double(ex.scene.pattern.size());
+        st.counters["splits"] = double(R.tree.splits.size());
+      })->Unit(benchmark::kMillisecond);
+    }
+  return true;
+}();
 
 // Curve solvers on the curved-fold scene: time and the summed E after the curved splits.
 static void BM_CurveSolver(benchmark::State& st) {

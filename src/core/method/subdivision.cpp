@@ -43,7 +43,7 @@ struct Chord {
 
 class Builder {
  public:
-  Builder(const Scene& scene, const FoldOptions& o, SharpCreaseMemo* memo) : scene_(scene), opt_(o), memo_(memo) {
+  Builder(const Scene& scene, const FoldOptions& o, SubdivisionMemo* memo) : scene_(scene), opt_(o), memo_(memo) {
     const int n = int(scene.pattern.size());
     T_.pattern = all_pattern_points(scene);
     T_.position = all_contour_points(scene);
@@ -123,7 +123,7 @@ class Builder {
  private:
   const Scene& scene_;
   const FoldOptions& opt_;
-  SharpCreaseMemo* memo_;          // answers of the sharp-crease step an earlier run found (may be null)
+  SubdivisionMemo* memo_;          // what an earlier run on the scene found (may be null)
   SubdivisionTree T_;
   double spacing_ = 1;
   double tol_ = 0;  // lengths below this (relative to the pattern's diagonal) are zero in the chord tests
@@ -471,6 +471,26 @@ class Builder {
     return P;
   }
 
+  // The chord that keeps its pattern length, or none: a vertex chord, or one ending inside an edge
+  // when the vertex chords only shave off a corner (a ruling ends inside an edge, not at a vertex).
+  // An earlier run's answer for the same region is taken from the memo.
+  std::optional<Chord> straight_chord(const Region& R, double area2) const {
+    using Known = StraightChordMemo::Chord;
+    if (memo_)
+      if (const std::optional<Known>* known = memo_->chords.find(opt_, P2_, P3_, R.on_contour))
+        return *known ? std::optional<Chord>(Chord{(*known)->a, (*known)->b, (*known)->rel_error, (*known)->balance}) : std::nullopt;
+    const int m = int(P2_.size());
+    std::optional<Chord> chord = vertex_chord(area2);
+    if (opt_.edge_search && (!chord || chord->balance < m / kShaving)) {
+      std::optional<Chord> along = edge_chord(R, area2, chord ? chord->balance + 1 : 0);
+      if (along && (!chord || along->balance > chord->balance)) chord = along;
+    }
+    if (memo_)
+      memo_->chords.store(opt_, P2_, P3_, R.on_contour,
+                          chord ? std::optional<Known>(Known{chord->a, chord->b, chord->rel_error, chord->balance}) : std::nullopt);
+    return chord;
+  }
+
   void process(int r) {
     Region& R0 = T_.regions[r];
     const int m = int(R0.boundary.size());
@@ -485,13 +505,7 @@ class Builder {
     if (R0.level >= opt_.max_depth) { R0.stop = StopReason::DepthLimit; depth_hit_ = true; return; }
     if (int(T_.splits.size()) >= opt_.max_splits) { R0.stop = StopReason::SplitBudget; budget_hit_ = true; return; }
     const double area2 = prefix_[m];
-    std::optional<Chord> chord = vertex_chord(area2);
-    // A vertex chord that only shaves off a corner leaves the rest as large as the region: the
-    // search along the edges may find a balanced one (a ruling ends inside an edge, not at a vertex).
-    if (opt_.edge_search && (!chord || chord->balance < m / kShaving)) {
-      std::optional<Chord> along = edge_chord(R0, area2, chord ? chord->balance + 1 : 0);
-      if (along && (!chord || along->balance > chord->balance)) chord = along;
-    }
+    const std::optional<Chord> chord = straight_chord(R0, area2);
     if (chord) {  // a straight fold that keeps its pattern length
       apply_split(r, *chord, SplitKind::Straight, {}, {}, 0, 0, Vec3::Zero(), Vec3::Zero());
       return;
@@ -548,11 +562,11 @@ class Builder {
     };
     std::vector<double> kink(R.boundary.size());
     for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
-    const std::optional<SharpCrease>* known = memo_ ? memo_->find(opt_, P2_, P3_, kinks_only, kink, below_crease) : nullptr;
+    const std::optional<SharpCrease>* known = memo_ ? memo_->sharp.find(opt_, P2_, P3_, kinks_only, kink, below_crease) : nullptr;
     const std::optional<SharpCrease> c =
         known ? *known
               : find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink, below_crease);
-    if (memo_ && !known) memo_->store(opt_, P2_, P3_, kinks_only, kink, below_crease, c);
+    if (memo_ && !known) memo_->sharp.store(opt_, P2_, P3_, kinks_only, kink, below_crease, c);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};
@@ -566,7 +580,7 @@ class Builder {
 
 }  // namespace
 
-SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options, SharpCreaseMemo* memo) {
+SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options, SubdivisionMemo* memo) {
   return Builder(scene, options, memo).run();
 }
 

@@ -6,15 +6,15 @@
 #pragma once
 #include <vector>
 
-#include "core/method/sharp_crease.h"
+#include "core/method/subdivision_memo.h"
 #include "core/sheet/options.h"
 #include "core/sheet/scene.h"
 #include "core/tree/tree.h"
 
 namespace paperfold {
 
-// Runs the recursion on a validated scene (see validate_scene). A memo, when given, answers the
-// sharp-crease step's questions that an earlier run on the same scene asked (see SharpCreaseMemo).
-SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options, SharpCreaseMemo* memo = nullptr);
+// Runs the recursion on a validated scene (see validate_scene). A memo, when given, answers what an
+// earlier run on the same scene found, and keeps what this one finds (core/method/subdivision_memo.h).
+SubdivisionTree build_subdivision(const Scene& scene, const FoldOptions& options, SubdivisionMemo* memo = nullptr);
 
 }  // namespace paperfold

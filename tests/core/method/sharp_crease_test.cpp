@@ -1,7 +1,7 @@
 // The sharp-crease step on curved folds beyond the cylinder (tests/support/curved_truths): the
 // crease ends read from the outline's kinks, a cone's crease far from its chord, a long crease whose
 // bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet;
-// the memo that answers the straight comparison's run with the creases the first run found; and
+// the memo that answers the refolds with the chords and creases the first run found; and
 // the regions below a crease that are already paper, which seek no further one.
 #include <gtest/gtest.h>
 
@@ -131,17 +131,20 @@ void expect_same_tree(const SubdivisionTree& a, const SubdivisionTree& b) {
 
 }  // namespace
 
-// The comparison with straight folds only asks the sharp-crease step what the first run asked, and
-// the memo answers it: the tree is the one the step itself would give. Under other sharp-crease
-// options the memo stays silent, and the step is asked again.
-TEST(SharpCrease, TheComparisonWithStraightFoldsReusesTheCreasesFoundAndFoldsTheSameTree) {
+// fold() refolds with straight folds only, and without sharp creases: until their trees part from
+// the first run's, those runs ask the chord search and the sharp-crease step what the first run
+// asked, and the memo answers. Each tree is the one the run folds on its own. Under other
+// sharp-crease options the memo stays silent, and the step is asked again.
+TEST(SharpCrease, TheRefoldsReuseWhatTheFirstRunFoundAndFoldTheTreesTheyWouldAlone) {
   const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cone-far"), 128);
-  FoldOptions straight;
+  FoldOptions straight, plain;
   straight.curved_folds = straight.kinked_folds = false;
-  SharpCreaseMemo memo;
+  plain.sharp_creases = false;
+  SubdivisionMemo memo;
   const SubdivisionTree bent = build_subdivision(ex.scene, {}, &memo);
   ASSERT_TRUE(std::any_of(bent.splits.begin(), bent.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
   expect_same_tree(build_subdivision(ex.scene, straight, &memo), build_subdivision(ex.scene, straight));
+  expect_same_tree(build_subdivision(ex.scene, plain, &memo), build_subdivision(ex.scene, plain));
   FoldOptions other = straight;
   other.sharp_crease_gain = 0.9;  // only a crease that removes nine tenths of the strain is kept
   const SubdivisionTree asked = build_subdivision(ex.scene, other);

@@ -121,7 +121,7 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
   }
   const double rms0 = count ? std::sqrt(sum2 / count) : 0;
   if (!(rms0 > o.length_tolerance) || (below_crease && rms0 <= o.stretch_tolerance)) return std::nullopt;
-  // The sharpest diagonals, then the pairs of the border's kinks, the likeliest first. A region
+  // The sharpest diagonals and the pairs of the border's kinks, each the likeliest first. A region
   // strained far more than a curved crease's sag explains has a contour no isometric sheet fits,
   // and a fit along a diagonal there costs time and mends nothing; the kinks may still be creases.
   std::sort(folds.begin(), folds.end(), [](const Fold& x, const Fold& y) {
@@ -147,10 +147,13 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
   std::sort(pairs.begin(), pairs.end(), [](const Fold& x, const Fold& y) { return x.score > y.score; });
   const bool two_creases = kinks.size() == 4;
   if (pairs.size() > kKinkPairs && !two_creases) pairs.resize(kKinkPairs);
-  for (const Fold& p : pairs)
-    if (std::none_of(folds.begin(), folds.end(), [&](const Fold& f) { return f.i == p.i && f.j == p.j; })) folds.push_back(p);
+  // The kinks' pairs first: a crease's ends read from the outline are the likeliest.
+  for (const Fold& f : folds)
+    if (std::none_of(pairs.begin(), pairs.end(), [&](const Fold& p) { return f.i == p.i && f.j == p.j; })) pairs.push_back(f);
+  folds = std::move(pairs);
   if (folds.empty()) return std::nullopt;
-  // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins.
+  // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins, and a
+  // crease whose sides keep their lengths within length_tolerance ends the search.
   std::optional<SharpCrease> best;
   double bar = (1 - o.sharp_crease_gain) * rms0;
   for (const Fold& f : folds) {
@@ -190,6 +193,7 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     }
     c.problem = std::move(CP);
     best = std::move(c);
+    if (bar <= o.length_tolerance) break;
   }
   if (best) {  // the winner's points, freed from the cubics, when they fit the sides better
     std::vector<Vec2> q;

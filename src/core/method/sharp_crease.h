@@ -33,7 +33,8 @@ using CubicProblemOf = std::function<CubicProblem(int ia, int ib, const std::vec
 // The region is the polygon (pattern P2 counter-clockwise, 3D P3); `spacing` its contour spacing,
 // `normal` its best-fit plane's normal. Empty when the step does not apply or no crease gains enough
 // (options: sharp_crease_angle, _gain, _tries, _samples, _max_strain; length_tolerance).
-// The crease candidates are the sharpest folds and the pairs of the border's kinks (border_kinks).
+// The crease candidates are the pairs of the border's kinks (border_kinks), then the sharpest folds;
+// the lowest rms strain wins, and one within length_tolerance ends the search.
 // With `kinks_only` (the sides of a crease just fitted), only the kinks. `kink` holds, per vertex,
 // its border_kinks deficit on the sheet's own border (0 where no crease ends): a region's own
 // angles do not show it, as a fold beside a crease end changes the angle there.

@@ -31,31 +31,7 @@ double kink_deficit(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, in
   return std::abs(a2 - a3);
 }
 
-// The options as the sharp-crease step reads them: the bent folds tried after it set alike.
-FoldOptions step_options(FoldOptions o) {
-  o.curved_folds = o.kinked_folds = true;
-  return o;
-}
-
 }  // namespace
-
-const std::optional<SharpCrease>* SharpCreaseMemo::find(const FoldOptions& options, const std::vector<Vec2>& P2,
-                                                        const std::vector<Vec3>& P3, bool kinks_only,
-                                                        const std::vector<double>& kink, bool below_crease) const {
-  if (!options_ || !(*options_ == step_options(options))) return nullptr;
-  for (const Entry& e : entries_)
-    if (e.kinks_only == kinks_only && e.below_crease == below_crease && e.P2 == P2 && e.P3 == P3 && e.kink == kink)
-      return &e.answer;
-  return nullptr;
-}
-
-void SharpCreaseMemo::store(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3,
-                            bool kinks_only, const std::vector<double>& kink, bool below_crease,
-                            std::optional<SharpCrease> answer) {
-  const FoldOptions o = step_options(options);
-  if (!options_ || !(*options_ == o)) options_ = o, entries_.clear();
-  entries_.push_back({P2, P3, kinks_only, kink, below_crease, std::move(answer)});
-}
 
 std::vector<double> border_kinks(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, double min_degrees) {
   const int m = int(P2.size());

@@ -47,33 +47,6 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
                                              const CubicProblemOf& cubic_problem, bool kinks_only,
                                              const std::vector<double>& kink, bool below_crease = false);
 
-// The answers of the sharp-crease step, by region. Two runs of the recursion on one contour whose
-// options differ only in the bent folds tried after that step (curved_folds, kinked_folds: the
-// comparison with straight folds only) ask it the same questions until their trees part, and each
-// is answered once. A question is the region's polygon, its kinks, whether only the kinks are tried
-// and whether a sharp crease lies above it; the answer is find_sharp_crease's, the same whichever run asks.
-class SharpCreaseMemo {
- public:
-  // The stored answer, or nullptr when this question was not asked under these options.
-  const std::optional<SharpCrease>* find(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3,
-                                         bool kinks_only, const std::vector<double>& kink, bool below_crease) const;
-  // Keeps an answer; answers under other options are forgotten.
-  void store(const FoldOptions& options, const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, bool kinks_only,
-             const std::vector<double>& kink, bool below_crease, std::optional<SharpCrease> answer);
-
- private:
-  struct Entry {
-    std::vector<Vec2> P2;
-    std::vector<Vec3> P3;
-    bool kinks_only = false;
-    std::vector<double> kink;
-    bool below_crease = false;
-    std::optional<SharpCrease> answer;
-  };
-  std::optional<FoldOptions> options_;  // with the options the step does not read set alike
-  std::vector<Entry> entries_;
-};
-
 // Per vertex of a closed border, the change of its angle in space against its pattern angle
 // (radians) where it is at least `min_degrees` and three times its neighbours' (the median of the
 // two vertices on each side), else 0: there a crease meets the border, as a contour of a folded

@@ -35,11 +35,7 @@ constexpr int kRefuserReach = 3;      // ... each tried with this many neighbour
 
 using ChordEnd = BorderEnd;  // one end of a chord on the region's boundary
 
-struct Chord {
-  ChordEnd a, b;
-  double rel_error = 0;  // (L3 - L2) / L2
-  int balance = 0;       // points on the smaller side
-};
+using Chord = StraightChord;
 
 class Builder {
  public:
@@ -475,19 +471,19 @@ class Builder {
   // when the vertex chords only shave off a corner (a ruling ends inside an edge, not at a vertex).
   // An earlier run's answer for the same region is taken from the memo.
   std::optional<Chord> straight_chord(const Region& R, double area2) const {
-    using Known = StraightChordMemo::Chord;
-    if (memo_)
-      if (const std::optional<Known>* known = memo_->chords.find(opt_, P2_, P3_, R.on_contour))
-        return *known ? std::optional<Chord>(Chord{(*known)->a, (*known)->b, (*known)->rel_error, (*known)->balance}) : std::nullopt;
+    const FoldOptions asked = chord_search_options(opt_);
+    StraightChordQuestion q;
+    if (memo_) {
+      q = {P2_, P3_, R.on_contour};
+      if (const std::optional<Chord>* known = memo_->chords.find(asked, q)) return *known;
+    }
     const int m = int(P2_.size());
     std::optional<Chord> chord = vertex_chord(area2);
     if (opt_.edge_search && (!chord || chord->balance < m / kShaving)) {
       std::optional<Chord> along = edge_chord(R, area2, chord ? chord->balance + 1 : 0);
       if (along && (!chord || along->balance > chord->balance)) chord = along;
     }
-    if (memo_)
-      memo_->chords.store(opt_, P2_, P3_, R.on_contour,
-                          chord ? std::optional<Known>(Known{chord->a, chord->b, chord->rel_error, chord->balance}) : std::nullopt);
+    if (memo_) memo_->chords.store(asked, std::move(q), chord);
     return chord;
   }
 
@@ -562,11 +558,17 @@ class Builder {
     };
     std::vector<double> kink(R.boundary.size());
     for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
-    const std::optional<SharpCrease>* known = memo_ ? memo_->sharp.find(opt_, P2_, P3_, kinks_only, kink, below_crease) : nullptr;
+    const FoldOptions asked = sharp_crease_options(opt_);
+    SharpCreaseQuestion q;
+    const std::optional<SharpCrease>* known = nullptr;
+    if (memo_) {
+      q = {P2_, P3_, kinks_only, kink, below_crease};
+      known = memo_->sharp.find(asked, q);
+    }
     const std::optional<SharpCrease> c =
         known ? *known
               : find_sharp_crease(P2_, P3_, spacing_, fit.rotation.col(2), opt_, cubic_of, kinks_only, kink, below_crease);
-    if (memo_ && !known) memo_->sharp.store(opt_, P2_, P3_, kinks_only, kink, below_crease, c);
+    if (memo_ && !known) memo_->sharp.store(asked, std::move(q), c);
     if (!c) return false;
     const double d2 = (P2_[c->ia] - P2_[c->ib]).norm();
     const Chord chord{{c->ia, 0}, {c->ib, 0}, ((P3_[c->ia] - P3_[c->ib]).norm() - d2) / d2, balance({c->ia, 0}, {c->ib, 0})};

@@ -27,7 +27,7 @@ pf_core_room(core_mesh SOURCES core/mesh/mesh.cpp core/mesh/mesh_edges.cpp core/
 pf_core_room(core_tree SOURCES core/tree/tree.cpp DEPENDS paperfold_core_sheet)
 pf_core_room(core_creases SOURCES core/creases/prescribed.cpp core/creases/crease_bridges.cpp core/creases/crease_sheet.cpp
   core/creases/crease_solver.cpp core/creases/fold_angle_solver.cpp core/creases/crease_pattern.cpp DEPENDS paperfold_core_tree paperfold_core_mesh paperfold_core_sheet)
-pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
+pf_core_room(core_method SOURCES core/method/subdivision.cpp core/method/chord_search.cpp core/method/curved_fold.cpp core/method/bent_fold.cpp
   core/method/sharp_crease.cpp core/method/subdivision_memo.cpp core/method/curved_crease.cpp core/method/cut_tips.cpp core/method/min_error_triangulation.cpp
   DEPENDS paperfold_core_creases paperfold_core_tree paperfold_core_sheet)
 pf_core_room(core_checks SOURCES core/checks/self_intersection_cgal.cpp DEPENDS paperfold_core_mesh paperfold_core_tree

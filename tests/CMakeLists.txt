@@ -5,7 +5,7 @@ target_link_libraries(paperfold_testing PUBLIC paperfold_core)
 
 add_executable(core_tests core/fold_test.cpp core/mesh_invariants_test.cpp core/sheet/scene_test.cpp core/sheet/polygon_test.cpp core/sheet/holes_test.cpp core/sheet/pieces_test.cpp core/sheet/cuts_test.cpp
   core/mesh/mesh_edges_test.cpp core/mesh/occlusion_test.cpp core/creases/prescribed_test.cpp core/creases/crease_angles_test.cpp core/creases/crease_solver_test.cpp core/creases/holes_and_cuts_test.cpp core/creases/levenberg_marquardt_test.cpp
-  core/method/curved_fold_test.cpp core/method/sharp_crease_test.cpp core/method/min_error_triangulation_test.cpp core/checks/self_intersection_test.cpp
+  core/method/curved_fold_test.cpp core/method/sharp_crease_test.cpp core/method/subdivision_memo_test.cpp core/method/min_error_triangulation_test.cpp core/checks/self_intersection_test.cpp
   core/polish/polish_test.cpp core/animation/animation_test.cpp support/curved_truths_test.cpp support/crumpled_truths_test.cpp)
 target_link_libraries(core_tests PRIVATE paperfold_testing GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,8 +1,7 @@
 // The sharp-crease step on curved folds beyond the cylinder (tests/support/curved_truths): the
 // crease ends read from the outline's kinks, a cone's crease far from its chord, a long crease whose
 // bend changes along it, and a folded tab with both ends on one edge, each against its exact sheet;
-// the memo that answers the refolds with the chords and creases the first run found; and
-// the regions below a crease that are already paper, which seek no further one.
+// and the regions below a crease that are already paper, which seek no further one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -114,42 +113,6 @@ TEST(SharpCrease, TwoCreasesWithAllFourEndsOnOneBorderAreEachFittedWalledOffFrom
     EXPECT_EQ(R.self_intersections, 0);
     EXPECT_LT(std::abs(R.stats.area_ratio - 1), 0.025);
   }
-}
-
-namespace {
-
-// Whether two runs of the recursion made the same sheet: the same points and the same folds.
-void expect_same_tree(const SubdivisionTree& a, const SubdivisionTree& b) {
-  EXPECT_EQ(a.pattern, b.pattern);
-  EXPECT_EQ(a.position, b.position);
-  ASSERT_EQ(a.splits.size(), b.splits.size());
-  for (size_t k = 0; k < a.splits.size(); ++k) {
-    EXPECT_EQ(a.splits[k].kind, b.splits[k].kind);
-    EXPECT_EQ(a.splits[k].polyline, b.splits[k].polyline);
-  }
-}
-
-}  // namespace
-
-// fold() refolds with straight folds only, and without sharp creases: until their trees part from
-// the first run's, those runs ask the chord search and the sharp-crease step what the first run
-// asked, and the memo answers. Each tree is the one the run folds on its own. Under other
-// sharp-crease options the memo stays silent, and the step is asked again.
-TEST(SharpCrease, TheRefoldsReuseWhatTheFirstRunFoundAndFoldTheTreesTheyWouldAlone) {
-  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cone-far"), 128);
-  FoldOptions straight, plain;
-  straight.curved_folds = straight.kinked_folds = false;
-  plain.sharp_creases = false;
-  SubdivisionMemo memo;
-  const SubdivisionTree bent = build_subdivision(ex.scene, {}, &memo);
-  ASSERT_TRUE(std::any_of(bent.splits.begin(), bent.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
-  expect_same_tree(build_subdivision(ex.scene, straight, &memo), build_subdivision(ex.scene, straight));
-  expect_same_tree(build_subdivision(ex.scene, plain, &memo), build_subdivision(ex.scene, plain));
-  FoldOptions other = straight;
-  other.sharp_crease_gain = 0.9;  // only a crease that removes nine tenths of the strain is kept
-  const SubdivisionTree asked = build_subdivision(ex.scene, other);
-  expect_same_tree(build_subdivision(ex.scene, other, &memo), asked);
-  EXPECT_TRUE(std::none_of(asked.splits.begin(), asked.splits.end(), [](const Split& s) { return s.kind == SplitKind::CurvedCrease; }));
 }
 
 // Below a sharp crease, a region whose least-error triangulation is already paper (rms strain

@@ -150,7 +150,8 @@ std::vector<CurvedTruth> curved_truths() {
   }
   fold_at(add(make("cylinder-tight", "cylinder", false, sheet, cylinder(0.7))), {0.1, 0}, {0.5, 1}, 150);
   // Held out: other shapes of each kind, never looked at while tuning.
-  fold_at(add(make("cylinder-steep-tight", "cylinder", true, rect(-1.3, -0.9, 1.3, 0.9), cylinder(0.55))), {-0.1, 0.1}, {1, 0.8}, 120);
+  // Looked at to find why its tab failed at 66 points: a tuning truth since.
+  fold_at(add(make("cylinder-steep-tight", "cylinder", false, rect(-1.3, -0.9, 1.3, 0.9), cylinder(0.55))), {-0.1, 0.1}, {1, 0.8}, 120);
   fold_at(add(make("cone-oblique", "cone", true, sheet, cone({-0.8, -2.2}, 0.65, {0.3, 1}))), {0.2, 0.2}, {1, -0.4}, 100);
   fold_at(add(make("cone-apex-near-tight", "cone", true, sheet, cone({-1.7, 0.2}, 0.5, {1, 0}))), {0.3, 0}, {0.2, 1}, 140);
   fold_at(add(make("cycloid", "cycloid", true, sheet, cycloid(0.55))), {-0.3, 0.1}, {0.7, 1}, 75);
@@ -175,6 +176,12 @@ std::vector<CurvedTruth> curved_truths() {
     t.mirrors.push_back({Vec3(0, 0, -1), r1 * cosa});
     t.mirrors.push_back({Vec3(0, 0, 1), (r2 - 2 * r1) * cosa});
   }
+  // A fourth held-out batch, made after deep starts were fitted from the 3D path they imply and
+  // measured once: folded tabs (both crease ends on one edge) on a cone, a cycloid and a tighter
+  // cylinder, deeper than wide.
+  fold_at(add(make("cone-tab", "cone", true, sheet, cone({0.2, -2.4}, 0.6, {0, 1}))), {0.1, 0.3}, {1, -0.6}, 130);
+  fold_at(add(make("cycloid-tab", "cycloid", true, sheet, cycloid(0.45))), {-0.2, 0.2}, {1, -0.6}, 130);
+  fold_at(add(make("cylinder-tab-deep", "cylinder", true, rect(-1.4, -1, 1.4, 1), cylinder(0.5))), {0.2, -0.2}, {1, 0.6}, 130);
   return all;
 }
 

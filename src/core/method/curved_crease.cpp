@@ -50,6 +50,19 @@ struct CreaseFunctor : Eigen::DenseFunctor<double> {
   }
 };
 
+// y = (a, b): the 3D cubic alone, on the pattern path (alpha, beta) held.
+struct CreaseSpaceFunctor : Eigen::DenseFunctor<double> {
+  CreaseFunctor full;
+  double alpha, beta;
+  CreaseSpaceFunctor(const CreaseProblem& p, double al, double be)
+      : Eigen::DenseFunctor<double>(6, int(p.edges.size()) + 8), full(p), alpha(al), beta(be) {}
+  int operator()(const InputType& y, ValueType& f) const {
+    Eigen::VectorXd x(8);
+    x << alpha, beta, y;
+    return full(x, f);
+  }
+};
+
 double edge_error(const CreaseProblem& P, const Eigen::VectorXd& x) {
   CreaseFunctor F(P);
   Eigen::VectorXd f;
@@ -84,6 +97,22 @@ CreaseFit fit_curved_crease(const CreaseProblem& P, const CreaseFit& start, doub
   }
   best.error += P.fixed_error;
   return best;
+}
+
+CreaseFit fit_crease_space(const CreaseProblem& P, const CreaseFit& start, int max_iterations) {
+  CreaseSpaceFunctor F(P, start.alpha, start.beta);
+  Eigen::NumericalDiff<CreaseSpaceFunctor> diff(F);
+  Eigen::VectorXd y(6);
+  y << start.a, start.b;
+  Eigen::LevenbergMarquardt<Eigen::NumericalDiff<CreaseSpaceFunctor>> lm(diff);
+  lm.setMaxfev(max_iterations * 7);  // a forward-difference Jacobian costs six evaluations
+  lm.minimize(y);
+  CreaseFit fit = start;
+  if (y.allFinite()) fit.a = y.head<3>(), fit.b = y.tail<3>();
+  Eigen::VectorXd x(8);
+  x << fit.alpha, fit.beta, fit.a, fit.b;
+  fit.error = edge_error(P, x) + P.fixed_error;
+  return fit;
 }
 
 bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing) {
@@ -197,6 +226,9 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
   return true;
 }
 
+// A start sagging this share of its chord or more is deep (fit_region_crease).
+constexpr double kDeepStart = 0.1;
+
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem, bool least_error_sides, const std::vector<double>& bulges,
@@ -206,12 +238,14 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   // One fit of the eight coefficients on the sides' triangulation of `start`'s path, and its rms
   // strain there (infinite when the path leaves the region).
   // `built` says whether the problem on the start's path was built.
-  const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P, bool* built = nullptr) {
+  // With `space_first`, the 3D cubic is first fitted to the start's path alone.
+  const auto fit_on = [&](const CreaseFit& start, bool least_error, CreaseFit& fit, CreaseProblem& P, bool* built = nullptr,
+                          bool space_first = false) {
     const bool ok = region_crease_problem(P2, P3, ia, ib, s, start.alpha, start.beta, spacing, P,
                                           least_error ? &start.a : nullptr, least_error ? &start.b : nullptr, walls);
     if (built) *built = ok;
     if (!ok) return inf;
-    fit = fit_curved_crease(P, start, 0.0, max_iterations);
+    fit = fit_curved_crease(P, space_first ? fit_crease_space(P, start, max_iterations) : start, 0.0, max_iterations);
     std::vector<Vec2> inner;
     for (double t : s) inner.push_back(crease_pattern_point(P2[ia], P2[ib], fit.alpha, fit.beta, t));
     if (!crease_path_inside(P2, ia, ib, inner, spacing)) return inf;  // the fit left the region
@@ -222,7 +256,10 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
   // sags a sixth of its chord) is out of reach of the straight start: the sides' triangulation of
   // a straight path pairs points that the true crease keeps apart, and the fit stays near the
   // chord. From a bulge to either side it finds the crease, on the sides' Delaunay triangulations,
-  // which do not depend on a 3D path that is still wrong.
+  // which do not depend on a 3D path that is still wrong. A deep start (a folded tab's, sagging a
+  // tenth of its chord or more) is also fitted from the 3D cubic its path implies, fitted first with
+  // the path held: from a straight 3D path, the edges of a path as deep as it is wide pull it back
+  // to the chord before the 3D path can follow. Near the chord the straight 3D path is near enough.
   CreaseFit best;
   double best_rms = inf;
   CreaseProblem P;
@@ -234,6 +271,11 @@ double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P
     if (bulge == 0.0) start.a = a, start.b = b;
     CreaseFit fit;
     double rms = fit_on(start, false, fit, P);
+    if (std::abs(bulge) >= kDeepStart) {  // and from the 3D path the deep start implies
+      CreaseFit implied;
+      const double rms_implied = fit_on(start, false, implied, P, nullptr, true);
+      if (rms_implied < rms) fit = implied, rms = rms_implied;
+    }
     if (!std::isfinite(rms)) continue;
     // Again on the triangulation of the path found.
     CreaseFit again;

@@ -35,6 +35,10 @@ Vec2 crease_pattern_point(const Vec2& q0, const Vec2& q1, double alpha, double b
 // and from it with the pattern bulge α moved by ±bulge; the lowest E wins.
 CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start, double bulge, int max_iterations);
 
+// The 3D cubic (a, b) alone fitted by Levenberg-Marquardt on the problem's edges, the pattern path
+// (alpha, beta) of `start` held: the 3D path that a guessed pattern path implies.
+CreaseFit fit_crease_space(const CreaseProblem& problem, const CreaseFit& start, int max_iterations);
+
 // True when the path from vertex ia through `inner` to vertex ib stays inside the region (pattern P2)
 // and crosses its border nowhere between its ends.
 bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing);
@@ -56,7 +60,8 @@ bool region_crease_problem(const std::vector<Vec2>& P2, const std::vector<Vec3>&
 // `final_problem`, when given, gets the problem on the final path's triangulation. With
 // `least_error_sides`, the sides are triangulated by least error on the current 3D path. Besides
 // the straight path, the fit starts from paths sagging by each of `bulges` (shares of the chord,
-// signed along the chord's left normal) with a straight 3D start.
+// signed along the chord's left normal) with a straight 3D start; a start sagging a tenth of the
+// chord or more also from the 3D cubic fitted to its path (fit_crease_space).
 double fit_region_crease(const std::vector<Vec2>& P2, const std::vector<Vec3>& P3, int ia, int ib, const std::vector<double>& s,
                          const Vec3& a, const Vec3& b, double spacing, int max_iterations, CreaseFit& out,
                          CreaseProblem* final_problem = nullptr, bool least_error_sides = false,

@@ -74,6 +74,25 @@ TEST(SharpCrease, AFoldedTabWithBothEndsOnOneEdgeFolds) {
   }
 }
 
+// A tab deeper than its half-width: from a straight 3D path, the edges of a start that deep pull
+// the pattern path back to the chord (a sag of 0.07 chords, 14 % from the truth). From the 3D path
+// the start implies, fitted first with the path held, the fit finds the deep one (0.6 chords).
+TEST(SharpCrease, AFoldedTabDeeperThanWideIsFittedFromThe3DPathItsStartImplies) {
+  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cylinder-steep-tight"), 64);
+  const FoldResult R = fold(ex.scene, {});
+  ASSERT_TRUE(R.ok);
+  double deepest = 0;
+  for (const Split& s : R.tree.splits) {
+    if (s.kind != SplitKind::CurvedCrease) continue;
+    const Vec2 A = R.tree.pattern[s.polyline.front()], B = R.tree.pattern[s.polyline.back()];
+    const Vec2 d = (B - A).normalized(), n(-d.y(), d.x());
+    for (int id : s.polyline) deepest = std::max(deepest, std::abs((R.tree.pattern[id] - A).dot(n)) / (B - A).norm());
+  }
+  EXPECT_GT(deepest, 0.5);
+  EXPECT_LT(test_support::truth_distance(R.mesh, ex.truth).max, 0.015);
+  EXPECT_EQ(R.self_intersections, 0);
+}
+
 // Two near-isometric sheets on one contour, and one passes through itself: the steep curved fold at
 // 257 points, shaped by sharp creases, had slivers beside its creases folded back through the sheet.
 // Folded again without sharp creases it is paper and does not, so that one is kept. The concentric

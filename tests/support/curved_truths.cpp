@@ -178,8 +178,9 @@ std::vector<CurvedTruth> curved_truths() {
   }
   // A fourth held-out batch, made after deep starts were fitted from the 3D path they imply and
   // measured once: folded tabs (both crease ends on one edge) on a cone, a cycloid and a tighter
-  // cylinder, deeper than wide.
-  fold_at(add(make("cone-tab", "cone", true, sheet, cone({0.2, -2.4}, 0.6, {0, 1}))), {0.1, 0.3}, {1, -0.6}, 130);
+  // cylinder, deeper than wide. The cone's was looked at to spread its samples along its path: a
+  // tuning truth since.
+  fold_at(add(make("cone-tab", "cone", false, sheet, cone({0.2, -2.4}, 0.6, {0, 1}))), {0.1, 0.3}, {1, -0.6}, 130);
   fold_at(add(make("cycloid-tab", "cycloid", true, sheet, cycloid(0.45))), {-0.2, 0.2}, {1, -0.6}, 130);
   fold_at(add(make("cylinder-tab-deep", "cylinder", true, rect(-1.4, -1, 1.4, 1), cylinder(0.5))), {0.2, -0.2}, {1, 0.6}, 130);
   return all;

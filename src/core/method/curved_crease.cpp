@@ -115,6 +115,26 @@ CreaseFit fit_crease_space(const CreaseProblem& P, const CreaseFit& start, int m
   return fit;
 }
 
+std::vector<double> arc_length_shares(const Vec2& q0, const Vec2& q1, double alpha, double beta, int N) {
+  constexpr int kSteps = 256;  // the path's length by a polyline this fine
+  std::vector<double> length(kSteps + 1, 0.0);
+  Vec2 prev = q0;
+  for (int k = 1; k <= kSteps; ++k) {
+    const Vec2 p = crease_pattern_point(q0, q1, alpha, beta, double(k) / kSteps);
+    length[k] = length[k - 1] + (p - prev).norm();
+    prev = p;
+  }
+  std::vector<double> out;
+  for (int j = 1, k = 1; j < N; ++j) {
+    const double want = length[kSteps] * j / N;
+    while (k < kSteps && length[k] < want) ++k;
+    const double piece = length[k] - length[k - 1];
+    const double t = piece > 0 ? (want - length[k - 1]) / piece : 0.0;
+    out.push_back((k - 1 + t) / kSteps);
+  }
+  return out;
+}
+
 bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing) {
   const int m = int(P2.size());
   std::vector<Vec2> path{P2[ia]};

@@ -39,6 +39,12 @@ CreaseFit fit_curved_crease(const CreaseProblem& problem, const CreaseFit& start
 // (alpha, beta) of `start` held: the 3D path that a guessed pattern path implies.
 CreaseFit fit_crease_space(const CreaseProblem& problem, const CreaseFit& start, int max_iterations);
 
+// The shares s at which the pattern path of bulge (alpha, beta) from q0 to q1 is cut into N pieces
+// of equal length (N - 1 of them, increasing). Uniform shares along the chord crowd the samples
+// where the path runs along it and leave them far apart where it leaves steeply (a folded tab's
+// sides).
+std::vector<double> arc_length_shares(const Vec2& q0, const Vec2& q1, double alpha, double beta, int N);
+
 // True when the path from vertex ia through `inner` to vertex ib stays inside the region (pattern P2)
 // and crosses its border nowhere between its ends.
 bool crease_path_inside(const std::vector<Vec2>& P2, int ia, int ib, const std::vector<Vec2>& inner, double spacing);

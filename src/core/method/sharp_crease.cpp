@@ -130,6 +130,17 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
   if (folds.empty()) return std::nullopt;
   // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins, and a
   // crease whose sides keep their lengths within length_tolerance ends the search.
+  // With two creases' ends, the side that holds the other two holds the other crease: the fit is
+  // walled off from it.
+  const auto walls_of = [&](int i, int j) {
+    std::vector<EdgeIds> walls;
+    if (!two_creases) return walls;
+    std::vector<int> other;
+    for (int k : kinks)
+      if (k != i && k != j) other.push_back(k);
+    if (other.size() == 2 && (other[0] > i && other[0] < j) == (other[1] > i && other[1] < j)) walls.push_back({other[0], other[1]});
+    return walls;
+  };
   std::optional<SharpCrease> best;
   double bar = (1 - o.sharp_crease_gain) * rms0;
   for (const Fold& f : folds) {
@@ -147,16 +158,7 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     // the sheet from the start: a folded tab is about as deep as it is wide.
     const bool along_border = point_in_polygon(P2, 0.5 * (P2[f.i] + P2[f.j]), 1e-3 * spacing) == 0;
     const std::vector<double> bulges = along_border ? std::vector<double>{0.1, -0.1, 0.4, -0.4} : std::vector<double>{0.025, -0.025};
-    // With two creases' ends, the side that holds the other two holds the other crease: the fit is
-    // walled off from it.
-    std::vector<EdgeIds> walls;
-    if (two_creases) {
-      std::vector<int> other;
-      for (int k : kinks)
-        if (k != f.i && k != f.j) other.push_back(k);
-      if (other.size() == 2 && (other[0] > f.i && other[0] < f.j) == (other[1] > f.i && other[1] < f.j))
-        walls.push_back({other[0], other[1]});
-    }
+    const std::vector<EdgeIds> walls = walls_of(f.i, f.j);
     c.error = fit_region_crease(P2, P3, f.i, f.j, s, cf.a, cf.b, spacing, o.solver_max_iterations, c.fit, &CP, true, bulges, walls);
     if (!std::isfinite(c.error)) continue;
     c.rms_strain = crease_rms_strain(CP, c.fit);
@@ -170,6 +172,27 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     c.problem = std::move(CP);
     best = std::move(c);
     if (bar <= o.length_tolerance) break;
+  }
+  if (best) {  // the winner's samples spread evenly along its path, when they fit the sides better
+    SharpCrease& c = *best;
+    const int N = int(c.s.size()) + 1;
+    const std::vector<double> even = arc_length_shares(P2[c.ia], P2[c.ib], c.fit.alpha, c.fit.beta, N);
+    double moved = 0;
+    for (int k = 0; k + 1 < N; ++k) moved = std::max(moved, std::abs(even[k] - c.s[k]));
+    CreaseProblem EP;
+    if (moved > 0.25 / N && region_crease_problem(P2, P3, c.ia, c.ib, even, c.fit.alpha, c.fit.beta, spacing, EP, &c.fit.a,
+                                                  &c.fit.b, walls_of(c.ia, c.ib))) {
+      const CreaseFit fit = fit_curved_crease(EP, c.fit, 0.0, o.solver_max_iterations);
+      std::vector<Vec2> q;
+      for (double t : even) q.push_back(crease_pattern_point(P2[c.ia], P2[c.ib], fit.alpha, fit.beta, t));
+      const double rms = crease_rms_strain(EP, fit);
+      if (rms < c.rms_strain && crease_path_inside(P2, c.ia, c.ib, q, spacing)) {
+        c.s = even, c.fit = fit, c.error = fit.error, c.rms_strain = rms, c.pattern = std::move(q);
+        c.position.clear();
+        for (double t : even) c.position.push_back(cubic_point(P3[c.ia], P3[c.ib], fit.a, fit.b, t));
+        c.problem = std::move(EP);
+      }
+    }
   }
   if (best) {  // the winner's points, freed from the cubics, when they fit the sides better
     std::vector<Vec2> q;

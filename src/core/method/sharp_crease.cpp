@@ -112,7 +112,9 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
   for (size_t x = 0; x < kinks.size(); ++x)
     for (size_t y = x + 1; y < kinks.size(); ++y) {
       const int i = kinks[x], j = kinks[y];
-      if (std::min(j - i - 1, m - (j - i) - 1) < 2) continue;
+      // Its ends are read from the outline, so one border point on a side is enough: the side of
+      // a crease whose ends earlier chords joined to one point between them is that point alone.
+      if (std::min(j - i - 1, m - (j - i) - 1) < 1) continue;
       // Creases do not cross: each side of one holds an even number of the others' ends.
       if (std::count_if(kinks.begin(), kinks.end(), [&](int k) { return k > i && k < j; }) % 2) continue;
       // The chord may run along the border: a crease with both ends on one edge (a folded tab)

@@ -30,6 +30,8 @@ using ChordEnd = BorderEnd;  // one end of a chord on the region's boundary
 
 using Chord = StraightChord;
 
+constexpr double kKinkReach = 0.02;  // a chord end this share of its edge from a kink takes it (inherit_kink)
+
 // The outline's mean point spacing (holes are often sampled as finely).
 double outline_spacing(const Scene& scene) {
   const int n = int(scene.pattern.size());
@@ -167,7 +169,22 @@ class Builder {
       T_.point_split.push_back(split_index);
       interior.push_back(int(T_.pattern.size()) - 1);
     }
+    const Region R = T_.regions[r];  // split_region grows the regions
     split_region(T_, r, {c.a.edge, c.a.t}, {c.b.edge, c.b.t}, interior, std::move(S));
+    inherit_kink(R, c.a, T_.splits.back().polyline.front());
+    inherit_kink(R, c.b, T_.splits.back().polyline.back());
+  }
+
+  // A chord end inside a contour edge, a hair from a crease end (a kink), is that crease end for the
+  // sharp-crease step: the chord's length test found the root beside the vertex, and the region
+  // beyond the chord holds the new point but not the vertex.
+  void inherit_kink(const Region& R, const ChordEnd& e, int id) {
+    if (e.t == 0 || !R.on_contour[e.edge]) return;
+    const int m = int(R.boundary.size());
+    const int near = e.t < kKinkReach ? R.boundary[e.edge] : e.t > 1 - kKinkReach ? R.boundary[(e.edge + 1) % m] : -1;
+    if (near < 0 || near >= int(kink_.size()) || kink_[near] <= 0) return;
+    if (int(kink_.size()) <= id) kink_.resize(id + 1, 0.0);
+    kink_[id] = kink_[near];
   }
 
   // Builds the curved-fold least-squares problem for chord c (vertex ends) with N-1 samples.
@@ -298,8 +315,15 @@ class Builder {
     const auto cubic_of = [&](int ia, int ib, const std::vector<double>& s) {
       return cubic_problem(Chord{{ia, 0}, {ib, 0}, 0, 0}, s);
     };
-    std::vector<double> kink(R.boundary.size());
-    for (size_t i = 0; i < R.boundary.size(); ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
+    const int m = int(R.boundary.size());
+    std::vector<double> kink(m);
+    for (int i = 0; i < m; ++i) kink[i] = R.boundary[i] < int(kink_.size()) ? kink_[R.boundary[i]] : 0.0;
+    for (int i = 0; i < m; ++i) {  // a crease end and the chord end beside it that took its kink: one end
+      const int j = (i + 1) % m;
+      if (kink[i] > 0 && kink[j] > 0 && std::max(R.boundary[i], R.boundary[j]) >= T_.contour_points &&
+          (P2_[i] - P2_[j]).norm() < kKinkReach * spacing_)
+        kink[R.boundary[i] >= T_.contour_points ? i : j] = 0;
+    }
     const FoldOptions asked = sharp_crease_options(opt_);
     SharpCreaseQuestion q;
     const std::optional<SharpCrease>* known = nullptr;

@@ -58,13 +58,16 @@ TEST(MinErrorTriangulation, StaysInsideANonConvexOutlineAndMakesNoFlatTriangle) 
 
 // On the steep mirrored cylinder, thin pieces between rulings hold a long piece of the crease;
 // their Delaunay diagonal cuts across it (4.2 % of the diagonal away from the truth at 64 points),
-// the least-error one runs along it.
+// the least-error one runs along it. Without the sharp-crease step, whose crease would split those
+// pieces first, the leaves alone follow it.
 TEST(MinErrorTriangulation, BentLeavesFollowTheCreaseOfTheSteepCurvedFold) {
   const ExampleScene ex = make_example("curved-fold-steep", 64);
-  FoldOptions delaunay;
+  FoldOptions least_error;
+  least_error.sharp_creases = false;
+  FoldOptions delaunay = least_error;
   delaunay.min_error_leaves = false;
   const FoldResult D = fold(ex.scene, delaunay);
-  const FoldResult M = fold(ex.scene, FoldOptions{});
+  const FoldResult M = fold(ex.scene, least_error);
   ASSERT_TRUE(D.ok && M.ok);
   EXPECT_EQ(test_support::mesh_invariant_problem(M.mesh), "");
   EXPECT_EQ(M.mesh.triangles.size(), D.mesh.triangles.size());

@@ -134,6 +134,33 @@ TEST(SharpCrease, TwoCreasesWithAllFourEndsOnOneBorderAreEachFittedWalledOffFrom
   }
 }
 
+// On the concentric cone at 64 points, chords across the band between the arcs end a hair from the
+// outer arc's ends, inside a contour edge (the length test's root beside the vertex). The region
+// beyond them holds those chord ends, not the contour points: the chord ends take the kinks, and
+// the outer arc is fitted between its own ends. Without, it was not found (10.5 % from the truth).
+TEST(SharpCrease, AChordEndBesideACreaseEndTakesItsKinkAndEachArcRunsBetweenItsOwnEnds) {
+  const ExampleScene ex = paperfold::testing::curved_truth_scene(truth_named("cone-concentric"), 64);
+  const std::vector<double> kink = border_kinks(ex.scene.pattern, ex.scene.contour, FoldOptions{}.sharp_crease_kink_angle);
+  std::vector<Vec2> ends;
+  for (size_t i = 0; i < kink.size(); ++i)
+    if (kink[i] > 0) ends.push_back(ex.scene.pattern[i]);
+  ASSERT_EQ(ends.size(), 4u);
+  const FoldResult R = fold(ex.scene, {});
+  ASSERT_TRUE(R.ok);
+  int creases = 0;
+  for (const Split& s : R.tree.splits) {
+    if (s.kind != SplitKind::CurvedCrease) continue;
+    ++creases;
+    for (int id : {s.polyline.front(), s.polyline.back()}) {
+      double nearest = 1e9;
+      for (const Vec2& e : ends) nearest = std::min(nearest, (R.tree.pattern[id] - e).norm());
+      EXPECT_LT(nearest, 1e-3) << "a crease end at " << R.tree.pattern[id].transpose();
+    }
+  }
+  EXPECT_EQ(creases, 2);
+  EXPECT_LT(test_support::truth_distance(R.mesh, ex.truth).max, 0.04);
+}
+
 // Below a sharp crease, a region whose least-error triangulation is already paper (rms strain
 // within stretch_tolerance) seeks no further crease. On the near-apex cone the fold then has fewer
 // creases than with the tolerance at zero, and lands as near its truth.

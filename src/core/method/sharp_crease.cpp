@@ -130,8 +130,6 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     if (std::none_of(pairs.begin(), pairs.end(), [&](const Fold& p) { return f.i == p.i && f.j == p.j; })) pairs.push_back(f);
   folds = std::move(pairs);
   if (folds.empty()) return std::nullopt;
-  // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins, and a
-  // crease whose sides keep their lengths within length_tolerance ends the search.
   // With two creases' ends, the side that holds the other two holds the other crease: the fit is
   // walled off from it.
   const auto walls_of = [&](int i, int j) {
@@ -143,6 +141,8 @@ std::optional<SharpCrease> find_sharp_crease(const std::vector<Vec2>& P2, const 
     if (other.size() == 2 && (other[0] > i && other[0] < j) == (other[1] > i && other[1] < j)) walls.push_back({other[0], other[1]});
     return walls;
   };
+  // Each is fitted, from the paper's cubic with the path straight; the lowest rms strain wins, and a
+  // crease whose sides keep their lengths within length_tolerance ends the search.
   std::optional<SharpCrease> best;
   double bar = (1 - o.sharp_crease_gain) * rms0;
   for (const Fold& f : folds) {

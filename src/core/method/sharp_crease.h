@@ -34,7 +34,9 @@ using CubicProblemOf = std::function<CubicProblem(int ia, int ib, const std::vec
 // `normal` its best-fit plane's normal. Empty when the step does not apply or no crease gains enough
 // (options: sharp_crease_angle, _gain, _tries, _samples, _max_strain; length_tolerance).
 // The crease candidates are the pairs of the border's kinks (border_kinks), then the sharpest folds;
-// the lowest rms strain wins, and one within length_tolerance ends the search.
+// the lowest rms strain wins, and one within length_tolerance ends the search. The winner's samples
+// are then spread evenly along its pattern path, and its points freed from the cubics, each kept
+// when it fits the sides better.
 // With `kinks_only` (the sides of a crease just fitted), only the kinks. `kink` holds, per vertex,
 // its border_kinks deficit on the sheet's own border (0 where no crease ends): a region's own
 // angles do not show it, as a fold beside a crease end changes the angle there.

@@ -30,7 +30,7 @@ using ChordEnd = BorderEnd;  // one end of a chord on the region's boundary
 
 using Chord = StraightChord;
 
-constexpr double kKinkReach = 0.02;  // a chord end this share of its edge from a kink takes it (inherit_kink)
+constexpr double kKinkReach = 0.02;  // a chord end this share of its edge from a kink takes it (kink_beside)
 
 // The outline's mean point spacing (holes are often sampled as finely).
 double outline_spacing(const Scene& scene) {
@@ -169,22 +169,25 @@ class Builder {
       T_.point_split.push_back(split_index);
       interior.push_back(int(T_.pattern.size()) - 1);
     }
-    const Region R = T_.regions[r];  // split_region grows the regions
+    const int kink_a = kink_beside(T_.regions[r], c.a), kink_b = kink_beside(T_.regions[r], c.b);
     split_region(T_, r, {c.a.edge, c.a.t}, {c.b.edge, c.b.t}, interior, std::move(S));
-    inherit_kink(R, c.a, T_.splits.back().polyline.front());
-    inherit_kink(R, c.b, T_.splits.back().polyline.back());
+    take_kink(kink_a, T_.splits.back().polyline.front());
+    take_kink(kink_b, T_.splits.back().polyline.back());
   }
 
   // A chord end inside a contour edge, a hair from a crease end (a kink), is that crease end for the
   // sharp-crease step: the chord's length test found the root beside the vertex, and the region
-  // beyond the chord holds the new point but not the vertex.
-  void inherit_kink(const Region& R, const ChordEnd& e, int id) {
-    if (e.t == 0 || !R.on_contour[e.edge]) return;
+  // beyond the chord holds the new point but not the vertex. The kinked vertex beside end e, or -1.
+  int kink_beside(const Region& R, const ChordEnd& e) const {
+    if (e.t == 0 || !R.on_contour[e.edge]) return -1;
     const int m = int(R.boundary.size());
     const int near = e.t < kKinkReach ? R.boundary[e.edge] : e.t > 1 - kKinkReach ? R.boundary[(e.edge + 1) % m] : -1;
-    if (near < 0 || near >= int(kink_.size()) || kink_[near] <= 0) return;
+    return near >= 0 && near < int(kink_.size()) && kink_[near] > 0 ? near : -1;
+  }
+  void take_kink(int from, int id) {
+    if (from < 0) return;
     if (int(kink_.size()) <= id) kink_.resize(id + 1, 0.0);
-    kink_[id] = kink_[near];
+    kink_[id] = kink_[from];
   }
 
   // Builds the curved-fold least-squares problem for chord c (vertex ends) with N-1 samples.
